@@ -1,0 +1,126 @@
+"""Per-stage timings of the spectral core, with scipy's eigsh as the baseline.
+
+Stages for one shape (default ``FAUST/off/tr_reg_080.off``, 6890 vertices), at
+each K: load, operator (cotangent + lumped mass), eigenbasis (ours), the
+baseline ``scipy.sparse.linalg.eigsh(L, K, M, sigma=-0.01)`` on the same
+matrices in the same process (what pyFM and DiffusionNet call), HKS, WKS,
+GPS, geometry vectors, and the WFT with P = 16 channels (K_out = K and 16).
+Every figure is the median of ``--repeats`` runs; the JSON keeps all runs.
+
+    python benchmarks/spectral.py [--shape PATH] [--k 100 300] [--repeats 5]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import statistics
+import time
+from collections.abc import Callable
+from functools import partial
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import scipy
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+from lscnn.io import load_shape
+
+from lscnn.descriptors import geometry_vectors, gps, hks, wks
+from lscnn.eigen import eigenbasis
+from lscnn.laplacian import laplacian, normalization_factor
+from lscnn.spectrum import DEFAULT_BSPLINE_INTERVAL
+from lscnn.wft import wft
+
+ROOT = Path(__file__).resolve().parents[1]
+DEFAULT_SHAPE = ROOT.parent / "shared" / "data" / "FAUST" / "off" / "tr_reg_080.off"
+
+
+def timed(fn: Callable[[], Any], repeats: int) -> tuple[dict[str, Any], Any]:
+    runs, out = [], None
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        out = fn()
+        runs.append(time.perf_counter() - t0)
+    return {"median_s": statistics.median(runs), "runs_s": runs}, out
+
+
+def bench_k(w: sp.csr_matrix, m: np.ndarray, k: int, repeats: int) -> dict[str, Any]:
+    """Eigenbasis (ours and baseline), descriptors and WFT at one K."""
+    r: dict[str, Any] = {}
+    eig_reps = max(3, repeats // 2)
+    r["eigenbasis"], (ev, phi) = timed(lambda: eigenbasis(w, m, k), eig_reps)
+    msp = sp.diags(m)
+    r["baseline_eigsh"], (bev, _) = timed(lambda: spla.eigsh(w, k, msp, sigma=-0.01), eig_reps)
+    bev = np.sort(bev)
+    r["eigenvalue_max_rel_diff_vs_baseline"] = float(np.max(np.abs(ev[1:] - bev[1:]) / bev[1:]))
+    r["speedup_vs_baseline"] = r["baseline_eigsh"]["median_s"] / r["eigenbasis"]["median_s"]
+    r["hks"], _ = timed(lambda: hks(ev, phi), repeats)
+    r["wks"], _ = timed(lambda: wks(ev, phi), repeats)
+    r["gps"], _ = timed(lambda: gps(ev, phi), repeats)
+    r["geometry_vectors"], g = timed(
+        lambda: geometry_vectors(ev, phi, m=150, interval=DEFAULT_BSPLINE_INTERVAL), repeats
+    )
+    f = g[:, ::10][:, :16]
+    windows = np.exp(-np.outer(np.linspace(1e-3, 1e-2, 16), ev))
+    for k_out in sorted({k, 16}):
+        r[f"wft_P16_kout{k_out}"], _ = timed(
+            partial(wft, f, phi, m, windows, k_out=k_out), eig_reps
+        )
+    return r
+
+
+def bench(shape_path: Path, ks: list[int], repeats: int) -> dict[str, Any]:
+    data = shape_path.read_bytes()
+    res: dict[str, Any] = {}
+    res["load"], shape = timed(lambda: load_shape(data, "off"), repeats)
+    res["operator"], (w, mass, used) = timed(lambda: laplacian(shape), repeats)
+    c = normalization_factor(shape, mass, "area")
+    m = mass * c
+    res["per_k"] = {str(k): bench_k(w, m, k, repeats) for k in ks}
+    res["operator_used"] = used
+    res["n_vertices"] = shape.n_vertices
+    return res
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--shape", type=Path, default=DEFAULT_SHAPE)
+    parser.add_argument("--k", type=int, nargs="+", default=[100, 300])
+    parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument(
+        "--out", type=Path, default=ROOT / "benchmarks" / "results" / "spectral.json"
+    )
+    args = parser.parse_args()
+    if not args.shape.exists():
+        raise SystemExit(f"shape not found: {args.shape} (needs ../shared/data)")
+    res = bench(args.shape, args.k, args.repeats)
+    report = {
+        "command": "python benchmarks/spectral.py "
+        + " ".join(["--k", *map(str, args.k), "--repeats", str(args.repeats)]),
+        "shape": str(args.shape.name),
+        "machine": {
+            "cpus": os.cpu_count(),
+            "python": platform.python_version(),
+            "numpy": np.__version__,
+            "scipy": scipy.__version__,
+        },
+        "results": res,
+    }
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(json.dumps(report, indent=2))
+    print(f"{res['n_vertices']} vertices, operator {res['operator_used']}")
+    load_ms, op_ms = (res[key]["median_s"] * 1e3 for key in ("load", "operator"))
+    print(f"load {load_ms:.1f} ms, operator {op_ms:.1f} ms")
+    for k, r in res["per_k"].items():
+        parts = [
+            f"{name} {v['median_s'] * 1e3:.1f} ms" for name, v in r.items() if isinstance(v, dict)
+        ]
+        print(f"K={k}: " + ", ".join(parts) + f", speedup {r['speedup_vs_baseline']:.2f}x")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,58 @@
+"""lscnn: localized spectral CNN descriptors for meshes and point clouds.
+
+The core (this package) is pure numpy/scipy: shapes in, Laplace–Beltrami
+operator, eigenbasis, HKS/WKS/GPS, geometry vectors and the windowed Fourier
+transform out.
+"""
+
+from lscnn.descriptors import geometry_vectors, gps, hks, wks
+from lscnn.eigen import eigenbasis
+from lscnn.errors import (
+    DegenerateShapeError,
+    EigensolverError,
+    EmptyShapeError,
+    FaceIndexError,
+    NonFiniteCoordinatesError,
+    ShapeError,
+    ShapeFormatError,
+    TooFewVerticesError,
+    TooManyVerticesError,
+)
+from lscnn.laplacian import laplacian
+from lscnn.shape import Shape, validate_shape
+from lscnn.spectrum import (
+    SpectralSettings,
+    SpectralShape,
+    Spectrum,
+    SpectrumCache,
+    compute_spectrum,
+)
+from lscnn.wft import wft
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "DegenerateShapeError",
+    "EigensolverError",
+    "EmptyShapeError",
+    "FaceIndexError",
+    "NonFiniteCoordinatesError",
+    "Shape",
+    "ShapeError",
+    "ShapeFormatError",
+    "SpectralSettings",
+    "SpectralShape",
+    "Spectrum",
+    "SpectrumCache",
+    "TooFewVerticesError",
+    "TooManyVerticesError",
+    "compute_spectrum",
+    "eigenbasis",
+    "geometry_vectors",
+    "gps",
+    "hks",
+    "laplacian",
+    "validate_shape",
+    "wft",
+    "wks",
+]

@@ -1,0 +1,58 @@
+"""Errors raised by the core library.
+
+Every problem with a user's input is a :class:`ShapeError`, a ``ValueError``
+subclass, whose message says what was expected and what was found. The service
+maps each subclass to a 4xx response; nothing here is ever an ``assert``.
+"""
+
+from __future__ import annotations
+
+__all__ = [
+    "DegenerateShapeError",
+    "EigensolverError",
+    "EmptyShapeError",
+    "FaceIndexError",
+    "NonFiniteCoordinatesError",
+    "ShapeError",
+    "ShapeFormatError",
+    "TooFewVerticesError",
+    "TooManyVerticesError",
+]
+
+
+class ShapeError(ValueError):
+    """Base class of every input problem found by :mod:`lscnn`."""
+
+
+class ShapeFormatError(ShapeError):
+    """The bytes are not a readable file of the stated or sniffed format."""
+
+
+class EmptyShapeError(ShapeError):
+    """The input holds no vertices."""
+
+
+class NonFiniteCoordinatesError(ShapeError):
+    """A vertex coordinate is NaN or infinite."""
+
+
+class FaceIndexError(ShapeError):
+    """A face refers to a vertex index outside ``[0, N)``."""
+
+
+class DegenerateShapeError(ShapeError):
+    """The shape spans no surface: zero total area, or points that are all
+    equal or collinear."""
+
+
+class TooFewVerticesError(ShapeError):
+    """Fewer vertices than the ``K + 1`` that K eigenpairs need."""
+
+
+class TooManyVerticesError(ShapeError):
+    """More vertices than the configured maximum."""
+
+
+class EigensolverError(ShapeError):
+    """The eigenproblem could not be solved, even after shifted retries and a
+    dense fallback. In practice this means a degenerate operator."""

@@ -1,0 +1,374 @@
+"""Spectral precomputation: one-shot function and precompute-once object.
+
+``compute_spectrum`` runs operator, normalisation and eigensolver in float64
+and returns a :class:`Spectrum` stored in float32. :class:`SpectralShape`
+wraps one shape, computes its spectrum once (through an optional
+:class:`SpectrumCache`, in memory LRU plus an optional disk directory, keyed
+by a content hash of vertices, faces and settings) and answers descriptor
+queries from it.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import logging
+import os
+import tempfile
+import threading
+from collections import OrderedDict
+from collections.abc import Mapping
+from dataclasses import asdict, dataclass, field
+from functools import cached_property
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from lscnn.descriptors import geometry_vectors, gps, hks, wks
+from lscnn.eigen import eigenbasis
+from lscnn.laplacian import NormalizationName, OperatorName, laplacian, normalization_factor
+from lscnn.shape import Shape, validate_shape
+from lscnn.wft import wft
+
+__all__ = [
+    "DEFAULT_BSPLINE_INTERVAL",
+    "SpectralSettings",
+    "SpectralShape",
+    "Spectrum",
+    "SpectrumCache",
+    "compute_spectrum",
+    "content_hash",
+]
+
+log = logging.getLogger(__name__)
+
+#: Eigenvalue interval of the geometry-vector basis for unit-area shapes.
+#: λ_300 of a unit-area human body is about 3.4e3 (FAUST, cotangent) and Weyl's
+#: law gives 4π·300 ≈ 3.8e3 for any unit-area surface; 4.5e3 keeps every one of
+#: the first 300 eigenvalues of such shapes inside the basis.
+DEFAULT_BSPLINE_INTERVAL = (0.0, 4500.0)
+
+_SPECTRUM_VERSION = 1
+
+
+@dataclass(frozen=True)
+class SpectralSettings:
+    """Everything that determines a shape's spectrum and geometry vectors.
+
+    Attributes
+    ----------
+    k : int
+        Number K of eigenpairs.
+    operator : {"auto", "cotangent", "robust", "graph"}
+    normalization : {"area", "diameter", "none"}
+    n_neighbors : int or None
+        Neighbours for point-cloud operators (None: the operator's default).
+    bspline_m : int
+        Number M of geometry-vector basis functions.
+    bspline_interval : (float, float)
+        Fixed eigenvalue interval of the geometry-vector basis.
+    """
+
+    k: int = 300
+    operator: OperatorName = "auto"
+    normalization: NormalizationName = "area"
+    n_neighbors: int | None = None
+    bspline_m: int = 150
+    bspline_interval: tuple[float, float] = DEFAULT_BSPLINE_INTERVAL
+
+    def spectrum_dict(self) -> dict[str, object]:
+        """The fields that the eigenbasis depends on (the cache key)."""
+        d = asdict(self)
+        d.pop("bspline_m")
+        d.pop("bspline_interval")
+        return d
+
+    def to_dict(self) -> dict[str, object]:
+        d = asdict(self)
+        d["bspline_interval"] = list(self.bspline_interval)
+        return d
+
+    @classmethod
+    def from_dict(cls, d: Mapping[str, Any]) -> SpectralSettings:
+        kw = dict(d)
+        if "bspline_interval" in kw:
+            interval = kw["bspline_interval"]
+            kw["bspline_interval"] = (float(interval[0]), float(interval[1]))
+        return cls(**kw)
+
+
+@dataclass(frozen=True, eq=False)
+class Spectrum:
+    """Eigenbasis of one shape, stored in float32.
+
+    Attributes
+    ----------
+    evals : (K,) float32
+    evecs : (N, K) float32
+        A-orthonormal (in float64 before rounding).
+    mass : (N,) float32
+        Lumped area elements after normalisation (sum 1 for ``area``).
+    scale : float
+        Factor ``s`` by which coordinates were implicitly scaled.
+    operator : str
+        Operator actually used (``auto`` resolved).
+    key : str
+        Content hash of the inputs and settings.
+    """
+
+    evals: NDArray[np.float32]
+    evecs: NDArray[np.float32]
+    mass: NDArray[np.float32]
+    scale: float
+    operator: str
+    key: str = ""
+    meta: dict[str, object] = field(default_factory=dict)
+
+    @property
+    def n_vertices(self) -> int:
+        return int(self.evecs.shape[0])
+
+    @property
+    def k(self) -> int:
+        return int(self.evals.shape[0])
+
+
+def content_hash(shape: Shape, settings: SpectralSettings) -> str:
+    """SHA-256 of the vertex and face arrays (dtype, shape and bytes) and settings."""
+    h = hashlib.sha256()
+    h.update(f"lscnn-spectrum-v{_SPECTRUM_VERSION}".encode())
+    for arr in (shape.vertices, shape.faces):
+        if arr is None:
+            h.update(b"none")
+            continue
+        a = np.ascontiguousarray(arr)
+        h.update(f"{a.dtype.str}{a.shape}".encode())
+        h.update(a.tobytes())
+    h.update(json.dumps(settings.spectrum_dict(), sort_keys=True).encode())
+    return h.hexdigest()
+
+
+def compute_spectrum(
+    vertices: ArrayLike,
+    faces: ArrayLike | None = None,
+    settings: SpectralSettings | None = None,
+) -> Spectrum:
+    """One-shot: validate, build the operator, normalise, solve.
+
+    Parameters
+    ----------
+    vertices : (N, 3) float
+    faces : (F, 3) int or None
+    settings : SpectralSettings, optional
+
+    Returns
+    -------
+    Spectrum
+    """
+    st = settings or SpectralSettings()
+    shape = validate_shape(vertices, faces, k=st.k)
+    return _compute(shape, st, content_hash(shape, st))
+
+
+def _compute(shape: Shape, st: SpectralSettings, key: str) -> Spectrum:
+    w, mass, used = laplacian(shape, st.operator, n_neighbors=st.n_neighbors)
+    c = normalization_factor(shape, mass, st.normalization)
+    evals, evecs = eigenbasis(w, mass * c, st.k)
+    return Spectrum(
+        evals=evals.astype(np.float32),
+        evecs=evecs.astype(np.float32),
+        mass=(mass * c).astype(np.float32),
+        scale=float(np.sqrt(c)),
+        operator=used,
+        key=key,
+        meta={"settings": st.to_dict()},
+    )
+
+
+class SpectrumCache:
+    """LRU cache of spectra in memory, optionally backed by a disk directory.
+
+    Disk entries are ``<key>.npz`` files written atomically (temporary file,
+    then rename) and read with ``allow_pickle=False``; an entry that fails to
+    load or whose arrays disagree with its key is discarded and recomputed.
+
+    Parameters
+    ----------
+    max_entries : int
+        In-memory capacity; least recently used entries are evicted first.
+    directory : path, optional
+        Disk directory (created if missing).
+    """
+
+    def __init__(self, max_entries: int = 32, directory: str | os.PathLike | None = None):
+        self.max_entries = int(max_entries)
+        self.directory = Path(directory) if directory is not None else None
+        if self.directory is not None:
+            self.directory.mkdir(parents=True, exist_ok=True)
+        self._mem: OrderedDict[str, Spectrum] = OrderedDict()
+        self._lock = threading.Lock()
+        self.hits = 0
+        self.misses = 0
+
+    def __len__(self) -> int:
+        return len(self._mem)
+
+    def __contains__(self, key: str) -> bool:
+        return key in self._mem or (self._path(key) is not None and self._path(key).exists())  # type: ignore[union-attr]
+
+    def _path(self, key: str) -> Path | None:
+        return None if self.directory is None else self.directory / f"{key}.npz"
+
+    def get(self, key: str) -> Spectrum | None:
+        with self._lock:
+            spec = self._mem.get(key)
+            if spec is not None:
+                self._mem.move_to_end(key)
+                self.hits += 1
+                return spec
+        spec = self._load(key)
+        if spec is not None:
+            self._remember(key, spec)
+            with self._lock:
+                self.hits += 1
+            return spec
+        with self._lock:
+            self.misses += 1
+        return None
+
+    def put(self, spec: Spectrum) -> None:
+        self._remember(spec.key, spec)
+        path = self._path(spec.key)
+        if path is not None:
+            self._save(path, spec)
+
+    def _remember(self, key: str, spec: Spectrum) -> None:
+        with self._lock:
+            self._mem[key] = spec
+            self._mem.move_to_end(key)
+            while len(self._mem) > self.max_entries:
+                self._mem.popitem(last=False)
+
+    @staticmethod
+    def _save(path: Path, spec: Spectrum) -> None:
+        header = json.dumps(
+            {"key": spec.key, "scale": spec.scale, "operator": spec.operator, "meta": spec.meta}
+        )
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp-", suffix=".npz")
+        try:
+            with os.fdopen(fd, "wb") as fh:
+                np.savez(
+                    fh,
+                    evals=spec.evals,
+                    evecs=spec.evecs,
+                    mass=spec.mass,
+                    header=np.frombuffer(header.encode(), dtype=np.uint8),
+                )
+                fh.flush()
+                os.fsync(fh.fileno())
+            os.replace(tmp, path)
+        except BaseException:
+            Path(tmp).unlink(missing_ok=True)
+            raise
+
+    def _load(self, key: str) -> Spectrum | None:
+        path = self._path(key)
+        if path is None or not path.exists():
+            return None
+        try:
+            with np.load(path, allow_pickle=False) as z:
+                header = json.loads(bytes(z["header"]).decode())
+                evals, evecs, mass = z["evals"], z["evecs"], z["mass"]
+            ok = (
+                header.get("key") == key
+                and evals.ndim == 1
+                and evecs.shape == (mass.shape[0], evals.shape[0])
+                and np.all(np.isfinite(evecs))
+            )
+            if not ok:
+                raise ValueError("inconsistent cache entry")
+        except Exception as exc:  # corrupted or truncated: drop it and recompute
+            log.warning("discarding corrupted cache entry %s: %s", path.name, exc)
+            path.unlink(missing_ok=True)
+            return None
+        return Spectrum(
+            evals=evals,
+            evecs=evecs,
+            mass=mass,
+            scale=float(header["scale"]),
+            operator=str(header["operator"]),
+            key=key,
+            meta=dict(header.get("meta", {})),
+        )
+
+
+class SpectralShape:
+    """A shape whose spectrum is computed once and queried many times.
+
+    Parameters
+    ----------
+    shape : Shape
+    settings : SpectralSettings, optional
+    cache : SpectrumCache, optional
+        Shared cache; the spectrum is looked up by :attr:`key` first.
+    """
+
+    def __init__(
+        self,
+        shape: Shape,
+        settings: SpectralSettings | None = None,
+        cache: SpectrumCache | None = None,
+    ):
+        self.settings = settings or SpectralSettings()
+        self.shape = validate_shape(shape.vertices, shape.faces, k=self.settings.k)
+        self.cache = cache
+        self.key = content_hash(self.shape, self.settings)
+
+    @cached_property
+    def spectrum(self) -> Spectrum:
+        if self.cache is not None:
+            hit = self.cache.get(self.key)
+            if hit is not None:
+                return hit
+        spec = _compute(self.shape, self.settings, self.key)
+        if self.cache is not None:
+            self.cache.put(spec)
+        return spec
+
+    @property
+    def evals(self) -> NDArray[np.float32]:
+        return self.spectrum.evals
+
+    @property
+    def evecs(self) -> NDArray[np.float32]:
+        return self.spectrum.evecs
+
+    @property
+    def mass(self) -> NDArray[np.float32]:
+        return self.spectrum.mass
+
+    def hks(self, times: ArrayLike | None = None, *, q: int = 16) -> NDArray[np.float32]:
+        """HKS ``(N, Q)``; see :func:`lscnn.descriptors.hks`."""
+        return hks(self.evals, self.evecs, times, q=q).astype(np.float32)
+
+    def wks(self, *, q: int = 16) -> NDArray[np.float32]:
+        """WKS ``(N, Q)``; see :func:`lscnn.descriptors.wks`."""
+        return wks(self.evals, self.evecs, q=q).astype(np.float32)
+
+    def gps(self, *, q: int = 16) -> NDArray[np.float32]:
+        """GPS ``(N, Q)``; see :func:`lscnn.descriptors.gps`."""
+        return gps(self.evals, self.evecs, q=q).astype(np.float32)
+
+    @cached_property
+    def geometry_vectors(self) -> NDArray[np.float32]:
+        """Geometry vectors ``(N, M)`` in the settings' fixed B-spline basis."""
+        st = self.settings
+        return geometry_vectors(
+            self.evals, self.evecs, m=st.bspline_m, interval=st.bspline_interval
+        ).astype(np.float32)
+
+    def wft(self, f: ArrayLike, windows: ArrayLike, **kw: object) -> NDArray[np.float64]:
+        """WFT of signals on this shape; see :func:`lscnn.wft.wft`."""
+        return wft(f, self.evecs, self.mass, windows, **kw)  # type: ignore[arg-type]

@@ -1,0 +1,57 @@
+"""Shared fixtures: analytic and synthetic test shapes, and the benchmark data."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import trimesh
+
+from lscnn.shape import Shape
+
+DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data"
+
+
+def icosphere(subdivisions: int = 3) -> Shape:
+    m = trimesh.creation.icosphere(subdivisions=subdivisions, radius=1.0)
+    return Shape(np.asarray(m.vertices, dtype=np.float64), np.asarray(m.faces, dtype=np.int64))
+
+
+def bumpy(subdivisions: int = 3, seed: int = 0) -> Shape:
+    """A closed surface with no symmetry (so every eigenvalue is simple)."""
+    s = icosphere(subdivisions)
+    v = s.vertices * np.array([1.0, 0.8, 0.6])
+    rng = np.random.default_rng(seed)
+    centres = rng.normal(size=(6, 3))
+    centres /= np.linalg.norm(centres, axis=1, keepdims=True)
+    r = np.ones(len(v))
+    unit = s.vertices
+    for c, h in zip(centres, rng.uniform(0.1, 0.3, size=6), strict=True):
+        r += h * np.exp(-np.sum((unit - c) ** 2, axis=1) / 0.15)
+    return Shape(v * r[:, None], s.faces)
+
+
+@pytest.fixture(scope="session")
+def sphere3() -> Shape:
+    return icosphere(3)
+
+
+@pytest.fixture(scope="session")
+def bumpy3() -> Shape:
+    return bumpy(3)
+
+
+def random_rotation(seed: int = 0) -> np.ndarray:
+    q, r = np.linalg.qr(np.random.default_rng(seed).normal(size=(3, 3)))
+    q = q * np.sign(np.diag(r))
+    if np.linalg.det(q) < 0:
+        q[:, 0] *= -1
+    return q
+
+
+def needs_data(*parts: str) -> Path:
+    path = DATA.joinpath(*parts)
+    if not path.exists():
+        pytest.skip(f"benchmark data not found at {path} (../shared/data is absent)")
+    return path

@@ -1,0 +1,71 @@
+"""The eigensolver: order, sign, A-orthonormality, agreement, errors."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import scipy.sparse as sp
+from conftest import bumpy
+
+from lscnn.eigen import DENSE_MAX_N, eigenbasis
+from lscnn.errors import EigensolverError, TooFewVerticesError
+from lscnn.laplacian import laplacian
+from lscnn.spectrum import SpectralSettings, compute_spectrum
+
+
+def test_a_orthonormal_ascending_nonnegative_float64_and_float32():
+    shape = bumpy(4)  # 2562 vertices: the sparse (ARPACK) path
+    assert shape.n_vertices > DENSE_MAX_N
+    w, mass, _ = laplacian(shape)
+    ev, phi = eigenbasis(w, mass / mass.sum(), 60)
+    m = mass / mass.sum()
+    assert ev.dtype == np.float64 and phi.dtype == np.float64
+    assert np.all(np.diff(ev) >= 0) and ev[0] >= 0
+    gram = phi.T @ (m[:, None] * phi)
+    assert np.abs(gram - np.eye(60)).max() < 1e-10
+    # residual of the generalised problem
+    resid = w @ phi - (m[:, None] * phi) * ev
+    assert np.abs(resid).max() < 1e-6 * ev[-1] * np.abs(m[:, None] * phi).max()
+    # stored float32 copy keeps orthonormality to float32 accuracy
+    spec = compute_spectrum(shape.vertices, shape.faces, SpectralSettings(k=60))
+    e32 = spec.evecs.astype(np.float64)
+    gram32 = e32.T @ (spec.mass.astype(np.float64)[:, None] * e32)
+    assert spec.evecs.dtype == np.float32
+    assert np.abs(gram32 - np.eye(60)).max() < 1e-5
+
+
+def test_sparse_and_dense_paths_agree():
+    shape = bumpy(4)
+    w, mass, _ = laplacian(shape)
+    m = mass / mass.sum()
+    ev_sparse, phi_sparse = eigenbasis(w, m, 20)
+    import lscnn.eigen as eig
+
+    ev_dense, phi_dense = eig._dense(w, m, 20)
+    np.testing.assert_allclose(ev_sparse, ev_dense, rtol=1e-8, atol=1e-9)
+    # eigenvectors agree up to sign (all eigenvalues of this shape are simple)
+    dots = np.abs(np.sum(phi_sparse * m[:, None] * phi_dense, axis=0))
+    np.testing.assert_allclose(dots, 1.0, atol=1e-6)
+
+
+def test_signs_are_deterministic():
+    shape = bumpy(3)
+    a = compute_spectrum(shape.vertices, shape.faces, SpectralSettings(k=10))
+    col = np.argmax(np.abs(a.evecs), axis=0)
+    assert np.all(a.evecs[col, np.arange(10)] > 0)
+
+
+def test_too_few_vertices_and_broken_operators_raise():
+    shape = bumpy(1)  # 42 vertices
+    w, mass, _ = laplacian(shape)
+    assert eigenbasis(w, mass, 41)[0].shape == (41,)  # K = N - 1 is the largest
+    with pytest.raises(TooFewVerticesError, match="K \\+ 1 = 43"):
+        eigenbasis(w, mass, 42)
+    coupled = mass.copy()
+    coupled[0] = 0.0  # zero mass on a vertex that is still coupled in W
+    with pytest.raises(EigensolverError, match="zero-mass"):
+        eigenbasis(w, coupled, 5)
+    with pytest.raises(ValueError, match="expected W of shape"):
+        eigenbasis(w[:10, :10], mass, 5)
+    with pytest.raises(EigensolverError):
+        eigenbasis(sp.csr_matrix(w.shape), mass, 5)  # zero operator: no scale

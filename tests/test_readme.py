@@ -1,0 +1,41 @@
+"""The README's test command is what CI runs; lint and types are clean."""
+
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _readme_test_command() -> str:
+    text = (ROOT / "README.md").read_text()
+    m = re.search(r"<!-- test-command -->\s*```(?:bash|sh)?\n(.+?)\n```", text, re.S)
+    assert m, "README must mark its test command with <!-- test-command -->"
+    return m.group(1).strip()
+
+
+def test_ci_runs_exactly_the_readme_test_command():
+    ci = (ROOT / ".ci" / "run").read_text().splitlines()
+    assert _readme_test_command() in [line.strip() for line in ci]
+
+
+@pytest.mark.parametrize(
+    "tool,args",
+    [
+        ("ruff", ["check", "."]),
+        ("ruff", ["format", "--check", "."]),
+        ("mypy", []),
+    ],
+)
+def test_static_checks_are_clean(tool, args):
+    exe = shutil.which(tool, path=str(Path(sys.executable).parent)) or shutil.which(tool)
+    if exe is None:
+        pytest.skip(f"{tool} is not installed (it is in the [dev] extra)")
+    proc = subprocess.run([exe, *args], cwd=ROOT, capture_output=True, text=True, check=False)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
