@@ -23,7 +23,12 @@ from lscnn.errors import (
     TooManyVerticesError,
 )
 
-__all__ = ["Shape", "face_areas", "validate_shape"]
+__all__ = ["MAX_COORDINATE", "MIN_EXTENT", "Shape", "face_areas", "validate_shape"]
+
+#: Largest accepted coordinate magnitude: squared areas (4th powers) stay finite.
+MAX_COORDINATE = 1e50
+#: Smallest accepted extent (largest bounding-box side) of a non-point shape.
+MIN_EXTENT = 1e-50
 
 
 @dataclass(frozen=True, eq=False)
@@ -113,6 +118,18 @@ def validate_shape(
             f"expected finite coordinates, got NaN/inf in {int(bad.sum())} vertices "
             f"(first: vertex {first})"
         )
+    biggest = float(np.abs(v).max())
+    if biggest > MAX_COORDINATE:
+        raise NonFiniteCoordinatesError(
+            f"expected coordinates with |x| <= {MAX_COORDINATE:g} (squared areas must stay "
+            f"finite in float64), got |x| up to {biggest:.3g}"
+        )
+    extent = float(np.ptp(v, axis=0).max())
+    if 0.0 < extent < MIN_EXTENT:
+        raise DegenerateShapeError(
+            f"expected a shape at least {MIN_EXTENT:g} across (smaller areas underflow in "
+            f"float64), got extent {extent:.3g}"
+        )
 
     f: NDArray[np.int64] | None = None
     if faces is not None:
@@ -140,8 +157,7 @@ def validate_shape(
 
     if f is not None:
         area = float(face_areas(v, f).sum())
-        scale = float(np.ptp(v, axis=0).max())
-        if not area > 1e-12 * max(scale, 1e-300) ** 2 or scale == 0.0:
+        if extent == 0.0 or not area > 1e-12 * extent**2:
             raise DegenerateShapeError(
                 f"expected a mesh with positive surface area, got total area {area:.3g}"
             )

@@ -166,12 +166,11 @@ def test_isolated_vertex_gets_zero_mass_zero_rows_and_no_spurious_eigenvalue():
 
 def test_two_components_give_two_zero_eigenvalues():
     a, b = icosphere(3), icosphere(3)
-    v = np.vstack([a.vertices, [*b.vertices, 4.0, 0, 0]])
+    v = np.vstack([a.vertices, b.vertices + np.array([4.0, 0.0, 0.0])])
     f = np.vstack([a.faces, b.faces + len(a.vertices)])
     spec = compute_spectrum(v, f, SpectralSettings(k=12))
     ev = spec.evals.astype(np.float64)
     assert ev[1] < 1e-4 * ev[2]
-    # each component has unit-area-normalised spectrum doubled: 2l(l+1)*4pi/(8pi)
     phi = spec.evecs[:, :2].astype(np.float64)
     # the null space is spanned by the two component indicators
     ind = np.zeros((len(v), 2))

@@ -93,3 +93,22 @@ def test_spectral_shape_validates_k():
 def test_settings_roundtrip():
     st = SpectralSettings(k=12, operator="graph", normalization="diameter", bspline_m=40)
     assert SpectralSettings.from_dict(st.to_dict()) == st
+
+
+@pytest.mark.parametrize("scale", [1e-45, 1e45])
+def test_extreme_but_accepted_scales_give_finite_descriptors(scale):
+    s = bumpy(2)
+    sh = SpectralShape(Shape(s.vertices * scale, s.faces), ST)
+    ref = SpectralShape(s, ST)
+    for a, b in ((sh.hks(), ref.hks()), (sh.wks(), ref.wks())):
+        assert np.all(np.isfinite(a))
+        np.testing.assert_allclose(a, b, rtol=1e-3, atol=1e-6 * np.abs(b).max())
+
+
+@pytest.mark.parametrize("scale,error", [(1e-55, "at least"), (1e55, "<=")])
+def test_out_of_range_scales_are_refused(scale, error):
+    from lscnn.errors import ShapeError
+
+    s = bumpy(1)
+    with pytest.raises(ShapeError, match=error):
+        SpectralShape(Shape(s.vertices * scale, s.faces), ST)

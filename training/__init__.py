@@ -1,0 +1,1 @@
+"""Training and evaluation of the paper's models (torch). Not needed at serving time."""

@@ -1,0 +1,119 @@
+"""One training configuration dataclass, stored in every checkpoint and in
+every exported model, so that export and serving never copy hyperparameters.
+
+Named configurations (``NAMED_CONFIGS``):
+
+``paper``
+    Section 5–6 as written: K = 300 eigenpairs, M = 150 geometry vectors,
+    P = Q = 16, all K = 300 WFT output frequencies, N positive and N negative
+    pairs per update, 250 epochs × 100 updates, Adadelta. Far beyond 60 min on
+    2 CPU cores (about 2 s per update here).
+``fast``
+    What fits this machine: K_out = 32 WFT output frequencies and 2048 vertex
+    pairs per update (the WFT's inner products still run over all N
+    vertices), fewer updates. Every committed number says which config made it.
+``tiny``
+    CI's smoke run: a few updates on whatever data there is.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field, replace
+from typing import Any
+
+from lscnn.spectrum import SpectralSettings
+
+__all__ = ["NAMED_CONFIGS", "TrainConfig", "named_config"]
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """Model, loss, sampling and optimiser settings.
+
+    Attributes
+    ----------
+    model : {"osd", "nn1", "lscnn1", "lscnn2"}
+    spectral : SpectralSettings
+        How the inputs (eigenbasis, geometry vectors) must be computed.
+    q : int
+        Output descriptor dimension Q.
+    p : int
+        Channels P after the fully connected layer (LSCNN).
+    k_out : int
+        WFT output frequencies used by the filter bank.
+    window_m : int
+        B-spline functions per learned window (LSCNN2).
+    window_sigma : float
+        Width of the Gaussian window ``exp(-λ²/2σ²)`` of LSCNN1 (and LSCNN2's
+        initial window), in the eigenvalue units of ``spectral`` (unit area).
+        The paper's σ = 1e-5 refers to its own eigenvalue scaling; on unit-area
+        shapes it would make the window a delta at λ = 0 (Case I), with no
+        localisation at all.
+    mu, margin : float
+        Loss trade-off μ and margin M of eq. 24–25.
+    n_pairs : int or None
+        Positive (and as many negative) pairs per update; None = all N.
+    updates : int
+        Total optimiser steps (paper: 250 epochs × 100).
+    lr, rho, eps : float
+        Adadelta.
+    train_collections : tuple of str
+        Collections whose training split is sampled (pairs come from one
+        collection, or FAUST with FAUST_r through the shared template).
+    val_every, val_points : int
+        Validation (FAUST subject 8) every this many updates, on this many
+        fixed random points per pair.
+    seed : int
+    """
+
+    model: str = "lscnn2"
+    spectral: SpectralSettings = field(default_factory=SpectralSettings)
+    q: int = 16
+    p: int = 16
+    k_out: int = 32
+    window_m: int = 32
+    window_sigma: float = 400.0
+    mu: float = 0.2
+    margin: float = 1.0
+    n_pairs: int | None = 2048
+    updates: int = 5000
+    lr: float = 1.0
+    rho: float = 0.95
+    eps: float = 1e-6
+    train_collections: tuple[str, ...] = ("faust",)
+    val_collection: str = "faust"
+    val_every: int = 250
+    val_points: int = 1000
+    seed: int = 0
+    name: str = "fast"
+
+    @property
+    def m(self) -> int:
+        return self.spectral.bspline_m
+
+    def to_dict(self) -> dict[str, Any]:
+        d = asdict(self)
+        d["spectral"] = self.spectral.to_dict()
+        d["train_collections"] = list(self.train_collections)
+        return d
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> TrainConfig:
+        kw = dict(d)
+        kw["spectral"] = SpectralSettings.from_dict(kw["spectral"])
+        kw["train_collections"] = tuple(kw["train_collections"])
+        return cls(**kw)
+
+
+NAMED_CONFIGS: dict[str, TrainConfig] = {
+    "paper": TrainConfig(name="paper", k_out=300, n_pairs=None, updates=25000, val_every=1000),
+    "fast": TrainConfig(name="fast"),
+    "tiny": TrainConfig(name="tiny", k_out=8, n_pairs=256, updates=6, val_every=3, val_points=100),
+}
+
+
+def named_config(name: str, **overrides: Any) -> TrainConfig:
+    """A named configuration with fields overridden."""
+    if name not in NAMED_CONFIGS:
+        raise ValueError(f"expected a config in {sorted(NAMED_CONFIGS)}, got {name!r}")
+    return replace(NAMED_CONFIGS[name], **overrides)

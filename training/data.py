@@ -1,0 +1,264 @@
+"""Benchmark collections (FAUST, FAUST_r, SCAPE_r), splits, ground truth and
+cached preprocessing.
+
+Ground truth is expressed through *template points*: every shape has a map
+``t2v : (T,)`` from the collection's template points to its own vertices, and
+for two shapes X, Y the positive pairs are ``(X.t2v[t], Y.t2v[t])``.
+
+* FAUST registrations share one mesh, so ``t2v`` is the identity over all 6890
+  vertices.
+* FAUST_r and SCAPE_r use their ``.vts`` files (5000 template points); the
+  FAUST_r template is tied to the FAUST one by ``FAUST_r/corres/sampleID.vts``,
+  so a FAUST shape paired with a FAUST_r shape uses ``t2v = sampleID``.
+
+Preprocessing (operator, eigenbasis, geometry vectors) runs once per shape and
+lands in a :class:`lscnn.spectrum.SpectrumCache` directory, keyed by the
+content hash of the mesh and the spectral settings.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+from collections.abc import Iterable, Sequence
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+from functools import cached_property
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import NDArray
+
+from lscnn.groundtruth import read_vts
+from lscnn.io import load_shape
+from lscnn.shape import Shape
+from lscnn.spectrum import SpectralSettings, SpectralShape, Spectrum, SpectrumCache
+
+log = logging.getLogger(__name__)
+
+ROOT = Path(__file__).resolve().parents[1]
+DATA_DIR = Path(os.environ.get("LSCNN_DATA", ROOT.parent / "shared" / "data"))
+CACHE_DIR = Path(os.environ.get("LSCNN_CACHE", ROOT / ".cache" / "spectra"))
+
+COLLECTIONS = ("faust", "faust_r", "scape_r")
+
+
+@dataclass(frozen=True)
+class ShapeRef:
+    """One benchmark shape on disk."""
+
+    collection: str
+    name: str
+    path: Path
+    vts: Path | None = None
+    sym_vts: Path | None = None
+
+    @property
+    def subject(self) -> int | None:
+        """FAUST subject index (0-based) or None."""
+        if self.collection in ("faust", "faust_r"):
+            return int(self.name[-3:]) // 10
+        return None
+
+
+def collection_refs(collection: str, data_dir: Path = DATA_DIR) -> list[ShapeRef]:
+    """All shapes of a collection, sorted by name."""
+    if collection == "faust":
+        return [
+            ShapeRef("faust", p.stem, p) for p in sorted((data_dir / "FAUST" / "off").glob("*.off"))
+        ]
+    folder = {"faust_r": "FAUST_r", "scape_r": "SCAPE_r"}[collection]
+    refs = []
+    for p in sorted((data_dir / folder / "off").glob("*.off")):
+        corres = data_dir / folder / "corres"
+        refs.append(
+            ShapeRef(collection, p.stem, p, corres / f"{p.stem}.vts", corres / f"{p.stem}.sym.vts")
+        )
+    return refs
+
+
+def split(collection: str, part: str, data_dir: Path = DATA_DIR) -> list[ShapeRef]:
+    """The paper's splits (``data/README.md``).
+
+    FAUST and FAUST_r: train 000–069 (subjects 1–7), val 070–079 (subject 8),
+    test 080–099. SCAPE_r: train mesh000–mesh050, test the last 20 files
+    (mesh052–mesh071); its validation split is the last 5 training shapes
+    (mesh046–mesh050), which are then left out of ``train``.
+    """
+    refs = collection_refs(collection, data_dir)
+    if collection in ("faust", "faust_r"):
+        idx = {r.name: int(r.name[-3:]) for r in refs}
+        rng = {"train": range(0, 70), "val": range(70, 80), "test": range(80, 100)}[part]
+        return [r for r in refs if idx[r.name] in rng]
+    test = refs[-20:]
+    rest = [r for r in refs if r not in test]
+    if part == "test":
+        return test
+    if part == "val":
+        return rest[-5:]
+    if part == "train":
+        return rest[:-5]
+    if part == "trainval":
+        return rest
+    raise ValueError(f"expected part in train/val/test, got {part!r}")
+
+
+def sample_id(data_dir: Path = DATA_DIR) -> NDArray[np.int64]:
+    """FAUST_r template point -> FAUST registration vertex."""
+    return read_vts(data_dir / "FAUST_r" / "corres" / "sampleID.vts")
+
+
+@dataclass
+class Item:
+    """A preprocessed shape: float32 spectrum, geometry vectors and ground truth."""
+
+    ref: ShapeRef
+    shape: Shape
+    spectrum: Spectrum
+    geovec: NDArray[np.float32]
+    t2v: NDArray[np.int64] | None = None
+    t2v_sym: NDArray[np.int64] | None = None
+    extra: dict[str, object] = field(default_factory=dict)
+
+    @property
+    def n_vertices(self) -> int:
+        return self.shape.n_vertices
+
+    @cached_property
+    def scaled_vertices(self) -> NDArray[np.float64]:
+        """Coordinates in the normalised (unit area) units of the spectrum."""
+        return self.shape.vertices * self.spectrum.scale
+
+
+def _preprocess_one(args: tuple[ShapeRef, SpectralSettings, str]) -> str:
+    ref, settings, cache_dir = args
+    os.environ.setdefault("OMP_NUM_THREADS", "1")
+    sshape = SpectralShape(load_shape(ref.path), settings, SpectrumCache(2, cache_dir))
+    _ = sshape.spectrum
+    return sshape.key
+
+
+def preprocess(
+    refs: Sequence[ShapeRef],
+    settings: SpectralSettings,
+    cache_dir: Path = CACHE_DIR,
+    workers: int = 1,
+    progress: bool = True,
+) -> None:
+    """Fill the spectrum cache for every shape (skipping those already cached)."""
+    from tqdm import tqdm
+
+    cache = SpectrumCache(4, cache_dir)
+    todo = []
+    for ref in refs:
+        key = SpectralShape(load_shape(ref.path), settings).key
+        if key not in cache:
+            todo.append(ref)
+    log.info("%d of %d shapes need preprocessing", len(todo), len(refs))
+    jobs = [(r, settings, str(cache_dir)) for r in todo]
+    bar = tqdm(total=len(jobs), desc="preprocess", unit="shape", disable=not progress)
+    if workers <= 1:
+        for job in jobs:
+            _preprocess_one(job)
+            bar.update()
+    else:
+        with ProcessPoolExecutor(workers) as pool:
+            for _ in pool.map(_preprocess_one, jobs):
+                bar.update()
+    bar.close()
+
+
+def load_items(
+    refs: Iterable[ShapeRef],
+    settings: SpectralSettings,
+    cache_dir: Path = CACHE_DIR,
+    data_dir: Path = DATA_DIR,
+) -> list[Item]:
+    """Load preprocessed shapes (computing what the cache lacks)."""
+    cache = SpectrumCache(1, cache_dir)
+    sid = sid_sym = None
+    items = []
+    for ref in refs:
+        sshape = SpectralShape(load_shape(ref.path), settings, cache)
+        if ref.collection == "faust":
+            if sid is None:
+                sid, sid_sym = sample_id(data_dir), faust_template_mirror(data_dir)
+            t2v: NDArray[np.int64] | None = sid
+            t2v_sym: NDArray[np.int64] | None = sid_sym
+        else:
+            assert ref.vts is not None
+            t2v = read_vts(ref.vts)
+            t2v_sym = read_vts(ref.sym_vts) if ref.sym_vts and ref.sym_vts.exists() else None
+        items.append(
+            Item(
+                ref=ref,
+                shape=sshape.shape,
+                spectrum=sshape.spectrum,
+                geovec=sshape.geometry_vectors,
+                t2v=t2v,
+                t2v_sym=t2v_sym,
+            )
+        )
+    return items
+
+
+def correspondence(a: Item, b: Item) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
+    """Positive pairs ``(vertices of a, vertices of b)`` between two shapes.
+
+    Two FAUST registrations: the identity over all vertices. Otherwise the
+    template points both shapes share.
+    """
+    if a.ref.collection == "faust" and b.ref.collection == "faust":
+        idx = np.arange(a.n_vertices)
+        return idx, idx
+    if a.t2v is None or b.t2v is None:
+        raise ValueError(f"no ground truth between {a.ref.name} and {b.ref.name}")
+    if a.t2v.shape != b.t2v.shape:
+        raise ValueError(
+            f"template sizes differ: {a.ref.name} {a.t2v.shape} vs {b.ref.name} {b.t2v.shape}"
+        )
+    return a.t2v, b.t2v
+
+
+def main() -> None:
+    import argparse
+
+    parser = argparse.ArgumentParser(description="Preprocess benchmark shapes into the cache")
+    parser.add_argument("--collections", nargs="+", default=list(COLLECTIONS))
+    parser.add_argument("--k", type=int, default=300)
+    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--cache", type=Path, default=CACHE_DIR)
+    args = parser.parse_args()
+    logging.basicConfig(level=logging.INFO)
+    refs = [r for c in args.collections for r in collection_refs(c)]
+    preprocess(refs, SpectralSettings(k=args.k), args.cache, workers=args.workers)
+
+
+if __name__ == "__main__":
+    main()
+
+
+def faust_template_mirror(data_dir: Path = DATA_DIR) -> NDArray[np.int64]:
+    """Mirrored ground truth on the FAUST registrations, per template point.
+
+    FAUST registrations share their vertex semantics, so the mirror map is
+    pose-independent. It is read off pose 000: the FAUST_r twin's
+    ``.sym.vts`` gives the mirrored template point's position there; a
+    similarity transform (Procrustes on the ``sampleID`` / ``.vts`` pairs)
+    carries it into the registration, where the nearest vertex is the
+    mirrored match. Returns ``(T,)`` FAUST vertex indices.
+    """
+    from scipy.spatial import cKDTree
+
+    sid = sample_id(data_dir)
+    reg = load_shape(data_dir / "FAUST" / "off" / "tr_reg_000.off").vertices
+    rem = load_shape(data_dir / "FAUST_r" / "off" / "tr_reg_000.off").vertices
+    vts = read_vts(data_dir / "FAUST_r" / "corres" / "tr_reg_000.vts")
+    sym = read_vts(data_dir / "FAUST_r" / "corres" / "tr_reg_000.sym.vts")
+    x, y = rem[vts], reg[sid]
+    mx, my = x.mean(axis=0), y.mean(axis=0)
+    u, s, vt = np.linalg.svd((x - mx).T @ (y - my))
+    rot = u @ vt
+    scale = s.sum() / np.sum((x - mx) ** 2)
+    mapped = (rem[sym] - mx) @ rot * scale + my
+    return cKDTree(reg).query(mapped)[1].astype(np.int64)

@@ -1,0 +1,202 @@
+"""Evaluation CLI: CMC, ROC, Princeton curves, mean geodesic error, symmetric flips.
+
+    python -m training.evaluate --test faust --tag faust-trained \
+        --methods hks wks gps osd=runs/faust/osd/best.pt lscnn2=runs/faust/lscnn2/best.pt
+
+Protocol: all unordered pairs of the test split (190 for 20 shapes), source =
+the first shape of the pair. 1000 fixed random template points (seed 0) are
+matched by nearest neighbour in descriptor space against every target vertex.
+Errors are heat-method geodesic distances (potpourri3d) on the unit-area
+target, i.e. r / sqrt(area). A *flip* is a match more than 0.05 from the ground
+truth but within 0.05 of the mirrored ground truth (``.sym.vts``). HKS, WKS
+and GPS use the first ``--k-classic`` (default 100) eigenpairs and Q = 16.
+Writes ``<out>/<tag>__<test>.json``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from lscnn.descriptors import gps, hks, wks
+from lscnn.metrics import (
+    PRINCETON_RADII,
+    cmc_curve,
+    match_ranks,
+    nearest_neighbors,
+    princeton_curve,
+    roc_curve,
+)
+from training.data import CACHE_DIR, ROOT, Item, load_items, split
+from training.geodesics import geodesics_from
+
+log = logging.getLogger(__name__)
+
+RESULTS = ROOT / "benchmarks" / "results" / "eval"
+Describe = Callable[[Item], NDArray[np.float32]]
+
+
+def classic(name: str, k: int) -> Describe:
+    table: dict[str, Callable[..., NDArray[np.float64]]] = {"hks": hks, "wks": wks, "gps": gps}
+    fn = table[name]
+
+    def describe(item: Item) -> NDArray[np.float32]:
+        s = item.spectrum
+        return fn(s.evals[:k], s.evecs[:, :k]).astype(np.float32)
+
+    return describe
+
+
+def learned(checkpoint: Path) -> tuple[Describe, dict[str, Any]]:
+    import torch
+
+    from training.config import TrainConfig
+    from training.models import build_model
+    from training.train import Tensors
+
+    ck = torch.load(checkpoint, weights_only=False)
+    cfg = TrainConfig.from_dict(ck["config"])
+    model = build_model(cfg)
+    model.load_state_dict(ck["state_dict"])
+    model.eval()
+
+    def describe(item: Item) -> NDArray[np.float32]:
+        with torch.no_grad():
+            return model(*Tensors.of(item).args()).numpy()
+
+    info = {
+        "checkpoint": str(checkpoint),
+        "config": cfg.name,
+        "model": cfg.model,
+        "train_collections": list(cfg.train_collections),
+        "step": ck["step"],
+    }
+    return describe, info
+
+
+def evaluate(
+    items: list[Item],
+    methods: dict[str, Describe],
+    n_points: int = 1000,
+    seed: int = 0,
+    progress: bool = True,
+) -> dict[str, dict[str, Any]]:
+    """Run the protocol on all pairs of ``items`` for every method."""
+    from tqdm import tqdm
+
+    rng = np.random.default_rng(seed)
+    t_size = items[0].t2v.shape[0]  # type: ignore[union-attr]
+    pts = np.sort(rng.choice(t_size, size=n_points, replace=False))
+    geo, geo_sym = [], []
+    for it in tqdm(items, desc="geodesics", disable=not progress):
+        assert it.t2v is not None and it.t2v_sym is not None
+        geo.append(geodesics_from(it, it.t2v[pts]))
+        geo_sym.append(geodesics_from(it, it.t2v_sym[pts]))
+    pairs = [(i, j) for i in range(len(items)) for j in range(i + 1, len(items))]
+    out: dict[str, dict[str, Any]] = {}
+    for name, describe in methods.items():
+        t0 = time.perf_counter()
+        desc = [describe(it) for it in items]
+        t_desc = time.perf_counter() - t0
+        errs, flips, ranks, pos_d, neg_d = [], [], [], [], []
+        for i, j in tqdm(pairs, desc=name, disable=not progress):
+            src = items[i].t2v[pts]
+            gt = items[j].t2v[pts]
+            q = desc[i][src]
+            p2p, _ = nearest_neighbors(q, desc[j])
+            e = geo[j][np.arange(n_points), p2p]
+            es = geo_sym[j][np.arange(n_points), p2p]
+            errs.append(e)
+            flips.append((e > 0.05) & (es <= 0.05))
+            ranks.append(match_ranks(q, desc[j], gt))
+            pos_d.append(np.linalg.norm(q - desc[j][gt], axis=1))
+            rnd = rng.integers(0, items[j].n_vertices, size=n_points)
+            neg_d.append(np.linalg.norm(q - desc[j][rnd], axis=1))
+        e_all = np.concatenate(errs)
+        fpr, tpr, eer = roc_curve(np.concatenate(pos_d), np.concatenate(neg_d))
+        cmc = cmc_curve(np.concatenate(ranks), 100)
+        princeton = princeton_curve(e_all)
+        out[name] = {
+            "pairs": len(pairs),
+            "points_per_pair": n_points,
+            "acc_r005": float(np.mean(e_all <= 0.05)),
+            "acc_r0025": float(np.mean(e_all <= 0.025)),
+            "mean_geodesic_error": float(e_all.mean()),
+            "flip_share": float(np.mean(np.concatenate(flips))),
+            "cmc1": float(cmc[0]),
+            "cmc10": float(cmc[9]),
+            "eer": eer,
+            "cmc": cmc.tolist(),
+            "roc_fpr": fpr.tolist(),
+            "roc_tpr": tpr.tolist(),
+            "princeton_r": PRINCETON_RADII.tolist(),
+            "princeton": princeton.tolist(),
+            "descriptor_seconds": t_desc,
+        }
+        log.info(
+            "%s: acc@0.05 %.3f, mean err %.3f, cmc@1 %.3f, flips %.3f",
+            name,
+            out[name]["acc_r005"],
+            out[name]["mean_geodesic_error"],
+            out[name]["cmc1"],
+            out[name]["flip_share"],
+        )
+    return out
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawTextHelpFormatter
+    )
+    parser.add_argument("--test", required=True, choices=("faust", "faust_r", "scape_r"))
+    parser.add_argument(
+        "--methods",
+        nargs="+",
+        required=True,
+        help="hks wks gps, or NAME=CHECKPOINT for learned models",
+    )
+    parser.add_argument("--tag", required=True, help="e.g. faust-trained")
+    parser.add_argument("--k-classic", type=int, default=100)
+    parser.add_argument("--points", type=int, default=1000)
+    parser.add_argument("--cache", type=Path, default=CACHE_DIR)
+    parser.add_argument("--out", type=Path, default=RESULTS)
+    args = parser.parse_args(argv)
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(message)s")
+    from lscnn.spectrum import SpectralSettings
+
+    methods: dict[str, Describe] = {}
+    info: dict[str, Any] = {}
+    for spec in args.methods:
+        if "=" in spec:
+            name, path = spec.split("=", 1)
+            methods[name], info[name] = learned(Path(path))
+        else:
+            methods[spec] = classic(spec, args.k_classic)
+            info[spec] = {"k": args.k_classic, "q": 16}
+    items = load_items(split(args.test, "test"), SpectralSettings(), args.cache)
+    res = evaluate(items, methods, n_points=args.points)
+    report = {
+        "test": args.test,
+        "tag": args.tag,
+        "command": "python -m training.evaluate " + " ".join(argv or __import__("sys").argv[1:]),
+        "protocol": "NN matching of 1000 fixed template points over all test pairs; "
+        "heat-method geodesics (potpourri3d) on unit-area targets (r / sqrt(area))",
+        "methods": info,
+        "results": res,
+    }
+    args.out.mkdir(parents=True, exist_ok=True)
+    path = args.out / f"{args.tag}__{args.test}.json"
+    path.write_text(json.dumps(report, indent=1))
+    log.info("wrote %s", path)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,296 @@
+"""Training CLI: siamese loss (eq. 24–25), the paper's pair sampling, Adadelta.
+
+    python -m training.train --config fast --model lscnn2 --out runs/faust_lscnn2
+    python -m training.train --resume runs/faust_lscnn2/last.pt
+
+Each update samples two training shapes; the positives are their
+corresponding points (a random subset of ``n_pairs`` of them, or all), the
+negatives pair the same points of the first shape with a random permutation of
+the second shape's vertices. Validation on FAUST subject 8 every
+``val_every`` updates selects the best checkpoint (``best.pt``); ``last.pt``
+allows resuming. Both embed the full :class:`TrainConfig`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+from scipy.spatial import cKDTree
+
+from training.config import TrainConfig, named_config
+from training.data import CACHE_DIR, Item, correspondence, load_items, split
+from training.models import build_model
+
+log = logging.getLogger(__name__)
+
+
+@dataclass
+class Tensors:
+    """One shape's model inputs as torch tensors."""
+
+    geovec: torch.Tensor
+    evecs: torch.Tensor
+    evals: torch.Tensor
+    mass: torch.Tensor
+
+    @classmethod
+    def of(cls, item: Item) -> Tensors:
+        s = item.spectrum
+        return cls(
+            torch.from_numpy(np.ascontiguousarray(item.geovec)),
+            torch.from_numpy(np.ascontiguousarray(s.evecs)),
+            torch.from_numpy(np.ascontiguousarray(s.evals)),
+            torch.from_numpy(np.ascontiguousarray(s.mass)),
+        )
+
+    def args(self) -> tuple[torch.Tensor, ...]:
+        return self.geovec, self.evecs, self.evals, self.mass
+
+
+def siamese_loss(
+    f: torch.Tensor, f_pos: torch.Tensor, f_neg: torch.Tensor, mu: float, margin: float
+) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    """Eq. 24–25: ``(1-μ) mean ||f - f⁺||² + μ mean max(0, M - ||f - f⁻||²)``."""
+    pos = ((f - f_pos) ** 2).sum(dim=1).mean()
+    neg = torch.relu(margin - ((f - f_neg) ** 2).sum(dim=1)).mean()
+    return (1.0 - mu) * pos + mu * neg, pos, neg
+
+
+def input_stats(items: list[Item]) -> tuple[np.ndarray, np.ndarray]:
+    """Mass-weighted mean and std of the geometry vectors over the training shapes."""
+    total = 0.0
+    s1 = np.zeros(items[0].geovec.shape[1])
+    s2 = np.zeros(items[0].geovec.shape[1])
+    for it in items:
+        w = it.spectrum.mass.astype(np.float64)[:, None]
+        g = it.geovec.astype(np.float64)
+        total += float(w.sum())
+        s1 = s1 + (w * g).sum(axis=0)
+        s2 = s2 + (w * g * g).sum(axis=0)
+    mean = s1 / total
+    std = np.sqrt(np.maximum(s2 / total - mean**2, 0.0))
+    return mean, std
+
+
+class Validator:
+    """Euclidean proxy of the Princeton score at r = 0.05 on fixed validation pairs.
+
+    Nearest neighbour in descriptor space from ``val_points`` fixed template
+    points; a hit is a match within Euclidean distance 0.05 of the ground
+    truth on the unit-area target (geodesics are used in the real evaluation).
+    """
+
+    def __init__(self, items: list[Item], n_points: int, seed: int, max_pairs: int = 20):
+        self.items = items
+        rng = np.random.default_rng(seed)
+        pairs = [(i, j) for i in range(len(items)) for j in range(i + 1, len(items))]
+        order = rng.permutation(len(pairs))[:max_pairs]
+        self.pairs = [pairs[k] for k in sorted(order)]
+        self.samples = {}
+        for i, j in self.pairs:
+            ia, ib = correspondence(items[i], items[j])
+            pick = rng.choice(len(ia), size=min(n_points, len(ia)), replace=False)
+            self.samples[(i, j)] = (ia[pick], ib[pick])
+        self.tensors = [Tensors.of(it) for it in items]
+
+    @torch.no_grad()
+    def __call__(self, model: torch.nn.Module) -> dict[str, float]:
+        model.eval()
+        desc = [model(*t.args()).numpy() for t in self.tensors]
+        model.train()
+        hits, top1 = [], []
+        for (i, j), (ia, ib) in self.samples.items():
+            tree = cKDTree(desc[j])
+            _, nn = tree.query(desc[i][ia], k=1)
+            vj = self.items[j].scaled_vertices
+            err = np.linalg.norm(vj[nn] - vj[ib], axis=1)
+            hits.append(np.mean(err <= 0.05))
+            top1.append(np.mean(nn == ib))
+        return {"val_acc_r005_euclid": float(np.mean(hits)), "val_cmc1": float(np.mean(top1))}
+
+
+def _save(path: Path, state: dict[str, Any]) -> None:
+    tmp = path.with_suffix(".tmp")
+    torch.save(state, tmp)
+    tmp.replace(path)
+
+
+def train(
+    cfg: TrainConfig,
+    out: Path,
+    *,
+    resume: Path | None = None,
+    cache_dir: Path = CACHE_DIR,
+    progress: bool = True,
+    threads: int | None = None,
+) -> dict[str, Any]:
+    """Train one model; returns the final summary (also written to ``summary.json``)."""
+    from tqdm import tqdm
+
+    if threads:
+        torch.set_num_threads(threads)
+    out.mkdir(parents=True, exist_ok=True)
+    torch.manual_seed(cfg.seed)
+    rng = np.random.default_rng(cfg.seed)
+
+    train_refs = [r for c in cfg.train_collections for r in split(c, "train")]
+    val_refs = split(cfg.val_collection, "val")
+    t0 = time.perf_counter()
+    train_items = load_items(train_refs, cfg.spectral, cache_dir)
+    val_items = load_items(val_refs, cfg.spectral, cache_dir)
+    log.info(
+        "loaded %d train and %d val shapes in %.1fs",
+        len(train_items),
+        len(val_items),
+        time.perf_counter() - t0,
+    )
+    tensors = [Tensors.of(it) for it in train_items]
+
+    model = build_model(cfg)
+    mean, std = input_stats(train_items)
+    model.set_input_stats(mean, std)  # type: ignore[operator]
+    opt = torch.optim.Adadelta(model.parameters(), lr=cfg.lr, rho=cfg.rho, eps=cfg.eps)
+    validator = Validator(val_items, cfg.val_points, cfg.seed + 1)
+
+    step, best, history, elapsed = 0, -1.0, [], 0.0
+    if resume is not None:
+        ck = torch.load(resume, weights_only=False)
+        if TrainConfig.from_dict(ck["config"]) != cfg:
+            raise ValueError(f"checkpoint {resume} was trained with another config")
+        model.load_state_dict(ck["state_dict"])
+        opt.load_state_dict(ck["optimizer"])
+        step, best, history, elapsed = ck["step"], ck["best"], ck["history"], ck["elapsed_s"]
+        rng.bit_generator.state = ck["numpy_rng"]
+        torch.set_rng_state(ck["torch_rng"])
+        log.info("resumed %s at step %d", resume, step)
+
+    def state() -> dict[str, Any]:
+        return {
+            "config": cfg.to_dict(),
+            "state_dict": model.state_dict(),
+            "optimizer": opt.state_dict(),
+            "step": step,
+            "best": best,
+            "history": history,
+            "elapsed_s": elapsed,
+            "numpy_rng": rng.bit_generator.state,
+            "torch_rng": torch.get_rng_state(),
+            "train_shapes": [f"{r.collection}/{r.name}" for r in train_refs],
+            "val_shapes": [f"{r.collection}/{r.name}" for r in val_refs],
+        }
+
+    log_file = (out / "train_log.jsonl").open("a")
+    bar = tqdm(
+        total=cfg.updates,
+        initial=step,
+        desc=f"train {cfg.model}",
+        disable=not progress,
+        mininterval=10.0,
+    )
+    t_start = time.perf_counter() - elapsed
+    model.train()
+    running: list[float] = []
+    while step < cfg.updates:
+        i, j = rng.choice(len(train_items), size=2, replace=False)
+        a, b = train_items[i], train_items[j]
+        ia, ib = correspondence(a, b)
+        n = len(ia) if cfg.n_pairs is None else min(cfg.n_pairs, len(ia))
+        pick = rng.choice(len(ia), size=n, replace=False) if n < len(ia) else np.arange(n)
+        pa, pb = ia[pick], ib[pick]
+        neg = (
+            rng.permutation(b.n_vertices)[:n]
+            if n <= b.n_vertices
+            else rng.integers(0, b.n_vertices, n)
+        )
+        fa = model(*tensors[i].args(), torch.from_numpy(pa))
+        fb = model(*tensors[j].args(), torch.from_numpy(np.concatenate([pb, neg])))
+        loss, pos, negl = siamese_loss(fa, fb[:n], fb[n:], cfg.mu, cfg.margin)
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+        step += 1
+        running.append(float(loss.detach()))
+        bar.update()
+        if step % 10 == 0:
+            bar.set_postfix(loss=f"{np.mean(running[-50:]):.4f}", best=f"{best:.3f}")
+        if step % cfg.val_every == 0 or step == cfg.updates:
+            elapsed = time.perf_counter() - t_start
+            metrics = validator(model)
+            rec = {
+                "step": step,
+                "loss": float(np.mean(running[-cfg.val_every :])),
+                "pos": float(pos),
+                "neg": float(negl),
+                "elapsed_s": elapsed,
+                **metrics,
+            }
+            history.append(rec)
+            log_file.write(json.dumps(rec) + "\n")
+            log_file.flush()
+            if metrics["val_acc_r005_euclid"] > best:
+                best = metrics["val_acc_r005_euclid"]
+                _save(out / "best.pt", state())
+            _save(out / "last.pt", state())
+            bar.write(json.dumps(rec))
+    bar.close()
+    log_file.close()
+    summary = {
+        "config": cfg.to_dict(),
+        "steps": step,
+        "wall_clock_s": time.perf_counter() - t_start,
+        "best_val_acc_r005_euclid": best,
+        "history": history,
+    }
+    (out / "summary.json").write_text(json.dumps(summary, indent=2))
+    return summary
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawTextHelpFormatter
+    )
+    parser.add_argument("--config", default="fast", help="paper | fast | tiny")
+    parser.add_argument("--model", default=None, help="osd | nn1 | lscnn1 | lscnn2")
+    parser.add_argument("--train", nargs="+", default=None, help="collections, e.g. faust faust_r")
+    parser.add_argument("--val", default=None, help="validation collection (default faust)")
+    parser.add_argument("--updates", type=int, default=None)
+    parser.add_argument("--seed", type=int, default=None)
+    parser.add_argument("--out", type=Path, required=False)
+    parser.add_argument("--resume", type=Path, default=None)
+    parser.add_argument("--cache", type=Path, default=CACHE_DIR)
+    parser.add_argument("--threads", type=int, default=None)
+    args = parser.parse_args(argv)
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(message)s")
+    if args.resume is not None:
+        ck = torch.load(args.resume, weights_only=False)
+        cfg = TrainConfig.from_dict(ck["config"])
+        out = args.out or args.resume.parent
+    else:
+        overrides: dict[str, Any] = {}
+        if args.model:
+            overrides["model"] = args.model
+        if args.train:
+            overrides["train_collections"] = tuple(args.train)
+        if args.val:
+            overrides["val_collection"] = args.val
+        if args.updates:
+            overrides["updates"] = args.updates
+        if args.seed is not None:
+            overrides["seed"] = args.seed
+        cfg = named_config(args.config, **overrides)
+        if args.out is None:
+            parser.error("--out is required unless --resume is given")
+        out = args.out
+    train(cfg, out, resume=args.resume, cache_dir=args.cache, threads=args.threads)
+
+
+if __name__ == "__main__":
+    main()
