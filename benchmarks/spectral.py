@@ -27,10 +27,10 @@ import numpy as np
 import scipy
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
-from lscnn.io import load_shape
 
 from lscnn.descriptors import geometry_vectors, gps, hks, wks
 from lscnn.eigen import eigenbasis
+from lscnn.io import load_shape
 from lscnn.laplacian import laplacian, normalization_factor
 from lscnn.spectrum import DEFAULT_BSPLINE_INTERVAL
 from lscnn.wft import wft
@@ -64,7 +64,7 @@ def bench_k(w: sp.csr_matrix, m: np.ndarray, k: int, repeats: int) -> dict[str, 
     r["geometry_vectors"], g = timed(
         lambda: geometry_vectors(ev, phi, m=150, interval=DEFAULT_BSPLINE_INTERVAL), repeats
     )
-    f = g[:, ::10][:, :16]
+    f = g[:, np.linspace(0, g.shape[1] - 1, 16).astype(int)]  # P = 16 channels
     windows = np.exp(-np.outer(np.linspace(1e-3, 1e-2, 16), ev))
     for k_out in sorted({k, 16}):
         r[f"wft_P16_kout{k_out}"], _ = timed(

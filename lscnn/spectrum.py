@@ -325,6 +325,7 @@ class SpectralShape:
         self.shape = validate_shape(shape.vertices, shape.faces, k=self.settings.k)
         self.cache = cache
         self.key = content_hash(self.shape, self.settings)
+        self._geovec: dict[tuple[int, float, float], NDArray[np.float32]] = {}
 
     @cached_property
     def spectrum(self) -> Spectrum:
@@ -361,13 +362,20 @@ class SpectralShape:
         """GPS ``(N, Q)``; see :func:`lscnn.descriptors.gps`."""
         return gps(self.evals, self.evecs, q=q).astype(np.float32)
 
-    @cached_property
+    @property
     def geometry_vectors(self) -> NDArray[np.float32]:
         """Geometry vectors ``(N, M)`` in the settings' fixed B-spline basis."""
         st = self.settings
-        return geometry_vectors(
-            self.evals, self.evecs, m=st.bspline_m, interval=st.bspline_interval
-        ).astype(np.float32)
+        return self.geometry_vectors_for(st.bspline_m, st.bspline_interval)
+
+    def geometry_vectors_for(self, m: int, interval: tuple[float, float]) -> NDArray[np.float32]:
+        """Geometry vectors in another basis over the same spectrum (cached)."""
+        key = (int(m), float(interval[0]), float(interval[1]))
+        if key not in self._geovec:
+            self._geovec[key] = geometry_vectors(
+                self.evals, self.evecs, m=m, interval=interval
+            ).astype(np.float32)
+        return self._geovec[key]
 
     def wft(self, f: ArrayLike, windows: ArrayLike, **kw: object) -> NDArray[np.float64]:
         """WFT of signals on this shape; see :func:`lscnn.wft.wft`."""

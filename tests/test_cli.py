@@ -36,6 +36,36 @@ def test_describe_writes_float32_descriptors(mesh_file, tmp_path, method, dim):
     )
 
 
+def test_describe_with_a_registered_onnx_model(mesh_file, tmp_path):
+    torch = pytest.importorskip("torch")
+    from model_export.export import export
+    from training.config import named_config
+    from training.models import build_model
+
+    cfg = named_config("tiny", model="lscnn2", spectral=SpectralSettings(k=40))
+    torch.manual_seed(0)
+    model = build_model(cfg)
+    ck = tmp_path / "ck.pt"
+    torch.save({"config": cfg.to_dict(), "state_dict": model.state_dict(), "step": 0}, ck)
+    export(ck, tmp_path / "models" / "mine.onnx", "mine")
+    path, shape = mesh_file
+    out = tmp_path / "mine.npy"
+    argv = ["describe", str(path), "--method", "mine", "--model-dir", str(tmp_path / "models")]
+    assert main([*argv, "-o", str(out)]) == 0
+    sshape = SpectralShape(shape, cfg.spectral)
+    with torch.no_grad():
+        ref = model(
+            *(
+                torch.from_numpy(np.ascontiguousarray(a))
+                for a in (sshape.geometry_vectors, sshape.evecs, sshape.evals, sshape.mass)
+            )
+        ).numpy()
+    np.testing.assert_allclose(np.load(out), ref, atol=1e-4 * np.abs(ref).max())
+    # the model fixes its own spectral settings
+    assert main([*argv, "--k", "30", "-o", str(out)]) == 2
+    assert main([*argv[:2], "--method", "nope", "-o", str(out)]) == 2
+
+
 def test_describe_bad_input_exits_2_with_message(tmp_path, capsys):
     bad = tmp_path / "bad.off"
     bad.write_text("OFF\n3 1 0\n0 0 0\n1 0 0\nnan 1 0\n3 0 1 2\n")

@@ -39,11 +39,13 @@ class BSplineBasis(nn.Module):
     """
 
     knots: Tensor
+    last_span: Tensor
 
     def __init__(self, m: int, interval: tuple[float, float], degree: int = 3):
         super().__init__()
         knots = bspline_knots(m, interval, degree)
         self.m, self.degree = m, degree
+        self.n_knots = len(knots)
         self.lo, self.hi = float(interval[0]), float(interval[1])
         self.register_buffer("knots", torch.tensor(knots, dtype=torch.float32))
         # reciprocal denominators of the recursion, 0 where the knot span is empty
@@ -58,8 +60,10 @@ class BSplineBasis(nn.Module):
         for p in range(degree):
             self.register_buffer(f"inv_left{p}", torch.tensor(inv_left[p], dtype=torch.float32))
             self.register_buffer(f"inv_right{p}", torch.tensor(inv_right[p], dtype=torch.float32))
-        # index of the last non-empty knot span, which also owns x == hi
-        self.last_span = int(np.flatnonzero(np.diff(knots) > 0)[-1])
+        # the last non-empty knot span also owns x == hi
+        last_span = np.zeros((1, len(knots) - 1), dtype=np.float32)
+        last_span[0, int(np.flatnonzero(np.diff(knots) > 0)[-1])] = 1.0
+        self.register_buffer("last_span", torch.tensor(last_span), persistent=False)
 
     def forward(self, x: Tensor) -> Tensor:
         """``x : (K,)`` -> ``beta : (K, M)``."""
@@ -67,11 +71,9 @@ class BSplineBasis(nn.Module):
         xs = x.unsqueeze(1)
         b = ((xs >= t[:-1]) & (xs < t[1:])).to(x.dtype)
         at_end = (x == self.hi).to(x.dtype).unsqueeze(1)
-        span = torch.zeros_like(b[:1])
-        span[0, self.last_span] = 1.0
-        b = b * (1.0 - at_end) + at_end * span
+        b = b * (1.0 - at_end) + at_end * self.last_span
         for p in range(1, self.degree + 1):
-            n_fun = int(t.shape[0]) - 1 - p
+            n_fun = self.n_knots - 1 - p
             il = getattr(self, f"inv_left{p - 1}")
             ir = getattr(self, f"inv_right{p - 1}")
             left = (xs - t[:n_fun]) * il * b[:, :n_fun]

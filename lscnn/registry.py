@@ -1,0 +1,314 @@
+"""The model registry: every descriptor a client can name, learned or not.
+
+Learned models are ONNX files (``models/*.onnx``) exported by
+``model_export``; each carries its own description in ``metadata_props``
+under the ``lscnn.`` prefix:
+
+=====================  ====================================================
+key                    value
+=====================  ====================================================
+``format_version``     ``"1"``
+``name``, ``kind``     registry name; ``osd`` / ``nn1`` / ``lscnn1`` / ``lscnn2``
+``dim``                Q, the descriptor dimension
+``spectral``           JSON :class:`~lscnn.spectrum.SpectralSettings`: how the
+                       inputs must be computed (K, operator, normalisation,
+                       B-spline interval and M)
+``config``             JSON of the full training config
+``training_data``      JSON: collections, shapes, split, terms
+``validation``         JSON: the selected checkpoint's validation metrics
+``evaluation``         JSON: test numbers measured with the training evaluator
+``weights_sha256``     hash of the weights; ``lscnn_version``
+=====================  ====================================================
+
+The graph's inputs are ``geovec [N, M]``, ``evecs [N, K]``, ``evals [K]``,
+``mass [N]`` (float32) and its output ``descriptors [N, Q]``. The service and
+the command line compute the inputs from the metadata alone. HKS, WKS and GPS
+are served through the same interface (:class:`SpectralDescriptor`).
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import os
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Protocol
+
+import numpy as np
+from numpy.typing import NDArray
+
+from lscnn.descriptors import gps, hks, wks
+from lscnn.spectrum import SpectralSettings, SpectralShape
+
+__all__ = [
+    "FORMAT_VERSION",
+    "INPUT_NAMES",
+    "META_PREFIX",
+    "OUTPUT_NAME",
+    "Descriptor",
+    "ModelLoadError",
+    "ModelRegistry",
+    "OnnxDescriptor",
+    "SpectralDescriptor",
+    "UnknownModelError",
+    "default_model_dir",
+]
+
+log = logging.getLogger(__name__)
+
+FORMAT_VERSION = "1"
+META_PREFIX = "lscnn."
+INPUT_NAMES = ("geovec", "evecs", "evals", "mass")
+OUTPUT_NAME = "descriptors"
+DEFAULT_MODEL = "lscnn2"
+
+
+class ModelLoadError(ValueError):
+    """An ONNX file that cannot serve: unreadable, missing or inconsistent metadata."""
+
+
+class UnknownModelError(ValueError):
+    """A client named a model the registry does not have."""
+
+
+def default_model_dir() -> Path:
+    """``$LSCNN_MODEL_DIR``, else the repository's ``models/`` folder."""
+    env = os.environ.get("LSCNN_MODEL_DIR")
+    return Path(env) if env else Path(__file__).resolve().parents[1] / "models"
+
+
+class Descriptor(Protocol):
+    """What the registry serves: one named dense descriptor."""
+
+    name: str
+    kind: str
+    dim: int
+    settings: SpectralSettings
+
+    def describe(self, shape: SpectralShape) -> NDArray[np.float32]: ...
+
+    def info(self) -> dict[str, Any]: ...
+
+
+@dataclass
+class SpectralDescriptor:
+    """HKS, WKS or GPS with Q = 16 from the first ``k_used`` eigenpairs.
+
+    The spectrum is the one of ``settings`` (K = 300 by default, the same as
+    the learned models, so one eigendecomposition serves every model); only
+    its first ``k_used`` = 100 eigenpairs enter the descriptor.
+    """
+
+    name: str
+    settings: SpectralSettings = field(default_factory=SpectralSettings)
+    k_used: int = 100
+    dim: int = 16
+    kind: str = "spectral"
+
+    def describe(self, shape: SpectralShape) -> NDArray[np.float32]:
+        table: dict[str, Callable[..., NDArray[np.float64]]] = {"hks": hks, "wks": wks, "gps": gps}
+        fn = table[self.name]
+        k = min(self.k_used, shape.spectrum.k)
+        out = fn(shape.evals[:k], shape.evecs[:, :k], q=self.dim)
+        return np.ascontiguousarray(out, dtype=np.float32)
+
+    def info(self) -> dict[str, Any]:
+        return {
+            "name": self.name,
+            "kind": self.kind,
+            "dim": self.dim,
+            "k": self.settings.k,
+            "metadata": {"k_used": self.k_used, "spectral": self.settings.to_dict()},
+        }
+
+
+class OnnxDescriptor:
+    """A learned model served by onnxruntime from one self-describing file."""
+
+    def __init__(self, path: str | os.PathLike, threads: int | None = None):
+        import onnxruntime as ort
+
+        self.path = Path(path)
+        opts = ort.SessionOptions()
+        if threads:
+            opts.intra_op_num_threads = threads
+            opts.inter_op_num_threads = 1
+        try:
+            self.session = ort.InferenceSession(
+                str(self.path), sess_options=opts, providers=["CPUExecutionProvider"]
+            )
+        except Exception as exc:
+            raise ModelLoadError(f"{self.path.name}: not a loadable ONNX model ({exc})") from exc
+        raw = self.session.get_modelmeta().custom_metadata_map
+        meta = {k[len(META_PREFIX) :]: v for k, v in raw.items() if k.startswith(META_PREFIX)}
+        self.metadata = self._parse(meta)
+        self.name = str(self.metadata["name"])
+        self.kind = str(self.metadata["kind"])
+        self.dim = int(self.metadata["dim"])
+        self.settings = SpectralSettings.from_dict(self.metadata["spectral"])
+        self._check_graph()
+
+    def _parse(self, meta: dict[str, str]) -> dict[str, Any]:
+        required = ("format_version", "name", "kind", "dim", "spectral", "config")
+        missing = [k for k in required if k not in meta]
+        if missing:
+            raise ModelLoadError(f"{self.path.name}: metadata lacks {', '.join(missing)}")
+        if meta["format_version"] != FORMAT_VERSION:
+            raise ModelLoadError(
+                f"{self.path.name}: expected format_version {FORMAT_VERSION}, "
+                f"got {meta['format_version']}"
+            )
+        parsed: dict[str, Any] = {}
+        for key, value in meta.items():
+            if key in ("format_version", "name", "kind", "weights_sha256", "lscnn_version"):
+                parsed[key] = value
+                continue
+            try:
+                parsed[key] = json.loads(value)
+            except json.JSONDecodeError as exc:
+                raise ModelLoadError(f"{self.path.name}: metadata {key} is not JSON") from exc
+        try:
+            SpectralSettings.from_dict(parsed["spectral"])
+            int(parsed["dim"])
+        except (TypeError, ValueError, KeyError) as exc:
+            raise ModelLoadError(f"{self.path.name}: bad spectral settings or dim ({exc})") from exc
+        return parsed
+
+    def _check_graph(self) -> None:
+        inputs = {i.name: i.shape for i in self.session.get_inputs()}
+        outputs = {o.name: o.shape for o in self.session.get_outputs()}
+        st = self.settings
+        expect: dict[str, list[int | None]] = {
+            "geovec": [None, st.bspline_m],
+            "evecs": [None, st.k],
+            "evals": [st.k],
+            "mass": [None],
+        }
+        if set(inputs) != set(expect) or OUTPUT_NAME not in outputs:
+            raise ModelLoadError(
+                f"{self.path.name}: expected inputs {sorted(expect)} and output {OUTPUT_NAME}, "
+                f"got {sorted(inputs)} -> {sorted(outputs)}"
+            )
+        for name, dims in expect.items():
+            got = list(inputs[name])
+            ok = len(got) == len(dims) and all(
+                d is None or g == d for g, d in zip(got, dims, strict=True)
+            )
+            if not ok:
+                raise ModelLoadError(
+                    f"{self.path.name}: input {name} has shape {got}, metadata implies {dims}"
+                )
+        # a tiny smoke run: the graph executes and returns [N, Q]
+        n = 4
+        probe = self.run(
+            np.zeros((n, st.bspline_m), np.float32),
+            np.ones((n, st.k), np.float32) / np.sqrt(n),
+            np.linspace(0, st.bspline_interval[1] * 0.5, st.k).astype(np.float32),
+            np.full(n, 1.0 / n, np.float32),
+        )
+        if probe.shape != (n, self.dim) or not np.all(np.isfinite(probe)):
+            raise ModelLoadError(
+                f"{self.path.name}: expected output [N, {self.dim}], got {probe.shape}"
+            )
+
+    def run(
+        self,
+        geovec: NDArray[np.float32],
+        evecs: NDArray[np.float32],
+        evals: NDArray[np.float32],
+        mass: NDArray[np.float32],
+    ) -> NDArray[np.float32]:
+        """Run the graph on dense float32 inputs; returns ``(N, Q)``."""
+        feeds = {
+            "geovec": np.ascontiguousarray(geovec, dtype=np.float32),
+            "evecs": np.ascontiguousarray(evecs, dtype=np.float32),
+            "evals": np.ascontiguousarray(evals, dtype=np.float32),
+            "mass": np.ascontiguousarray(mass, dtype=np.float32),
+        }
+        (out,) = self.session.run([OUTPUT_NAME], feeds)
+        return np.asarray(out, dtype=np.float32)
+
+    def describe(self, shape: SpectralShape) -> NDArray[np.float32]:
+        if shape.settings.spectrum_dict() != self.settings.spectrum_dict():
+            raise ValueError(
+                f"expected a shape computed with {self.settings.spectrum_dict()}, "
+                f"got {shape.settings.spectrum_dict()}"
+            )
+        geo = shape.geometry_vectors_for(self.settings.bspline_m, self.settings.bspline_interval)
+        return self.run(geo, shape.evecs, shape.evals, shape.mass)
+
+    def info(self) -> dict[str, Any]:
+        return {
+            "name": self.name,
+            "kind": self.kind,
+            "dim": self.dim,
+            "k": self.settings.k,
+            "metadata": self.metadata,
+        }
+
+
+class ModelRegistry:
+    """Every servable descriptor by name.
+
+    Parameters
+    ----------
+    models : dict
+        Name -> descriptor.
+    default : str
+        The model used when a client names none.
+    """
+
+    def __init__(self, models: dict[str, Descriptor], default: str | None = None):
+        self.models = dict(models)
+        if default is None:
+            learned = [n for n, m in self.models.items() if m.kind != "spectral"]
+            default = (
+                DEFAULT_MODEL
+                if DEFAULT_MODEL in self.models
+                else (learned[0] if learned else "hks")
+            )
+        self.default = default
+        self.refused: dict[str, str] = {}
+
+    @classmethod
+    def discover(
+        cls, model_dir: str | os.PathLike | None = None, threads: int | None = None
+    ) -> ModelRegistry:
+        """HKS/WKS/GPS plus every valid ``*.onnx`` in ``model_dir``.
+
+        A broken or inconsistent file is refused with a warning naming it; the
+        others still load.
+        """
+        folder = Path(model_dir) if model_dir is not None else default_model_dir()
+        models: dict[str, Descriptor] = {n: SpectralDescriptor(n) for n in ("hks", "wks", "gps")}
+        refused: dict[str, str] = {}
+        for path in sorted(folder.glob("*.onnx")) if folder.is_dir() else []:
+            try:
+                model = OnnxDescriptor(path, threads=threads)
+            except ModelLoadError as exc:
+                log.warning("refusing model file %s: %s", path, exc)
+                refused[path.name] = str(exc)
+                continue
+            if model.name in models:
+                log.warning("refusing model file %s: name %r is taken", path, model.name)
+                refused[path.name] = f"name {model.name!r} is taken"
+                continue
+            models[model.name] = model
+            log.info("loaded model %s (%s, Q=%d) from %s", model.name, model.kind, model.dim, path)
+        reg = cls(models)
+        reg.refused = refused
+        return reg
+
+    def names(self) -> list[str]:
+        return list(self.models)
+
+    def get(self, name: str | None = None) -> Descriptor:
+        key = self.default if name is None else name
+        try:
+            return self.models[key]
+        except KeyError:
+            raise UnknownModelError(
+                f"expected a model in {sorted(self.models)}, got {key!r}"
+            ) from None

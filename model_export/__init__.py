@@ -1,0 +1,1 @@
+"""Export trained checkpoints to self-describing ONNX files (needs torch and onnx)."""

@@ -1,0 +1,127 @@
+"""Torch vs onnxruntime parity for every model kind, and the registry's refusals."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+torch = pytest.importorskip("torch")
+onnx = pytest.importorskip("onnx")
+
+from lscnn.descriptors import geometry_vectors  # noqa: E402
+from lscnn.registry import ModelRegistry, OnnxDescriptor  # noqa: E402
+from lscnn.spectrum import SpectralSettings, SpectralShape  # noqa: E402
+from model_export.export import export  # noqa: E402
+from training.config import named_config  # noqa: E402
+from training.models import build_model  # noqa: E402
+
+KINDS = ("osd", "nn1", "lscnn1", "lscnn2")
+
+
+def _checkpoint(tmp_path, kind: str, seed: int = 0):
+    cfg = named_config("fast", model=kind, seed=seed)
+    torch.manual_seed(seed)
+    model = build_model(cfg)
+    rng = np.random.default_rng(seed)
+    model.set_input_stats(rng.uniform(0.5, 2, cfg.m), rng.uniform(0.5, 2, cfg.m))
+    if kind == "lscnn2":  # move the windows away from their symmetric start
+        with torch.no_grad():
+            model.window_coef.add_(0.1 * torch.randn_like(model.window_coef))
+    path = tmp_path / f"{kind}.pt"
+    torch.save({"config": cfg.to_dict(), "state_dict": model.state_dict(), "step": 0}, path)
+    return cfg, model, path
+
+
+def _inputs(n: int, cfg, seed: int = 0):
+    """Inputs at the scale of a unit-area shape: A-orthonormal-sized evecs
+    (entries O(1), mass 1/N), eigenvalues spread up to 3400, and geometry
+    vectors computed from them by the core."""
+    rng = np.random.default_rng(seed)
+    k = cfg.spectral.k
+    evecs = rng.normal(size=(n, k)).astype(np.float32)
+    evecs[:, 0] = 1.0
+    evals = np.sort(rng.uniform(0, 3400, k)).astype(np.float32)
+    evals[0] = 0.0
+    mass = np.full(n, 1.0 / n, np.float32)
+    geo = geometry_vectors(evals, evecs, m=cfg.m, interval=cfg.spectral.bspline_interval)
+    return geo.astype(np.float32), evecs, evals, mass
+
+
+@pytest.fixture(scope="module")
+def exported(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("onnx")
+    out = {}
+    for kind in KINDS:
+        cfg, model, ck = _checkpoint(tmp, kind)
+        path = export(ck, tmp / "models" / f"{kind}.onnx", kind)
+        out[kind] = (cfg, model, path)
+    return out
+
+
+@pytest.mark.parametrize("kind", KINDS)
+@pytest.mark.parametrize("n", [500, 6890, 20000])
+def test_torch_onnx_parity(exported, kind, n):
+    """Largest |torch - onnxruntime| below 1e-4 of the descriptors' largest
+    magnitude (measured: see benchmarks/results/onnx_stage.json)."""
+    cfg, model, path = exported[kind]
+    geo, evecs, evals, mass = _inputs(n, cfg, seed=n)
+    with torch.no_grad():
+        ref = model(*(torch.from_numpy(a) for a in (geo, evecs, evals, mass))).numpy()
+    got = OnnxDescriptor(path).run(geo, evecs, evals, mass)
+    assert got.shape == (n, cfg.q)
+    scale = np.abs(ref).max()
+    assert scale > 0
+    assert np.abs(got - ref).max() < 1e-4 * scale, (np.abs(got - ref).max(), scale)
+
+
+def test_metadata_is_complete_and_describe_works_on_a_real_shape(exported):
+    from conftest import bumpy
+
+    cfg, model, path = exported["lscnn2"]
+    m = OnnxDescriptor(path)
+    assert (m.name, m.kind, m.dim) == ("lscnn2", "lscnn2", 16)
+    assert m.settings == cfg.spectral
+    for key in ("config", "training_data", "validation", "weights_sha256", "lscnn_version"):
+        assert key in m.metadata
+    assert named_config("fast", model="lscnn2").to_dict() == m.metadata["config"]
+    shape = SpectralShape(bumpy(4), SpectralSettings())  # K = 300 needs N > 300
+    got = m.describe(shape)
+    with torch.no_grad():
+        ref = model(
+            *(
+                torch.from_numpy(np.ascontiguousarray(a))
+                for a in (shape.geometry_vectors, shape.evecs, shape.evals, shape.mass)
+            )
+        ).numpy()
+    np.testing.assert_allclose(got, ref, atol=1e-4 * np.abs(ref).max())
+
+
+def test_registry_refuses_broken_and_mismatched_files(exported, tmp_path, caplog):
+    folder = tmp_path / "models"
+    folder.mkdir()
+    good = exported["nn1"][2]
+    (folder / "nn1.onnx").write_bytes(good.read_bytes())
+    (folder / "garbage.onnx").write_bytes(b"not an onnx file")
+    proto = onnx.load(str(good))
+    for p in proto.metadata_props:
+        if p.key == "lscnn.spectral":
+            d = json.loads(p.value)
+            d["bspline_m"] = 99  # inconsistent with the graph's geovec input
+            p.value = json.dumps(d)
+        if p.key == "lscnn.name":
+            p.value = "mismatched"
+    onnx.save(proto, str(folder / "mismatched.onnx"))
+    proto = onnx.load(str(good))
+    del proto.metadata_props[:]
+    onnx.save(proto, str(folder / "nometa.onnx"))
+    with caplog.at_level("WARNING"):
+        reg = ModelRegistry.discover(folder)
+    assert set(reg.names()) == {"hks", "wks", "gps", "nn1"}
+    assert set(reg.refused) == {"garbage.onnx", "mismatched.onnx", "nometa.onnx"}
+    for name in reg.refused:
+        assert name in caplog.text
+    assert reg.default == "nn1"
+    with pytest.raises(ValueError, match="expected a model in"):
+        reg.get("nope")

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Every evaluation of benchmarks/results/eval/, then the plots and the table.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+ev() {  # TRAINSET TEST
+  local set=$1 test=$2 m=()
+  for model in osd nn1 lscnn1 lscnn2; do
+    [ -f "runs/$set/$model/best.pt" ] && m+=("$model=runs/$set/$model/best.pt")
+  done
+  python -m training.evaluate --test "$test" --tag "${set}-trained" --methods hks wks gps "${m[@]}"
+}
+ev faust faust; ev faust faust_r; ev faust scape_r
+ev faust_faust_r faust; ev faust_faust_r faust_r; ev faust_faust_r scape_r
+ev scape_r scape_r; ev scape_r faust
+python -m training.plots

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Reproduce every trained model and every evaluation in benchmarks/results/.
+# Two lanes of single-threaded training run side by side (2 cores).
+#   bash training/reproduce.sh            # train (fast config) + evaluate
+# Logs: logs/train_*.log; checkpoints: runs/<train-set>/<model>/{best,last}.pt
+set -euo pipefail
+cd "$(dirname "$0")/.."
+mkdir -p logs runs
+export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1
+python -m training.data --workers 2          # preprocessing (cached)
+
+t() {  # train SET MODEL [collections...]
+  local set=$1 model=$2; shift 2
+  local val=faust; [ "$set" = scape_r ] && val=scape_r
+  python -m training.train --config fast --model "$model" --train "$@" --val "$val" \
+    --out "runs/$set/$model" --threads 1 > "logs/train_${set}_${model}.log" 2>&1
+}
+(
+  t faust lscnn2 faust
+  t faust_faust_r lscnn2 faust faust_r
+  t scape_r lscnn2 scape_r
+) &
+(
+  t faust lscnn1 faust; t faust osd faust; t faust nn1 faust
+  t faust_faust_r lscnn1 faust faust_r; t faust_faust_r osd faust faust_r
+  t faust_faust_r nn1 faust faust_r
+  t scape_r lscnn1 scape_r; t scape_r osd scape_r; t scape_r nn1 scape_r
+) &
+wait
+bash training/evaluate_all.sh
