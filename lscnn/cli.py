@@ -1,6 +1,7 @@
 """Command-line entry point.
 
     lscnn describe SHAPE --method lscnn2|lscnn1|nn1|osd|hks|wks|gps|geovec -o out.npy
+    lscnn serve [--host 127.0.0.1] [--port 8000]
 
 Learned models come from the registry (``models/*.onnx``), which also fixes
 the spectral settings their inputs need; no torch is involved.
@@ -87,7 +88,25 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("--model-dir", default=None, help="folder of .onnx models (default models/)")
     d.add_argument("--max-vertices", type=int, default=None)
     d.set_defaults(func=_describe)
+    sv = sub.add_parser("serve", help="start the web service (uvicorn)")
+    sv.add_argument("--host", default="127.0.0.1", help="default 127.0.0.1 (local only)")
+    sv.add_argument("--port", type=int, default=8000)
+    sv.add_argument("--log-level", default="info")
+    sv.set_defaults(func=_serve)
     return parser
+
+
+def _serve(args: argparse.Namespace) -> int:
+    import uvicorn
+
+    uvicorn.run(
+        "service.app:create_app",
+        factory=True,
+        host=args.host,
+        port=args.port,
+        log_level=args.log_level,
+    )
+    return 0
 
 
 def main(argv: Sequence[str] | None = None) -> int:

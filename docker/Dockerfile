@@ -1,0 +1,29 @@
+# lscnn service image: slim, non-root, runtime dependencies only (no training stack),
+# with the shipped models.
+#   docker compose -f docker/compose.yaml up
+FROM python:3.11-slim
+
+ENV PYTHONDONTWRITEBYTECODE=1 \
+    PYTHONUNBUFFERED=1 \
+    PIP_NO_CACHE_DIR=1 \
+    LSCNN_MODEL_DIR=/app/models \
+    LSCNN_CACHE_DIR=/data/cache
+
+WORKDIR /app
+COPY pyproject.toml README.md ./
+COPY lscnn ./lscnn
+COPY service ./service
+COPY training ./training
+COPY model_export ./model_export
+COPY models ./models
+COPY docker/install.sh /usr/local/bin/lscnn-install
+RUN sh /usr/local/bin/lscnn-install /app \
+    && useradd --create-home --uid 10001 lscnn \
+    && mkdir -p /data/cache && chown lscnn:lscnn /data/cache
+
+USER lscnn
+EXPOSE 8000
+VOLUME ["/data/cache"]
+HEALTHCHECK --interval=30s --timeout=5s --start-period=20s --retries=3 \
+  CMD ["python", "-c", "import sys, urllib.request; sys.exit(urllib.request.urlopen('http://127.0.0.1:8000/healthz', timeout=4).status != 200)"]
+CMD ["lscnn", "serve", "--host", "0.0.0.0", "--port", "8000"]

@@ -1,0 +1,14 @@
+#!/bin/sh
+# The image's install step, also run as a plain script by tests/test_docker.py:
+#   sh docker/install.sh SRC_DIR     (inside the image SRC_DIR is /app)
+# Installs lscnn with its runtime dependencies only: no torch, no training extras.
+set -eu
+src=${1:-/app}
+python -m pip install --no-cache-dir --upgrade pip
+python -m pip install --no-cache-dir "$src"
+# the service must not need torch at run time
+if python -c "import torch" 2>/dev/null; then
+  echo "torch is installed in the service environment" >&2
+  exit 1
+fi
+python -c "import lscnn, service.app, onnxruntime; print('lscnn', lscnn.__version__, 'ok')"

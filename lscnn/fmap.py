@@ -1,0 +1,772 @@
+"""Dense correspondence from descriptors through a functional map.
+
+A functional map (Ovsjanikov et al. 2012) is a small matrix that transports
+functions between two shapes written in their Laplace–Beltrami eigenbases.
+It is fitted to descriptors (descriptor preservation, Laplacian
+commutativity and, for triangle meshes, the orientation-preserving term of
+Ren, Poulenard, Wonka & Ovsjanikov, SIGGRAPH Asia 2018), refined with
+ZoomOut (Melzi et al. 2019) and turned into a vertex-to-vertex map.
+
+Conventions
+-----------
+Shape ``s`` (1 or 2) has eigenvalues ``evals_s : (K_s,)``, ``A``-orthonormal
+eigenvectors ``evecs_s : (N_s, K_s)`` (``Φ_sᵀ A_s Φ_s = I``) and lumped
+masses ``mass_s : (N_s,)`` (``A_s = diag(mass_s)``), e.g. from
+:class:`lscnn.spectrum.SpectralShape`. Only the first ``k`` eigenpairs are used.
+
+``C_12 : (k, k)``
+    Transports spectral coefficients from shape 1 to shape 2: the function
+    ``Φ1 a`` on shape 1 corresponds to ``Φ2 (C_12 a)`` on shape 2 (the
+    convention of Ovsjanikov et al. and pyFM).
+``p2p_21 : (N_2,) int``
+    ``p2p_21[j]`` is the vertex of shape 1 matched to vertex ``j`` of shape 2.
+
+A point map transports functions the *other* way, by pull-back: ``p2p_21``
+sends ``f`` on shape 1 to ``f[p2p_21]`` on shape 2. So ``C_12`` and
+``p2p_21`` describe the same correspondence: :func:`fmap_from_p2p` turns
+``p2p_21`` into ``C_12 = Φ2⁺ Π_21 Φ1`` and :func:`p2p_from_fmap` turns
+``C_12`` back into ``p2p_21``. To get ``p2p_12`` fit ``C_21`` (swap the
+shapes' roles), which is what :func:`fmap_correspondence` does.
+
+Orientation
+-----------
+The orientation operator of a function ``f`` is ``g ↦ ⟨n × ∇f, ∇g⟩``, with
+``n`` the unit face normal given by the face winding (right-hand rule). A
+correspondence between consistently oriented meshes (e.g. both with
+outward-pointing normals) that preserves orientation commutes with it; a
+mirror map (orientation-reversing, like a left–right flip of a human body)
+anti-commutes with it. The term needs triangle meshes: for point clouds it
+is skipped. Reflecting a mesh without reversing its face winding also flips
+its normals, so the map between a mesh and such a copy counts as
+orientation-preserving; reverse the winding (``faces[:, ::-1]``) to keep
+normals outward.
+
+Everything is computed in float64.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+from typing import Protocol
+
+import numpy as np
+import scipy.linalg as sla
+from numpy.typing import ArrayLike, NDArray
+from scipy.spatial import cKDTree
+
+__all__ = [
+    "SpectralBasis",
+    "descriptor_coefficients",
+    "fit_functional_map",
+    "fmap_correspondence",
+    "fmap_from_p2p",
+    "functional_map_energy",
+    "nn_correspondence",
+    "orientation_operators",
+    "p2p_from_fmap",
+    "zoomout",
+]
+
+log = logging.getLogger(__name__)
+
+#: Above this basis size the orientation-aware fit uses conjugate gradients
+#: instead of a dense ``k² × k²`` Cholesky solve.
+DENSE_SOLVE_MAX_K = 60
+
+
+class SpectralBasis(Protocol):
+    """Anything with an eigenbasis: :class:`~lscnn.spectrum.SpectralShape`,
+    :class:`~lscnn.spectrum.Spectrum` or a simple namespace."""
+
+    @property
+    def evals(self) -> NDArray: ...
+
+    @property
+    def evecs(self) -> NDArray: ...
+
+    @property
+    def mass(self) -> NDArray: ...
+
+
+# --------------------------------------------------------------------------- validation
+
+
+def _matrix(x: ArrayLike, name: str, *, rows: int | None = None) -> NDArray[np.float64]:
+    a = np.asarray(x, dtype=np.float64)
+    if a.ndim == 1 and rows is not None and a.shape[0] == rows:
+        a = a[:, None]
+    if a.ndim != 2:
+        want = "(N, Q)" if rows is None else f"({rows}, Q)"
+        raise ValueError(f"expected {name} of shape {want}, got shape {a.shape}")
+    if rows is not None and a.shape[0] != rows:
+        raise ValueError(f"expected {name} with {rows} rows, got shape {a.shape}")
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"expected finite values in {name}, got NaN or inf")
+    return a
+
+
+def _basis(
+    evecs: ArrayLike, mass: ArrayLike | None, k: int, name: str
+) -> tuple[NDArray[np.float64], NDArray[np.float64] | None]:
+    phi = np.asarray(evecs, dtype=np.float64)
+    if phi.ndim != 2:
+        raise ValueError(f"expected evecs{name} of shape (N, K), got shape {phi.shape}")
+    if not 1 <= k <= phi.shape[1]:
+        raise ValueError(
+            f"expected 1 <= k <= K = {phi.shape[1]} (columns of evecs{name}), got k = {k}"
+        )
+    m = None
+    if mass is not None:
+        m = np.asarray(mass, dtype=np.float64)
+        if m.shape != (phi.shape[0],):
+            raise ValueError(f"expected mass{name} of shape ({phi.shape[0]},), got shape {m.shape}")
+        if np.any(m < 0) or not np.all(np.isfinite(m)) or m.sum() <= 0:
+            raise ValueError(f"expected finite non-negative mass{name} with positive sum")
+    return phi[:, :k], m
+
+
+def _evals(evals: ArrayLike, k: int, name: str) -> NDArray[np.float64]:
+    ev = np.asarray(evals, dtype=np.float64)
+    if ev.ndim != 1 or ev.shape[0] < k:
+        raise ValueError(f"expected evals{name} of shape (K,) with K >= {k}, got shape {ev.shape}")
+    return ev[:k]
+
+
+def _check_k(k: int, name: str = "k") -> int:
+    if isinstance(k, bool) or not isinstance(k, int | np.integer) or k < 1:
+        raise ValueError(f"expected {name} to be a positive int, got {k!r}")
+    return int(k)
+
+
+def _check_fmap(c: ArrayLike) -> NDArray[np.float64]:
+    cm = np.asarray(c, dtype=np.float64)
+    if cm.ndim != 2 or cm.shape[0] != cm.shape[1]:
+        raise ValueError(f"expected a square functional map of shape (k, k), got {cm.shape}")
+    return cm
+
+
+# --------------------------------------------------------------------------- descriptors
+
+
+def descriptor_coefficients(
+    evecs: ArrayLike, mass: ArrayLike, desc: ArrayLike, k: int, *, normalize: bool = True
+) -> NDArray[np.float64]:
+    """Spectral coefficients ``Φᵀ A f`` of the descriptors.
+
+    Parameters
+    ----------
+    evecs : (N, K) float
+        A-orthonormal eigenvectors.
+    mass : (N,) float
+    desc : (N, Q) float
+    k : int
+        Number of eigenvectors used.
+    normalize : bool
+        Scale every descriptor column to unit ``A``-norm first
+        (``Σ_i mass_i f_i² = 1``), so that no descriptor dominates by scale.
+
+    Returns
+    -------
+    coef : (k, Q) float64
+    """
+    k = _check_k(k)
+    phi, m = _basis(evecs, mass, k, "")
+    assert m is not None
+    f = _matrix(desc, "desc", rows=phi.shape[0])
+    if normalize:
+        f = f / _column_norms(f, m)
+    return phi.T @ (m[:, None] * f)
+
+
+def _column_norms(f: NDArray[np.float64], mass: NDArray[np.float64]) -> NDArray[np.float64]:
+    norms = np.sqrt(mass @ (f * f))
+    return np.where(norms > 0, norms, 1.0)
+
+
+def orientation_operators(
+    vertices: ArrayLike, faces: ArrayLike, evecs: ArrayLike, desc: ArrayLike, k: int
+) -> NDArray[np.float64]:
+    """Orientation operators of the descriptors, reduced into the eigenbasis.
+
+    For each descriptor ``f`` the operator ``g ↦ ⟨n × ∇f, ∇g⟩`` (per face,
+    ``n`` the unit normal of the face winding, gradients of the piecewise
+    linear interpolants), reduced as
+
+    ``O_f[a, b] = Σ_t area_t · mean_{i ∈ t} φ_a(i) · ⟨n_t × ∇f_t, ∇φ_b,t⟩``,
+
+    the discretisation of ``∫ φ_a ⟨n × ∇f, ∇φ_b⟩ dA`` (equal to
+    ``Φᵀ A O Φ`` with the operator averaged to vertices with barycentric
+    area weights). On a closed mesh ``O_f`` is antisymmetric. The result is
+    invariant to uniform scaling of ``vertices`` at fixed ``evecs``, and the
+    operators of a sub-basis are the leading ``k' × k'`` blocks. Zero-area
+    faces are ignored.
+
+    Parameters
+    ----------
+    vertices : (N, 3) float
+    faces : (F, 3) int
+    evecs : (N, K) float
+    desc : (N, Q) float
+    k : int
+
+    Returns
+    -------
+    ops : (Q, k, k) float64
+    """
+    k = _check_k(k)
+    v = _matrix(vertices, "vertices")
+    if v.shape[1] != 3:
+        raise ValueError(f"expected vertices of shape (N, 3), got shape {v.shape}")
+    f = np.asarray(faces)
+    if f.ndim != 2 or f.shape[1] != 3 or f.shape[0] == 0:
+        raise ValueError(f"expected faces of shape (F, 3) with F >= 1, got shape {f.shape}")
+    if not np.issubdtype(f.dtype, np.integer) or f.min() < 0 or f.max() >= v.shape[0]:
+        raise ValueError(f"expected integer face indices in [0, {v.shape[0]}), got other values")
+    f = f.astype(np.int64)
+    phi, _ = _basis(evecs, None, k, "")
+    if phi.shape[0] != v.shape[0]:
+        raise ValueError(
+            f"expected evecs with {v.shape[0]} rows (one per vertex), got shape {phi.shape}"
+        )
+    d = _matrix(desc, "desc", rows=v.shape[0])
+
+    p = v[f]  # (F, 3 corners, 3 xyz)
+    cross = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
+    dbl = np.linalg.norm(cross, axis=1)  # twice the area
+    good = dbl > 1e-14 * max(float(dbl.max()), 1e-300)
+    p, f, cross, dbl = p[good], f[good], cross[good], dbl[good]
+    normal = cross / dbl[:, None]
+    # edge opposite each corner, counter-clockwise: e_i = p_{i+2} - p_{i+1}
+    edges = np.stack([p[:, 2] - p[:, 1], p[:, 0] - p[:, 2], p[:, 1] - p[:, 0]], axis=1)
+    edges /= dbl[:, None, None]
+    # ∇(hat_i) = n × e_i / 2A and n × ∇(hat_i) = -e_i / 2A
+    hat_grad = np.cross(normal[:, None, :], edges)  # (F, 3 corners, 3 xyz)
+    grad_phi = np.einsum("tcx,tck->txk", hat_grad, phi[f])  # (F, 3, k)
+    rot_grad_f = -np.einsum("tcx,tcq->txq", edges, d[f])  # (F, 3, Q)
+    weighted_mean_phi = (0.5 * dbl / 3.0)[:, None] * phi[f].sum(axis=1)  # (F, k)
+    q = d.shape[1]
+    ops = np.empty((q, k, k))
+    chunk = max(1, int(2e7 // (grad_phi.shape[0] * k)))
+    for start in range(0, q, chunk):
+        sl = slice(start, min(q, start + chunk))
+        inner = np.einsum("txq,txk->qtk", rot_grad_f[:, :, sl], grad_phi)  # (q, F, k)
+        ops[sl] = weighted_mean_phi.T[None] @ inner
+    return ops
+
+
+# --------------------------------------------------------------------------- fitting
+
+
+@dataclass(frozen=True)
+class _Problem:
+    a: NDArray[np.float64]  # (k, Q) descriptor coefficients of shape 1
+    b: NDArray[np.float64]  # (k, Q) of shape 2
+    lap: NDArray[np.float64]  # (k, k) normalised (λ2_i - λ1_j)²
+    o1: NDArray[np.float64] | None  # (P, k, k), unit Frobenius norm each
+    o2: NDArray[np.float64] | None  # (P, k, k), sign applied (-O2 when reversing)
+    w_desc: float
+    w_lap: float
+    w_orient: float
+
+
+def _normalized_ops(ops: ArrayLike, k: int, name: str) -> NDArray[np.float64]:
+    o = np.asarray(ops, dtype=np.float64)
+    if o.ndim != 3 or o.shape[1] != o.shape[2] or o.shape[1] < k:
+        raise ValueError(
+            f"expected {name} of shape (P, k', k') with k' >= k = {k}, got shape {o.shape}"
+        )
+    o = o[:, :k, :k]
+    norms = np.linalg.norm(o, axis=(1, 2))
+    return o / np.where(norms > 0, norms, 1.0)[:, None, None]
+
+
+def _problem(
+    evals1: ArrayLike,
+    evecs1: ArrayLike,
+    mass1: ArrayLike,
+    desc1: ArrayLike,
+    evals2: ArrayLike,
+    evecs2: ArrayLike,
+    mass2: ArrayLike,
+    desc2: ArrayLike,
+    k: int,
+    w_desc: float,
+    w_lap: float,
+    w_orient: float,
+    orient_ops: tuple[ArrayLike, ArrayLike] | None,
+    orient_reversing: bool,
+) -> _Problem:
+    k = _check_k(k)
+    for name, w in (("w_desc", w_desc), ("w_lap", w_lap), ("w_orient", w_orient)):
+        if not np.isfinite(w) or w < 0:
+            raise ValueError(f"expected {name} >= 0, got {w}")
+    ev1, ev2 = _evals(evals1, k, "1"), _evals(evals2, k, "2")
+    a = descriptor_coefficients(evecs1, mass1, desc1, k)
+    b = descriptor_coefficients(evecs2, mass2, desc2, k)
+    if a.shape[1] != b.shape[1]:
+        raise ValueError(
+            f"expected the same number of descriptors on both shapes, got {a.shape[1]} and "
+            f"{b.shape[1]}"
+        )
+    lap = (ev2[:, None] - ev1[None, :]) ** 2
+    scale = float(np.linalg.norm(lap))
+    lap = lap / scale if scale > 0 else lap
+    o1 = o2 = None
+    if orient_ops is not None and w_orient > 0:
+        if len(orient_ops) != 2:
+            raise ValueError(f"expected orient_ops = (ops1, ops2), got {len(orient_ops)} items")
+        o1 = _normalized_ops(orient_ops[0], k, "orient_ops[0]")
+        o2 = _normalized_ops(orient_ops[1], k, "orient_ops[1]")
+        if o1.shape[0] != o2.shape[0]:
+            raise ValueError(
+                f"expected as many orientation operators on both shapes, got {o1.shape[0]} and "
+                f"{o2.shape[0]}"
+            )
+        if orient_reversing:
+            o2 = -o2
+    return _Problem(a, b, lap, o1, o2, float(w_desc), float(w_lap), float(w_orient))
+
+
+def _energy(pb: _Problem, c: NDArray[np.float64]) -> dict[str, float]:
+    q = pb.a.shape[1]
+    out = {
+        "desc": pb.w_desc / q * float(np.sum((c @ pb.a - pb.b) ** 2)),
+        "lap": pb.w_lap * float(np.sum(pb.lap * c * c)),
+        "orient": 0.0,
+    }
+    if pb.o1 is not None and pb.o2 is not None:
+        res = c[None] @ pb.o1 - pb.o2 @ c[None]
+        out["orient"] = pb.w_orient / pb.o1.shape[0] * float(np.sum(res**2))
+    out["total"] = out["desc"] + out["lap"] + out["orient"]
+    return out
+
+
+def _solve(pb: _Problem) -> NDArray[np.float64]:
+    k, q = pb.a.shape
+    gram = pb.w_desc / q * (pb.a @ pb.a.T)  # (k, k)
+    rhs = pb.w_desc / q * (pb.b @ pb.a.T)  # row i: A b_i
+    if pb.o1 is None or pb.o2 is None:
+        # decoupled rows: (w A Aᵀ + w_lap diag(lap[i])) c_i = w A b_i
+        systems = gram[None] + pb.w_lap * pb.lap[:, None, :] * np.eye(k)[None]
+        return np.linalg.solve(systems, rhs[:, :, None])[:, :, 0]
+    o1, o2 = pb.o1, pb.o2
+    wo = pb.w_orient / o1.shape[0]
+    # residual vec(C O1 - O2 C) = (I ⊗ O1ᵀ - O2 ⊗ I) vec(C) in row-major vec
+    s1 = wo * np.einsum("pij,pkj->ik", o1, o1)  # Σ O1 O1ᵀ
+    s2 = wo * np.einsum("pji,pjk->ik", o2, o2)  # Σ O2ᵀ O2
+    if k <= DENSE_SOLVE_MAX_K:
+        cross = (o2.reshape(-1, k * k).T @ o1.reshape(-1, k * k)).reshape(k, k, k, k)
+        cross = wo * cross.transpose(0, 2, 1, 3).reshape(k * k, k * k)  # Σ O2 ⊗ O1
+        eye = np.eye(k)
+        h = np.kron(eye, gram + s1) + np.kron(s2, eye) - cross - cross.T
+        h[np.diag_indices_from(h)] += pb.w_lap * pb.lap.ravel()
+        try:
+            x = sla.solve(h, rhs.ravel(), assume_a="pos")
+        except (np.linalg.LinAlgError, sla.LinAlgError):
+            x = sla.lstsq(h, rhs.ravel())[0]
+        return x.reshape(k, k)
+    return _solve_cg(pb, gram + s1, s2, rhs, wo)
+
+
+def _solve_cg(
+    pb: _Problem,
+    right: NDArray[np.float64],
+    left: NDArray[np.float64],
+    rhs: NDArray[np.float64],
+    wo: float,
+) -> NDArray[np.float64]:
+    import scipy.sparse.linalg as spla
+
+    assert pb.o1 is not None and pb.o2 is not None
+    o1, o2 = pb.o1, pb.o2
+    k = rhs.shape[0]
+    o1t, o2t = o1.transpose(0, 2, 1), o2.transpose(0, 2, 1)
+    diag = pb.w_lap * pb.lap
+
+    def apply(x: NDArray[np.float64]) -> NDArray[np.float64]:
+        c = x.reshape(k, k)
+        cross = wo * ((o2t @ c[None] @ o1).sum(axis=0) + (o2 @ c[None] @ o1t).sum(axis=0))
+        return (c @ right + left @ c + diag * c - cross).ravel()
+
+    op = spla.LinearOperator((k * k, k * k), matvec=apply, dtype=np.float64)
+    x0 = _solve(_Problem(pb.a, pb.b, pb.lap, None, None, pb.w_desc, pb.w_lap, 0.0))
+    x, info = spla.cg(op, rhs.ravel(), x0=x0.ravel(), rtol=1e-10, maxiter=20 * k)
+    if info != 0:
+        log.warning("fmap CG solve did not converge (info=%d)", info)
+    return np.asarray(x).reshape(k, k)
+
+
+def fit_functional_map(
+    evals1: ArrayLike,
+    evecs1: ArrayLike,
+    mass1: ArrayLike,
+    desc1: ArrayLike,
+    evals2: ArrayLike,
+    evecs2: ArrayLike,
+    mass2: ArrayLike,
+    desc2: ArrayLike,
+    *,
+    k: int = 30,
+    w_desc: float = 1.0,
+    w_lap: float = 1e-2,
+    w_orient: float = 1.0,
+    orient_ops: tuple[ArrayLike, ArrayLike] | None = None,
+    orient_reversing: bool = False,
+) -> NDArray[np.float64]:
+    """Least-squares functional map ``C_12`` from descriptors.
+
+    Minimises
+
+    ``E(C) = w_desc/Q Σ_q ||C a_q - b_q||²
+    + w_lap Σ_ij D_ij C_ij²
+    + w_orient/P Σ_p ||C O1_p - O2_p C||²``
+
+    with ``a_q = Φ1ᵀ A1 f1_q``, ``b_q = Φ2ᵀ A2 f2_q`` the coefficients of the
+    descriptors, each scaled to unit ``A``-norm on its shape
+    (:func:`descriptor_coefficients`); ``D_ij = (λ2_i - λ1_j)²`` divided by its
+    Frobenius norm (``||C Λ1 - Λ2 C||²``, scale-free); ``O1_p, O2_p`` the
+    orientation operators of the descriptors (:func:`orientation_operators`),
+    each divided by its Frobenius norm. Without the orientation term the
+    problem decouples into ``k`` systems of size ``k`` (one per row of
+    ``C``); with it, one SPD system of size ``k²`` is solved (dense Cholesky
+    for ``k <= 60``, conjugate gradients above).
+
+    Parameters
+    ----------
+    evals1 : (K1,) float
+    evecs1 : (N1, K1) float
+    mass1 : (N1,) float
+    desc1 : (N1, Q) float
+    evals2 : (K2,) float
+    evecs2 : (N2, K2) float
+    mass2 : (N2,) float
+    desc2 : (N2, Q) float
+        Descriptor ``q`` of shape 2 must correspond to descriptor ``q`` of shape 1.
+    k : int
+        Basis size on both shapes, ``k <= min(K1, K2)``.
+    w_desc, w_lap, w_orient : float
+        Non-negative weights. ``w_orient`` is used only with ``orient_ops``.
+    orient_ops : ((P, k1, k1), (P, k2, k2)) arrays, optional
+        Orientation operators of shape 1 and 2 with ``k1, k2 >= k`` (the
+        leading ``k × k`` blocks are used); ``None`` skips the term.
+    orient_reversing : bool
+        Ask for an orientation-reversing map (``C O1 = -O2 C``) instead.
+
+    Returns
+    -------
+    C_12 : (k, k) float64
+        Maps coefficients on shape 1 to coefficients on shape 2.
+    """
+    pb = _problem(
+        evals1, evecs1, mass1, desc1, evals2, evecs2, mass2, desc2,
+        k, w_desc, w_lap, w_orient, orient_ops, orient_reversing,
+    )  # fmt: skip
+    return _solve(pb)
+
+
+def functional_map_energy(
+    C_12: ArrayLike,
+    evals1: ArrayLike,
+    evecs1: ArrayLike,
+    mass1: ArrayLike,
+    desc1: ArrayLike,
+    evals2: ArrayLike,
+    evecs2: ArrayLike,
+    mass2: ArrayLike,
+    desc2: ArrayLike,
+    *,
+    w_desc: float = 1.0,
+    w_lap: float = 1e-2,
+    w_orient: float = 1.0,
+    orient_ops: tuple[ArrayLike, ArrayLike] | None = None,
+    orient_reversing: bool = False,
+) -> dict[str, float]:
+    """The terms of the energy that :func:`fit_functional_map` minimises.
+
+    ``k`` is the size of ``C_12``; the other arguments are as there.
+
+    Returns
+    -------
+    energy : dict
+        ``desc``, ``lap``, ``orient`` (weighted terms) and their ``total``.
+    """
+    c = _check_fmap(C_12)
+    pb = _problem(
+        evals1, evecs1, mass1, desc1, evals2, evecs2, mass2, desc2,
+        c.shape[0], w_desc, w_lap, w_orient, orient_ops, orient_reversing,
+    )  # fmt: skip
+    return _energy(pb, c)
+
+
+# --------------------------------------------------------------------------- point maps
+
+
+def p2p_from_fmap(C_12: ArrayLike, evecs1: ArrayLike, evecs2: ArrayLike) -> NDArray[np.int64]:
+    """Point map of a functional map: nearest neighbours in the spectral embedding.
+
+    Vertex ``j`` of shape 2 is matched to the vertex ``i`` of shape 1 whose
+    row ``Φ1[i]`` is nearest to ``(Φ2 C_12)[j]`` (``Π_21 Φ1 ≈ Φ2 C_12``),
+    with a k-d tree over the ``k`` leading eigenvectors, ``k`` the size of
+    ``C_12``.
+
+    Parameters
+    ----------
+    C_12 : (k, k) float
+    evecs1 : (N1, K1) float
+    evecs2 : (N2, K2) float
+
+    Returns
+    -------
+    p2p_21 : (N2,) int64
+        ``p2p_21[j]`` is the vertex of shape 1 matched to vertex ``j`` of shape 2.
+    """
+    c = _check_fmap(C_12)
+    k = c.shape[0]
+    phi1, _ = _basis(evecs1, None, k, "1")
+    phi2, _ = _basis(evecs2, None, k, "2")
+    _, idx = cKDTree(phi1).query(phi2 @ c, k=1)
+    return np.asarray(idx, dtype=np.int64)
+
+
+def fmap_from_p2p(
+    p2p_21: ArrayLike, evecs1: ArrayLike, evecs2: ArrayLike, mass2: ArrayLike, k: int
+) -> NDArray[np.float64]:
+    """Functional map of a point map: ``C_12 = Φ2⁺ Π_21 Φ1``.
+
+    ``Φ2⁺ = (Φ2ᵀ A2 Φ2)⁻¹ Φ2ᵀ A2`` is the ``A2``-weighted pseudo-inverse
+    (``Φ2ᵀ A2`` for an exactly orthonormal basis).
+
+    Parameters
+    ----------
+    p2p_21 : (N2,) int
+        Vertex of shape 1 matched to each vertex of shape 2.
+    evecs1 : (N1, K1) float
+    evecs2 : (N2, K2) float
+    mass2 : (N2,) float
+    k : int
+
+    Returns
+    -------
+    C_12 : (k, k) float64
+    """
+    k = _check_k(k)
+    phi1, _ = _basis(evecs1, None, k, "1")
+    phi2, m2 = _basis(evecs2, mass2, k, "2")
+    assert m2 is not None
+    p2p = _check_p2p(p2p_21, phi2.shape[0], phi1.shape[0], "p2p_21")
+    return _fmap_from_p2p(p2p, phi1, phi2, m2)
+
+
+def _fmap_from_p2p(
+    p2p_21: NDArray[np.int64],
+    phi1: NDArray[np.float64],
+    phi2: NDArray[np.float64],
+    mass2: NDArray[np.float64],
+) -> NDArray[np.float64]:
+    weighted = phi2.T * mass2[None, :]  # Φ2ᵀ A2
+    return np.linalg.solve(weighted @ phi2, weighted @ phi1[p2p_21])
+
+
+def _check_p2p(p2p: ArrayLike, n_from: int, n_to: int, name: str) -> NDArray[np.int64]:
+    a = np.asarray(p2p)
+    if a.shape != (n_from,) or not np.issubdtype(a.dtype, np.integer):
+        raise ValueError(f"expected {name} of shape ({n_from},) int, got {a.shape} {a.dtype}")
+    if a.size and (a.min() < 0 or a.max() >= n_to):
+        raise ValueError(f"expected {name} values in [0, {n_to}), got [{a.min()}, {a.max()}]")
+    return a.astype(np.int64)
+
+
+def zoomout(
+    C_12: ArrayLike,
+    evecs1: ArrayLike,
+    evecs2: ArrayLike,
+    mass2: ArrayLike,
+    k_end: int,
+    *,
+    k_start: int | None = None,
+    step: int = 1,
+) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+    """ZoomOut (Melzi et al. 2019): refine a functional map while growing its size.
+
+    Starting from the leading ``k_start × k_start`` block of ``C_12``,
+    alternate ``p2p_21 = p2p_from_fmap(C)`` and ``C = Φ2⁺ Π_21 Φ1`` on ``k + step``
+    eigenvectors until the size reaches ``k_end``; the returned point map
+    comes from the final map.
+
+    Parameters
+    ----------
+    C_12 : (k0, k0) float
+    evecs1 : (N1, K1) float
+    evecs2 : (N2, K2) float
+    mass2 : (N2,) float
+    k_end : int
+        Final size, ``k_start <= k_end <= min(K1, K2)``.
+    k_start : int, optional
+        Initial size, ``<= k0``; default ``k0``.
+    step : int
+        Growth of the basis per iteration (the last step may be shorter).
+
+    Returns
+    -------
+    C_12 : (k_end, k_end) float64
+    p2p_21 : (N2,) int64
+        Vertex of shape 1 matched to each vertex of shape 2.
+    """
+    c = _check_fmap(C_12)
+    k0 = c.shape[0] if k_start is None else _check_k(k_start, "k_start")
+    k_end = _check_k(k_end, "k_end")
+    step = _check_k(step, "step")
+    if k0 > c.shape[0]:
+        raise ValueError(f"expected k_start <= {c.shape[0]} (size of C_12), got {k0}")
+    if k_end < k0:
+        raise ValueError(f"expected k_end >= k_start = {k0}, got {k_end}")
+    phi1, _ = _basis(evecs1, None, k_end, "1")
+    phi2, m2 = _basis(evecs2, mass2, k_end, "2")
+    assert m2 is not None
+    weighted = phi2.T * m2[None, :]  # Φ2ᵀ A2, (k_end, N2)
+    gram = weighted @ phi2
+    c = c[:k0, :k0]
+    k = k0
+    while True:
+        _, p2p = cKDTree(phi1[:, :k]).query(phi2[:, :k] @ c, k=1)
+        if k == k_end:
+            return c, np.asarray(p2p, dtype=np.int64)
+        k = min(k + step, k_end)
+        c = np.linalg.solve(gram[:k, :k], weighted[:k] @ phi1[p2p, :k])
+
+
+# --------------------------------------------------------------------------- one shot
+
+
+def nn_correspondence(
+    desc1: ArrayLike,
+    desc2: ArrayLike,
+    *,
+    mass1: ArrayLike | None = None,
+    mass2: ArrayLike | None = None,
+) -> NDArray[np.int64]:
+    """Nearest neighbour in descriptor space.
+
+    Parameters
+    ----------
+    desc1 : (N1, Q) float
+    desc2 : (N2, Q) float
+    mass1, mass2 : (N1,), (N2,) float, optional
+        If both are given, every descriptor column is first scaled to unit
+        ``A``-norm on its shape (as in :func:`fit_functional_map`).
+
+    Returns
+    -------
+    p2p_12 : (N1,) int64
+        ``p2p_12[i]`` is the vertex of shape 2 nearest to vertex ``i`` of shape 1.
+    """
+    d1 = _matrix(desc1, "desc1")
+    d2 = _matrix(desc2, "desc2")
+    if d1.shape[1] != d2.shape[1]:
+        raise ValueError(
+            f"expected the same number of descriptors on both shapes, got {d1.shape[1]} and "
+            f"{d2.shape[1]}"
+        )
+    if (mass1 is None) != (mass2 is None):
+        raise ValueError("expected both mass1 and mass2 or neither, got one")
+    if mass1 is not None and mass2 is not None:
+        for d, m, name in ((d1, mass1, "1"), (d2, mass2, "2")):
+            mm = np.asarray(m, dtype=np.float64)
+            if mm.shape != (d.shape[0],):
+                raise ValueError(f"expected mass{name} of shape ({d.shape[0]},), got {mm.shape}")
+        d1 = d1 / _column_norms(d1, np.asarray(mass1, dtype=np.float64))
+        d2 = d2 / _column_norms(d2, np.asarray(mass2, dtype=np.float64))
+    _, idx = cKDTree(d2).query(d1, k=1)
+    return np.asarray(idx, dtype=np.int64)
+
+
+def _geometry(
+    spec: SpectralBasis, vertices: ArrayLike | None, faces: ArrayLike | None
+) -> tuple[ArrayLike | None, ArrayLike | None]:
+    if vertices is None and faces is None:
+        shape = getattr(spec, "shape", None)
+        vertices, faces = getattr(shape, "vertices", None), getattr(shape, "faces", None)
+    if faces is not None and np.asarray(faces).size == 0:
+        faces = None
+    return vertices, faces
+
+
+def fmap_correspondence(
+    spec1: SpectralBasis,
+    desc1: ArrayLike,
+    spec2: SpectralBasis,
+    desc2: ArrayLike,
+    *,
+    vertices1: ArrayLike | None = None,
+    faces1: ArrayLike | None = None,
+    vertices2: ArrayLike | None = None,
+    faces2: ArrayLike | None = None,
+    k_init: int = 30,
+    k_final: int = 100,
+    step: int = 1,
+    orientation: bool = True,
+    orient_reversing: bool = False,
+    w_desc: float = 1.0,
+    w_lap: float = 1e-2,
+    w_orient: float = 1.0,
+) -> NDArray[np.int64]:
+    """Vertex map from descriptors: functional map, ZoomOut, nearest neighbours.
+
+    Fits ``C_21`` (:func:`fit_functional_map` with shape 2 as the source) on
+    ``k_init`` eigenvectors, refines it with :func:`zoomout` up to
+    ``k_final`` and returns the point map that goes with it.
+
+    Parameters
+    ----------
+    spec1, spec2 : SpectralBasis
+        Objects with ``evals (K,)``, ``evecs (N, K)`` (A-orthonormal) and
+        ``mass (N,)``: a :class:`~lscnn.spectrum.SpectralShape`, a
+        :class:`~lscnn.spectrum.Spectrum`, or any namespace.
+    desc1 : (N1, Q) float
+    desc2 : (N2, Q) float
+    vertices1, faces1, vertices2, faces2 : arrays, optional
+        Triangle meshes for the orientation term. If neither is given for a
+        shape, ``spec.shape.vertices`` / ``spec.shape.faces`` are used when
+        present (as on a ``SpectralShape``). Without faces on both shapes
+        (point clouds) the orientation term is skipped.
+    k_init, k_final : int
+        Basis size of the fit and at the end of ZoomOut (``k_final = k_init``
+        skips ZoomOut).
+    step : int
+        ZoomOut basis growth per iteration.
+    orientation : bool
+        Use the orientation-preserving term (meshes only).
+    orient_reversing : bool
+        Look for an orientation-reversing map instead (e.g. a left–right flip).
+    w_desc, w_lap, w_orient : float
+        Weights of :func:`fit_functional_map`.
+
+    Returns
+    -------
+    p2p_12 : (N1,) int64
+        ``p2p_12[i]`` is the vertex of shape 2 matched to vertex ``i`` of shape 1.
+    """
+    k_init = _check_k(k_init, "k_init")
+    k_final = _check_k(k_final, "k_final")
+    if k_final < k_init:
+        raise ValueError(f"expected k_final >= k_init = {k_init}, got {k_final}")
+    ops = None
+    if orientation:
+        v1, f1 = _geometry(spec1, vertices1, faces1)
+        v2, f2 = _geometry(spec2, vertices2, faces2)
+        if v1 is None or f1 is None or v2 is None or f2 is None:
+            log.info("no triangle faces on both shapes: skipping the orientation term")
+        else:
+            ops = (
+                orientation_operators(v2, f2, spec2.evecs, desc2, k_init),
+                orientation_operators(v1, f1, spec1.evecs, desc1, k_init),
+            )
+    c_21 = fit_functional_map(
+        spec2.evals, spec2.evecs, spec2.mass, desc2,
+        spec1.evals, spec1.evecs, spec1.mass, desc1,
+        k=k_init, w_desc=w_desc, w_lap=w_lap, w_orient=w_orient,
+        orient_ops=ops, orient_reversing=orient_reversing,
+    )  # fmt: skip
+    _, p2p_12 = zoomout(c_21, spec2.evecs, spec1.evecs, spec1.mass, k_final, step=step)
+    return p2p_12

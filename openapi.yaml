@@ -1,0 +1,725 @@
+openapi: 3.1.0
+info:
+  title: lscnn
+  summary: Learned intrinsic shape descriptors and correspondence (LSCNN, SGP 2015)
+  version: 0.1.0
+paths:
+  /descriptors:
+    post:
+      summary: Dense descriptors of one shape ([N, Q]; JSON or .npy)
+      operationId: descriptors_descriptors_post
+      parameters:
+      - name: accept
+        in: header
+        required: false
+        schema:
+          anyOf:
+          - type: string
+          - type: 'null'
+          title: Accept
+      requestBody:
+        content:
+          multipart/form-data:
+            schema:
+              $ref: '#/components/schemas/Body_descriptors_descriptors_post'
+      responses:
+        '200':
+          description: Successful Response
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/DescriptorsOut'
+            application/x-npy:
+              schema:
+                type: string
+                format: binary
+        '400':
+          description: missing or conflicting inputs
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '404':
+          description: unknown shape id
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '413':
+          description: upload or vertex count over the limit
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '422':
+          description: bad file, degenerate shape, unknown model, ...
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '503':
+          description: overloaded or timed out; see Retry-After
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+  /similarity:
+    post:
+      summary: Descriptor distance from given vertices to every vertex (JSON, .npy
+        or PLY)
+      operationId: similarity_similarity_post
+      parameters:
+      - name: accept
+        in: header
+        required: false
+        schema:
+          anyOf:
+          - type: string
+          - type: 'null'
+          title: Accept
+      requestBody:
+        required: true
+        content:
+          multipart/form-data:
+            schema:
+              $ref: '#/components/schemas/Body_similarity_similarity_post'
+      responses:
+        '200':
+          description: Successful Response
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/SimilarityOut'
+            application/x-npy:
+              schema:
+                type: string
+                format: binary
+            application/ply: {}
+        '400':
+          description: missing or conflicting inputs
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '404':
+          description: unknown shape id
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '413':
+          description: upload or vertex count over the limit
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '422':
+          description: bad file, degenerate shape, unknown model, ...
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '503':
+          description: overloaded or timed out; see Retry-After
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+  /correspond:
+    post:
+      summary: Dense correspondence source -> target (nearest neighbour or functional
+        map)
+      operationId: correspond_correspond_post
+      parameters:
+      - name: accept
+        in: header
+        required: false
+        schema:
+          anyOf:
+          - type: string
+          - type: 'null'
+          title: Accept
+      requestBody:
+        content:
+          multipart/form-data:
+            schema:
+              $ref: '#/components/schemas/Body_correspond_correspond_post'
+      responses:
+        '200':
+          description: Successful Response
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/CorrespondOut'
+            application/x-npy:
+              schema:
+                type: string
+                format: binary
+        '400':
+          description: missing or conflicting inputs
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '404':
+          description: unknown shape id
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '413':
+          description: upload or vertex count over the limit
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '422':
+          description: bad file, degenerate shape, unknown model, ...
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '503':
+          description: overloaded or timed out; see Retry-After
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+  /shapes:
+    post:
+      summary: Store an upload; returns its content-hash id
+      operationId: put_shape_shapes_post
+      requestBody:
+        content:
+          multipart/form-data:
+            schema:
+              $ref: '#/components/schemas/Body_put_shape_shapes_post'
+        required: true
+      responses:
+        '201':
+          description: Successful Response
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ShapeOut'
+        '400':
+          description: missing or conflicting inputs
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '404':
+          description: unknown shape id
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '413':
+          description: upload or vertex count over the limit
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '422':
+          description: bad file, degenerate shape, unknown model, ...
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '503':
+          description: overloaded or timed out; see Retry-After
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+  /shapes/{shape_id}:
+    get:
+      summary: Get Shape
+      operationId: get_shape_shapes__shape_id__get
+      parameters:
+      - name: shape_id
+        in: path
+        required: true
+        schema:
+          type: string
+          title: Shape Id
+      responses:
+        '200':
+          description: Successful Response
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ShapeOut'
+        '400':
+          description: missing or conflicting inputs
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '404':
+          description: unknown shape id
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '413':
+          description: upload or vertex count over the limit
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '422':
+          description: bad file, degenerate shape, unknown model, ...
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '503':
+          description: overloaded or timed out; see Retry-After
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+    delete:
+      summary: Delete Shape
+      operationId: delete_shape_shapes__shape_id__delete
+      parameters:
+      - name: shape_id
+        in: path
+        required: true
+        schema:
+          type: string
+          title: Shape Id
+      responses:
+        '204':
+          description: Successful Response
+        '400':
+          description: missing or conflicting inputs
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '404':
+          description: unknown shape id
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '413':
+          description: upload or vertex count over the limit
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '422':
+          description: bad file, degenerate shape, unknown model, ...
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '503':
+          description: overloaded or timed out; see Retry-After
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+  /models:
+    get:
+      summary: Models
+      operationId: models_models_get
+      responses:
+        '200':
+          description: Successful Response
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ModelsOut'
+  /healthz:
+    get:
+      summary: Healthz
+      operationId: healthz_healthz_get
+      responses:
+        '200':
+          description: Successful Response
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Health'
+  /readyz:
+    get:
+      summary: Readyz
+      operationId: readyz_readyz_get
+      responses:
+        '200':
+          description: Successful Response
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Health'
+        '503':
+          description: Service Unavailable
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Health'
+  /metrics:
+    get:
+      summary: Metrics
+      operationId: metrics_metrics_get
+      responses:
+        '200':
+          description: Successful Response
+          content:
+            text/plain:
+              schema:
+                type: string
+components:
+  schemas:
+    Body_correspond_correspond_post:
+      properties:
+        source:
+          anyOf:
+          - type: string
+            format: binary
+            contentMediaType: application/octet-stream
+          - type: 'null'
+          title: Source
+          description: mesh or point cloud file
+        target:
+          anyOf:
+          - type: string
+            format: binary
+            contentMediaType: application/octet-stream
+          - type: 'null'
+          title: Target
+          description: mesh or point cloud file
+        source_id:
+          anyOf:
+          - type: string
+          - type: 'null'
+          title: Source Id
+          description: id from POST /shapes instead of a file
+        target_id:
+          anyOf:
+          - type: string
+          - type: 'null'
+          title: Target Id
+          description: id from POST /shapes instead of a file
+        model:
+          anyOf:
+          - type: string
+          - type: 'null'
+          title: Model
+          description: registered model; default lscnn2
+        method:
+          type: string
+          title: Method
+          description: nn or fmap
+          default: fmap
+        source_format:
+          anyOf:
+          - type: string
+          - type: 'null'
+          title: Source Format
+          description: one of ('off', 'ply', 'obj', 'stl', 'glb', 'gltf', 'xyz');
+            sniffed if absent
+        target_format:
+          anyOf:
+          - type: string
+          - type: 'null'
+          title: Target Format
+          description: one of ('off', 'ply', 'obj', 'stl', 'glb', 'gltf', 'xyz');
+            sniffed if absent
+      type: object
+      title: Body_correspond_correspond_post
+    Body_descriptors_descriptors_post:
+      properties:
+        file:
+          anyOf:
+          - type: string
+            format: binary
+            contentMediaType: application/octet-stream
+          - type: 'null'
+          title: File
+          description: mesh or point cloud file
+        shape_id:
+          anyOf:
+          - type: string
+          - type: 'null'
+          title: Shape Id
+          description: id from POST /shapes instead of a file
+        model:
+          anyOf:
+          - type: string
+          - type: 'null'
+          title: Model
+          description: registered model; default lscnn2
+        format:
+          anyOf:
+          - type: string
+          - type: 'null'
+          title: Format
+          description: one of ('off', 'ply', 'obj', 'stl', 'glb', 'gltf', 'xyz');
+            sniffed if absent
+      type: object
+      title: Body_descriptors_descriptors_post
+    Body_put_shape_shapes_post:
+      properties:
+        file:
+          type: string
+          format: binary
+          contentMediaType: application/octet-stream
+          title: File
+          description: mesh or point cloud file
+        format:
+          anyOf:
+          - type: string
+          - type: 'null'
+          title: Format
+          description: one of ('off', 'ply', 'obj', 'stl', 'glb', 'gltf', 'xyz');
+            sniffed if absent
+      type: object
+      required:
+      - file
+      title: Body_put_shape_shapes_post
+    Body_similarity_similarity_post:
+      properties:
+        vertex:
+          items:
+            type: integer
+          type: array
+          title: Vertex
+          description: one or more vertex indices
+        file:
+          anyOf:
+          - type: string
+            format: binary
+            contentMediaType: application/octet-stream
+          - type: 'null'
+          title: File
+          description: mesh or point cloud file
+        shape_id:
+          anyOf:
+          - type: string
+          - type: 'null'
+          title: Shape Id
+          description: id from POST /shapes instead of a file
+        model:
+          anyOf:
+          - type: string
+          - type: 'null'
+          title: Model
+          description: registered model; default lscnn2
+        format:
+          anyOf:
+          - type: string
+          - type: 'null'
+          title: Format
+          description: one of ('off', 'ply', 'obj', 'stl', 'glb', 'gltf', 'xyz');
+            sniffed if absent
+      type: object
+      required:
+      - vertex
+      title: Body_similarity_similarity_post
+    CorrespondOut:
+      properties:
+        model:
+          type: string
+          title: Model
+        method:
+          type: string
+          title: Method
+        source_id:
+          type: string
+          title: Source Id
+        target_id:
+          type: string
+          title: Target Id
+        n_source:
+          type: integer
+          title: N Source
+        n_target:
+          type: integer
+          title: N Target
+        map:
+          items:
+            type: integer
+          type: array
+          title: Map
+          description: 'map[i]: target vertex matched to source vertex i'
+        distance:
+          items:
+            type: number
+          type: array
+          title: Distance
+          description: descriptor distance of each matched pair
+      type: object
+      required:
+      - model
+      - method
+      - source_id
+      - target_id
+      - n_source
+      - n_target
+      - map
+      - distance
+      title: CorrespondOut
+    DescriptorsOut:
+      properties:
+        model:
+          type: string
+          title: Model
+        shape_id:
+          type: string
+          title: Shape Id
+        n_vertices:
+          type: integer
+          title: N Vertices
+        dim:
+          type: integer
+          title: Dim
+        descriptors:
+          items:
+            items:
+              type: number
+            type: array
+          type: array
+          title: Descriptors
+          description: '[N, Q] float32 values'
+      type: object
+      required:
+      - model
+      - shape_id
+      - n_vertices
+      - dim
+      - descriptors
+      title: DescriptorsOut
+    ErrorBody:
+      properties:
+        error:
+          type: string
+          title: Error
+          description: machine-readable code, e.g. too_many_vertices
+        detail:
+          type: string
+          title: Detail
+          description: what was expected and what was found
+      type: object
+      required:
+      - error
+      - detail
+      title: ErrorBody
+    Health:
+      properties:
+        status:
+          type: string
+          title: Status
+        models:
+          items:
+            type: string
+          type: array
+          title: Models
+          default: []
+      type: object
+      required:
+      - status
+      title: Health
+    ModelOut:
+      properties:
+        name:
+          type: string
+          title: Name
+        kind:
+          type: string
+          title: Kind
+        dim:
+          type: integer
+          title: Dim
+        k:
+          type: integer
+          title: K
+        default:
+          type: boolean
+          title: Default
+        metadata:
+          additionalProperties: true
+          type: object
+          title: Metadata
+      type: object
+      required:
+      - name
+      - kind
+      - dim
+      - k
+      - default
+      - metadata
+      title: ModelOut
+    ModelsOut:
+      properties:
+        default:
+          type: string
+          title: Default
+        models:
+          items:
+            $ref: '#/components/schemas/ModelOut'
+          type: array
+          title: Models
+      type: object
+      required:
+      - default
+      - models
+      title: ModelsOut
+    ShapeOut:
+      properties:
+        shape_id:
+          type: string
+          title: Shape Id
+        n_vertices:
+          type: integer
+          title: N Vertices
+        n_faces:
+          type: integer
+          title: N Faces
+        is_point_cloud:
+          type: boolean
+          title: Is Point Cloud
+      type: object
+      required:
+      - shape_id
+      - n_vertices
+      - n_faces
+      - is_point_cloud
+      title: ShapeOut
+    SimilarityOut:
+      properties:
+        model:
+          type: string
+          title: Model
+        shape_id:
+          type: string
+          title: Shape Id
+        n_vertices:
+          type: integer
+          title: N Vertices
+        vertex:
+          items:
+            type: integer
+          type: array
+          title: Vertex
+        distance:
+          items:
+            items:
+              type: number
+            type: array
+          type: array
+          title: Distance
+          description: 'distance[j][i]: descriptor distance from vertex[j] to vertex
+            i'
+      type: object
+      required:
+      - model
+      - shape_id
+      - n_vertices
+      - vertex
+      - distance
+      title: SimilarityOut

@@ -1,0 +1,1 @@
+"""The lscnn web service: FastAPI routes over the core library and the model registry."""

@@ -1,0 +1,359 @@
+"""Thin routes: parse the request, run the core in the compute pool, encode."""
+
+from __future__ import annotations
+
+import time
+from typing import Annotated, Any
+
+import numpy as np
+from fastapi import APIRouter, Depends, File, Form, Header, Request, UploadFile
+from fastapi.responses import JSONResponse, PlainTextResponse, Response
+from numpy.typing import NDArray
+
+from lscnn.io import SUPPORTED_FORMATS, load_shape, sniff_format
+from lscnn.registry import Descriptor, ModelRegistry
+from lscnn.shape import Shape
+from service.app import ApiError
+from service.encoding import JSON, NPY, PLY, json_bytes, npy_bytes, ply_bytes, wants
+from service.metrics import Metrics
+from service.pool import ComputePool
+from service.schemas import (
+    CorrespondOut,
+    DescriptorsOut,
+    ErrorBody,
+    Health,
+    ModelOut,
+    ModelsOut,
+    ShapeOut,
+    SimilarityOut,
+)
+from service.settings import Settings, get_settings
+from service.store import ShapeStore
+
+router = APIRouter()
+
+ERRORS: dict[int | str, dict[str, Any]] = {
+    400: {"model": ErrorBody, "description": "missing or conflicting inputs"},
+    404: {"model": ErrorBody, "description": "unknown shape id"},
+    413: {"model": ErrorBody, "description": "upload or vertex count over the limit"},
+    422: {"model": ErrorBody, "description": "bad file, degenerate shape, unknown model, ..."},
+    503: {"model": ErrorBody, "description": "overloaded or timed out; see Retry-After"},
+}
+
+
+def get_registry(request: Request) -> ModelRegistry:
+    return request.app.state.registry
+
+
+def get_store(request: Request) -> ShapeStore:
+    return request.app.state.store
+
+
+def get_pool(request: Request) -> ComputePool:
+    return request.app.state.pool
+
+
+def get_metrics(request: Request) -> Metrics:
+    return request.app.state.metrics
+
+
+class Core:
+    """What a route needs, gathered by dependencies."""
+
+    def __init__(
+        self,
+        settings: Annotated[Settings, Depends(get_settings)],
+        registry: Annotated[ModelRegistry, Depends(get_registry)],
+        store: Annotated[ShapeStore, Depends(get_store)],
+        pool: Annotated[ComputePool, Depends(get_pool)],
+        metrics: Annotated[Metrics, Depends(get_metrics)],
+    ):
+        self.settings, self.registry, self.store = settings, registry, store
+        self.pool, self.metrics = pool, metrics
+
+    def stage(self, name: str, t0: float) -> float:
+        t1 = time.perf_counter()
+        self.metrics.observe("lscnn_stage_seconds", name, t1 - t0)
+        return t1
+
+    # -- work run inside the pool ----------------------------------------
+    def parse(self, data: bytes, fmt: str | None, name: str | None) -> tuple[str, Shape]:
+        t0 = time.perf_counter()
+        kind = fmt or sniff_format(data, name)
+        shape = load_shape(data, kind, max_vertices=self.settings.max_vertices)
+        key = self.store.put(shape)
+        self.stage("parse", t0)
+        return key, shape
+
+    def describe(self, key: str, shape: Shape, model: Descriptor) -> NDArray[np.float32]:
+        cached = self.store.descriptors(key, model.name)
+        if cached is not None:
+            self.metrics.inc("lscnn_descriptor_cache_hits_total")
+            return cached
+        self.metrics.inc("lscnn_descriptor_cache_misses_total")
+        t0 = time.perf_counter()
+        if shape.n_vertices < model.settings.k + 1:
+            from lscnn.errors import TooFewVerticesError
+
+            raise TooFewVerticesError(
+                f"expected at least K + 1 = {model.settings.k + 1} vertices for model "
+                f"{model.name} (K = {model.settings.k}), got {shape.n_vertices}"
+            )
+        sshape = self.store.spectral(key, shape, model.settings)
+        t0 = self.stage("spectrum", t0)
+        desc = model.describe(sshape)
+        self.stage("descriptor", t0)
+        self.store.put_descriptors(key, model.name, desc)
+        return desc
+
+    async def shape(
+        self, file: UploadFile | None, shape_id: str | None, fmt: str | None, what: str = "file"
+    ) -> tuple[str, Shape]:
+        if (file is None) == (shape_id is None):
+            raise ApiError(
+                400,
+                "missing_input",
+                f"expected exactly one of {what} or its id, got "
+                + ("both" if file is not None else "neither"),
+            )
+        if fmt is not None and fmt not in SUPPORTED_FORMATS:
+            raise ApiError(
+                422, "bad_format", f"expected format in {SUPPORTED_FORMATS}, got {fmt!r}"
+            )
+        if shape_id is not None:
+            shape = self.store.get(shape_id)
+            if shape is None:
+                raise ApiError(404, "shape_not_found", f"no stored shape with id {shape_id!r}")
+            return shape_id, shape
+        assert file is not None
+        data = await file.read()
+        return await self.pool.run(self.parse, data, fmt, file.filename)
+
+
+def _respond(accept: str | None, payload: dict[str, Any], arr: NDArray[Any]) -> Response:
+    if wants(accept, NPY):
+        return Response(npy_bytes(arr), media_type=NPY)
+    return Response(json_bytes(payload), media_type=JSON)
+
+
+NPY_CONTENT = {"content": {JSON: {}, NPY: {"schema": {"type": "string", "format": "binary"}}}}
+
+FileField = Annotated[UploadFile | None, File(description="mesh or point cloud file")]
+IdField = Annotated[str | None, Form(description="id from POST /shapes instead of a file")]
+FormatField = Annotated[
+    str | None, Form(description=f"one of {SUPPORTED_FORMATS}; sniffed if absent")
+]
+ModelField = Annotated[str | None, Form(description="registered model; default lscnn2")]
+AcceptHeader = Annotated[str | None, Header()]
+
+
+@router.post(
+    "/descriptors",
+    response_model=DescriptorsOut,
+    responses={**ERRORS, 200: NPY_CONTENT},
+    summary="Dense descriptors of one shape ([N, Q]; JSON or .npy)",
+)
+async def descriptors(
+    core: Annotated[Core, Depends()],
+    file: FileField = None,
+    shape_id: IdField = None,
+    model: ModelField = None,
+    format: FormatField = None,
+    accept: AcceptHeader = None,
+) -> Response:
+    m = core.registry.get(model)
+    key, shape = await core.shape(file, shape_id, format)
+
+    def work() -> Response:
+        desc = core.describe(key, shape, m)
+        payload = {
+            "model": m.name,
+            "shape_id": key,
+            "n_vertices": shape.n_vertices,
+            "dim": int(desc.shape[1]),
+            "descriptors": desc.tolist() if not wants(accept, NPY) else [],
+        }
+        return _respond(accept, payload, desc)
+
+    return await core.pool.run(work)
+
+
+@router.post(
+    "/similarity",
+    response_model=SimilarityOut,
+    responses={**ERRORS, 200: {"content": {**NPY_CONTENT["content"], PLY: {}}}},
+    summary="Descriptor distance from given vertices to every vertex (JSON, .npy or PLY)",
+)
+async def similarity(
+    core: Annotated[Core, Depends()],
+    vertex: Annotated[list[int], Form(description="one or more vertex indices")],
+    file: FileField = None,
+    shape_id: IdField = None,
+    model: ModelField = None,
+    format: FormatField = None,
+    accept: AcceptHeader = None,
+) -> Response:
+    m = core.registry.get(model)
+    key, shape = await core.shape(file, shape_id, format)
+    n = shape.n_vertices
+    bad = [v for v in vertex if not 0 <= v < n]
+    if bad:
+        raise ApiError(
+            422, "vertex_out_of_range", f"expected vertex indices in [0, {n}), got {bad[:10]}"
+        )
+
+    def work() -> Response:
+        desc = core.describe(key, shape, m).astype(np.float64)
+        t0 = time.perf_counter()
+        dist = np.stack([np.linalg.norm(desc - desc[v], axis=1) for v in vertex])
+        dist = dist.astype(np.float32)
+        core.stage("match", t0)
+        if wants(accept, PLY):
+            return Response(ply_bytes(shape, dist[0].astype(np.float64)), media_type=PLY)
+        payload = {
+            "model": m.name,
+            "shape_id": key,
+            "n_vertices": n,
+            "vertex": list(vertex),
+            "distance": dist.tolist() if not wants(accept, NPY) else [],
+        }
+        return _respond(accept, payload, dist)
+
+    return await core.pool.run(work)
+
+
+@router.post(
+    "/correspond",
+    response_model=CorrespondOut,
+    responses={**ERRORS, 200: NPY_CONTENT},
+    summary="Dense correspondence source -> target (nearest neighbour or functional map)",
+)
+async def correspond(
+    core: Annotated[Core, Depends()],
+    source: FileField = None,
+    target: FileField = None,
+    source_id: IdField = None,
+    target_id: IdField = None,
+    model: ModelField = None,
+    method: Annotated[str, Form(description="nn or fmap")] = "fmap",
+    source_format: FormatField = None,
+    target_format: FormatField = None,
+    accept: AcceptHeader = None,
+) -> Response:
+    if method not in ("nn", "fmap"):
+        raise ApiError(422, "bad_method", f"expected method 'nn' or 'fmap', got {method!r}")
+    m = core.registry.get(model)
+    k1, s1 = await core.shape(source, source_id, source_format, "source")
+    k2, s2 = await core.shape(target, target_id, target_format, "target")
+
+    def work() -> Response:
+        from lscnn import fmap
+
+        d1 = core.describe(k1, s1, m)
+        d2 = core.describe(k2, s2, m)
+        t0 = time.perf_counter()
+        if method == "nn":
+            p2p_12 = fmap.nn_correspondence(d1, d2)
+        else:
+            sp1 = core.store.spectral(k1, s1, m.settings).spectrum
+            sp2 = core.store.spectral(k2, s2, m.settings).spectrum
+            p2p_12 = fmap.fmap_correspondence(
+                sp1,
+                d1,
+                sp2,
+                d2,
+                vertices1=s1.vertices,
+                faces1=None if s1.is_point_cloud else s1.faces,
+                vertices2=s2.vertices,
+                faces2=None if s2.is_point_cloud else s2.faces,
+            )
+        dist = np.linalg.norm(d1.astype(np.float64) - d2[p2p_12], axis=1)
+        core.stage("match", t0)
+        payload = {
+            "model": m.name,
+            "method": method,
+            "source_id": k1,
+            "target_id": k2,
+            "n_source": s1.n_vertices,
+            "n_target": s2.n_vertices,
+            "map": p2p_12.tolist() if not wants(accept, NPY) else [],
+            "distance": dist.astype(np.float32).tolist() if not wants(accept, NPY) else [],
+        }
+        return _respond(accept, payload, p2p_12.astype(np.int64))
+
+    return await core.pool.run(work)
+
+
+def _shape_out(key: str, shape: Shape) -> ShapeOut:
+    return ShapeOut(
+        shape_id=key,
+        n_vertices=shape.n_vertices,
+        n_faces=0 if shape.faces is None else int(shape.faces.shape[0]),
+        is_point_cloud=shape.is_point_cloud,
+    )
+
+
+@router.post(
+    "/shapes",
+    response_model=ShapeOut,
+    status_code=201,
+    responses=ERRORS,
+    summary="Store an upload; returns its content-hash id",
+)
+async def put_shape(
+    core: Annotated[Core, Depends()],
+    file: Annotated[UploadFile, File(description="mesh or point cloud file")],
+    format: FormatField = None,
+) -> ShapeOut:
+    key, shape = await core.shape(file, None, format)
+    return _shape_out(key, shape)
+
+
+@router.get("/shapes/{shape_id}", response_model=ShapeOut, responses=ERRORS)
+async def get_shape(core: Annotated[Core, Depends()], shape_id: str) -> ShapeOut:
+    shape = core.store.get(shape_id)
+    if shape is None:
+        raise ApiError(404, "shape_not_found", f"no stored shape with id {shape_id!r}")
+    return _shape_out(shape_id, shape)
+
+
+@router.delete("/shapes/{shape_id}", status_code=204, responses=ERRORS)
+async def delete_shape(core: Annotated[Core, Depends()], shape_id: str) -> Response:
+    if not core.store.delete(shape_id):
+        raise ApiError(404, "shape_not_found", f"no stored shape with id {shape_id!r}")
+    return Response(status_code=204)
+
+
+@router.get("/models", response_model=ModelsOut)
+async def models(registry: Annotated[ModelRegistry, Depends(get_registry)]) -> ModelsOut:
+    out = []
+    for name in registry.names():
+        info = registry.get(name).info()
+        out.append(ModelOut(**info, default=name == registry.default))
+    return ModelsOut(default=registry.default, models=out)
+
+
+@router.get("/healthz", response_model=Health)
+async def healthz() -> Health:
+    return Health(status="ok")
+
+
+@router.get("/readyz", response_model=Health, responses={503: {"model": Health}})
+async def readyz(request: Request) -> Any:
+    registry = getattr(request.app.state, "registry", None)
+    if registry is None:
+        return JSONResponse({"status": "starting", "models": []}, 503)
+    return Health(status="ready", models=registry.names())
+
+
+@router.get("/metrics", response_class=PlainTextResponse)
+async def metrics(request: Request) -> PlainTextResponse:
+    m: Metrics = request.app.state.metrics
+    store: ShapeStore = request.app.state.store
+    extra = (
+        "# TYPE lscnn_spectrum_cache_hits_total counter\n"
+        f"lscnn_spectrum_cache_hits_total {store.hits}\n"
+        "# TYPE lscnn_spectrum_cache_misses_total counter\n"
+        f"lscnn_spectrum_cache_misses_total {store.misses}\n"
+    )
+    return PlainTextResponse(m.render() + extra, media_type="text/plain; version=0.0.4")

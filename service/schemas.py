@@ -1,0 +1,67 @@
+"""Response models (they document the JSON bodies in openapi.yaml)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from pydantic import BaseModel, Field
+
+
+class ErrorBody(BaseModel):
+    error: str = Field(description="machine-readable code, e.g. too_many_vertices")
+    detail: str = Field(description="what was expected and what was found")
+
+
+class DescriptorsOut(BaseModel):
+    model: str
+    shape_id: str
+    n_vertices: int
+    dim: int
+    descriptors: list[list[float]] = Field(description="[N, Q] float32 values")
+
+
+class SimilarityOut(BaseModel):
+    model: str
+    shape_id: str
+    n_vertices: int
+    vertex: list[int]
+    distance: list[list[float]] = Field(
+        description="distance[j][i]: descriptor distance from vertex[j] to vertex i"
+    )
+
+
+class CorrespondOut(BaseModel):
+    model: str
+    method: str
+    source_id: str
+    target_id: str
+    n_source: int
+    n_target: int
+    map: list[int] = Field(description="map[i]: target vertex matched to source vertex i")
+    distance: list[float] = Field(description="descriptor distance of each matched pair")
+
+
+class ShapeOut(BaseModel):
+    shape_id: str
+    n_vertices: int
+    n_faces: int
+    is_point_cloud: bool
+
+
+class ModelOut(BaseModel):
+    name: str
+    kind: str
+    dim: int
+    k: int
+    default: bool
+    metadata: dict[str, Any]
+
+
+class ModelsOut(BaseModel):
+    default: str
+    models: list[ModelOut]
+
+
+class Health(BaseModel):
+    status: str
+    models: list[str] = []
