@@ -2,10 +2,20 @@
 
 A functional map (Ovsjanikov et al. 2012) is a small matrix that transports
 functions between two shapes written in their Laplace–Beltrami eigenbases.
-It is fitted to descriptors (descriptor preservation, Laplacian
-commutativity and, for triangle meshes, the orientation-preserving term of
-Ren, Poulenard, Wonka & Ovsjanikov, SIGGRAPH Asia 2018), refined with
-ZoomOut (Melzi et al. 2019) and turned into a vertex-to-vertex map.
+:func:`fit_functional_map` fits one to descriptors: descriptor preservation,
+Laplacian commutativity, commutativity with the descriptors' multiplication
+operators (Nogneng & Ovsjanikov 2017), for triangle meshes the
+orientation-preserving term of Ren, Poulenard, Wonka & Ovsjanikov
+(SIGGRAPH Asia 2018), and a soft orthogonality penalty ``||CᵀC - I||²``.
+:func:`zoomout` (Melzi et al. 2019) refines it while growing the basis and
+:func:`p2p_from_fmap` turns it into a vertex-to-vertex map;
+:func:`fmap_correspondence` runs the whole pipeline.
+
+The orthogonality penalty and the orthogonal ZoomOut assume that both
+shapes have the same total area (an area-preserving map then has an
+orthogonal functional map), as with the unit-area spectra of
+:class:`~lscnn.spectrum.SpectralShape`. On FAUST_r they lower the mean
+geodesic error of the pipeline several times (``benchmarks/fmap_faust_r.py``).
 
 Conventions
 -----------
@@ -47,6 +57,7 @@ Everything is computed in float64.
 from __future__ import annotations
 
 import logging
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Protocol
 
@@ -62,13 +73,19 @@ __all__ = [
     "fmap_correspondence",
     "fmap_from_p2p",
     "functional_map_energy",
+    "multiplication_operators",
     "nn_correspondence",
+    "normalize_descriptors",
     "orientation_operators",
     "p2p_from_fmap",
     "zoomout",
 ]
 
 log = logging.getLogger(__name__)
+
+#: Nearest neighbours use a k-d tree up to this dimension and brute force above
+#: (5000 × 5000 points: the tree is faster at 20 dimensions, 2-7× slower at 30-150).
+KDTREE_MAX_DIM = 24
 
 #: Above this basis size the orientation-aware fit uses conjugate gradients
 #: instead of a dense ``k² × k²`` Cholesky solve.
@@ -129,7 +146,9 @@ def _basis(
 def _evals(evals: ArrayLike, k: int, name: str) -> NDArray[np.float64]:
     ev = np.asarray(evals, dtype=np.float64)
     if ev.ndim != 1 or ev.shape[0] < k:
-        raise ValueError(f"expected evals{name} of shape (K,) with K >= {k}, got shape {ev.shape}")
+        raise ValueError(
+            f"expected evals{name} of shape (K,) with k <= K, got k = {k} and shape {ev.shape}"
+        )
     return ev[:k]
 
 
@@ -149,10 +168,48 @@ def _check_fmap(c: ArrayLike) -> NDArray[np.float64]:
 # --------------------------------------------------------------------------- descriptors
 
 
+def _column_norms(f: NDArray[np.float64], mass: NDArray[np.float64]) -> NDArray[np.float64]:
+    norms = np.sqrt(mass @ (f * f))
+    return np.where(norms > 0, norms, 1.0)
+
+
+def normalize_descriptors(mass: ArrayLike, desc: ArrayLike) -> NDArray[np.float64]:
+    """Centre every descriptor column and scale it to unit ``A``-norm.
+
+    ``f ↦ (f - f̄) / ||f - f̄||_A`` with ``f̄ = Σ mass f / Σ mass`` and
+    ``||g||_A² = Σ mass g²``. Most spectral descriptors (HKS, WKS) are
+    positive functions whose mean dwarfs their variation; centring keeps the
+    variation, which is what identifies points. Constant columns become zero.
+
+    Parameters
+    ----------
+    mass : (N,) float
+    desc : (N, Q) float
+
+    Returns
+    -------
+    desc : (N, Q) float64
+    """
+    m = np.asarray(mass, dtype=np.float64)
+    if m.ndim != 1:
+        raise ValueError(f"expected mass of shape (N,), got shape {m.shape}")
+    f = _matrix(desc, "desc", rows=m.shape[0])
+    raw = _column_norms(f, m)
+    f = f - (m @ f) / m.sum()
+    norms = _column_norms(f, m)
+    constant = norms <= 1e-10 * raw
+    f[:, constant] = 0.0
+    return f / np.where(constant, 1.0, norms)
+
+
 def descriptor_coefficients(
-    evecs: ArrayLike, mass: ArrayLike, desc: ArrayLike, k: int, *, normalize: bool = True
+    evecs: ArrayLike, mass: ArrayLike, desc: ArrayLike, k: int
 ) -> NDArray[np.float64]:
-    """Spectral coefficients ``Φᵀ A f`` of the descriptors.
+    """Spectral coefficients ``Φᵀ A f`` of the descriptors, as used in the fit.
+
+    The descriptors are normalised by :func:`normalize_descriptors`, and the
+    constant function of unit ``A``-norm is appended as a last column (so the
+    fit also maps constants to constants, which centring took out).
 
     Parameters
     ----------
@@ -162,26 +219,47 @@ def descriptor_coefficients(
     desc : (N, Q) float
     k : int
         Number of eigenvectors used.
-    normalize : bool
-        Scale every descriptor column to unit ``A``-norm first
-        (``Σ_i mass_i f_i² = 1``), so that no descriptor dominates by scale.
 
     Returns
     -------
-    coef : (k, Q) float64
+    coef : (k, Q + 1) float64
     """
     k = _check_k(k)
     phi, m = _basis(evecs, mass, k, "")
     assert m is not None
-    f = _matrix(desc, "desc", rows=phi.shape[0])
-    if normalize:
-        f = f / _column_norms(f, m)
+    f = normalize_descriptors(m, _matrix(desc, "desc", rows=phi.shape[0]))
+    f = np.column_stack([f, np.full(f.shape[0], 1.0 / np.sqrt(m.sum()))])
     return phi.T @ (m[:, None] * f)
 
 
-def _column_norms(f: NDArray[np.float64], mass: NDArray[np.float64]) -> NDArray[np.float64]:
-    norms = np.sqrt(mass @ (f * f))
-    return np.where(norms > 0, norms, 1.0)
+def multiplication_operators(
+    evecs: ArrayLike, mass: ArrayLike, desc: ArrayLike, k: int
+) -> NDArray[np.float64]:
+    """Multiplication operators ``g ↦ f g`` of the descriptors, reduced.
+
+    ``D_f = Φᵀ A diag(f) Φ`` for the descriptors normalised by
+    :func:`normalize_descriptors` (centring changes ``D_f`` by a multiple of
+    the identity, which commutes with every map). A map that preserves
+    ``f`` commutes with ``D_f`` (Nogneng & Ovsjanikov 2017).
+
+    Parameters
+    ----------
+    evecs : (N, K) float
+    mass : (N,) float
+    desc : (N, Q) float
+    k : int
+
+    Returns
+    -------
+    ops : (Q, k, k) float64
+        Symmetric.
+    """
+    k = _check_k(k)
+    phi, m = _basis(evecs, mass, k, "")
+    assert m is not None
+    f = normalize_descriptors(m, _matrix(desc, "desc", rows=phi.shape[0]))
+    weighted = phi * m[:, None]
+    return np.stack([weighted.T @ (f[:, q, None] * phi) for q in range(f.shape[1])])
 
 
 def orientation_operators(
@@ -198,9 +276,9 @@ def orientation_operators(
     the discretisation of ``∫ φ_a ⟨n × ∇f, ∇φ_b⟩ dA`` (equal to
     ``Φᵀ A O Φ`` with the operator averaged to vertices with barycentric
     area weights). On a closed mesh ``O_f`` is antisymmetric. The result is
-    invariant to uniform scaling of ``vertices`` at fixed ``evecs``, and the
-    operators of a sub-basis are the leading ``k' × k'`` blocks. Zero-area
-    faces are ignored.
+    invariant to uniform scaling of ``vertices`` at fixed ``evecs``, linear in
+    ``f``, and the operators of a sub-basis are the leading ``k' × k'``
+    blocks. Zero-area faces are ignored.
 
     Parameters
     ----------
@@ -259,18 +337,27 @@ def orientation_operators(
 
 
 @dataclass(frozen=True)
+class _Commutator:
+    """Term ``weight · Σ_p ||C O1_p - O2_p C||²``."""
+
+    name: str
+    o1: NDArray[np.float64]  # (P, k, k)
+    o2: NDArray[np.float64]  # (P, k, k)
+    weight: float  # already divided by P
+
+
+@dataclass(frozen=True)
 class _Problem:
     a: NDArray[np.float64]  # (k, Q) descriptor coefficients of shape 1
     b: NDArray[np.float64]  # (k, Q) of shape 2
     lap: NDArray[np.float64]  # (k, k) normalised (λ2_i - λ1_j)²
-    o1: NDArray[np.float64] | None  # (P, k, k), unit Frobenius norm each
-    o2: NDArray[np.float64] | None  # (P, k, k), sign applied (-O2 when reversing)
-    w_desc: float
+    w_desc: float  # already divided by Q
     w_lap: float
-    w_orient: float
+    terms: tuple[_Commutator, ...]
+    w_orth: float = 0.0
 
 
-def _normalized_ops(ops: ArrayLike, k: int, name: str) -> NDArray[np.float64]:
+def _unit_ops(ops: ArrayLike, k: int, name: str) -> NDArray[np.float64]:
     o = np.asarray(ops, dtype=np.float64)
     if o.ndim != 3 or o.shape[1] != o.shape[2] or o.shape[1] < k:
         raise ValueError(
@@ -279,6 +366,20 @@ def _normalized_ops(ops: ArrayLike, k: int, name: str) -> NDArray[np.float64]:
     o = o[:, :k, :k]
     norms = np.linalg.norm(o, axis=(1, 2))
     return o / np.where(norms > 0, norms, 1.0)[:, None, None]
+
+
+def _commutator(
+    name: str, ops: tuple[ArrayLike, ArrayLike], k: int, weight: float, sign: float
+) -> _Commutator:
+    if len(ops) != 2:
+        raise ValueError(f"expected {name} = (ops1, ops2), got {len(ops)} items")
+    o1 = _unit_ops(ops[0], k, f"{name}[0]")
+    o2 = _unit_ops(ops[1], k, f"{name}[1]")
+    if o1.shape[0] != o2.shape[0]:
+        raise ValueError(
+            f"expected as many {name} on both shapes, got {o1.shape[0]} and {o2.shape[0]}"
+        )
+    return _Commutator(name, o1, sign * o2, weight / max(o1.shape[0], 1))
 
 
 def _problem(
@@ -293,108 +394,181 @@ def _problem(
     k: int,
     w_desc: float,
     w_lap: float,
+    w_mult: float,
     w_orient: float,
+    w_orth: float,
     orient_ops: tuple[ArrayLike, ArrayLike] | None,
     orient_reversing: bool,
 ) -> _Problem:
     k = _check_k(k)
-    for name, w in (("w_desc", w_desc), ("w_lap", w_lap), ("w_orient", w_orient)):
+    weights = {
+        "w_desc": w_desc, "w_lap": w_lap, "w_mult": w_mult, "w_orient": w_orient, "w_orth": w_orth
+    }  # fmt: skip
+    for name, w in weights.items():
         if not np.isfinite(w) or w < 0:
             raise ValueError(f"expected {name} >= 0, got {w}")
     ev1, ev2 = _evals(evals1, k, "1"), _evals(evals2, k, "2")
-    a = descriptor_coefficients(evecs1, mass1, desc1, k)
-    b = descriptor_coefficients(evecs2, mass2, desc2, k)
+    phi1, m1 = _basis(evecs1, mass1, k, "1")
+    phi2, m2 = _basis(evecs2, mass2, k, "2")
+    assert m1 is not None and m2 is not None
+    f1 = _matrix(desc1, "desc1", rows=phi1.shape[0])
+    f2 = _matrix(desc2, "desc2", rows=phi2.shape[0])
+    a = descriptor_coefficients(phi1, m1, f1, k)
+    b = descriptor_coefficients(phi2, m2, f2, k)
     if a.shape[1] != b.shape[1]:
         raise ValueError(
-            f"expected the same number of descriptors on both shapes, got {a.shape[1]} and "
-            f"{b.shape[1]}"
+            f"expected the same number of descriptors on both shapes, got {a.shape[1] - 1} and "
+            f"{b.shape[1] - 1}"
         )
     lap = (ev2[:, None] - ev1[None, :]) ** 2
     scale = float(np.linalg.norm(lap))
     lap = lap / scale if scale > 0 else lap
-    o1 = o2 = None
+    terms = []
+    if w_mult > 0 and a.shape[1] > 1:
+        mult = (
+            multiplication_operators(phi1, m1, f1, k),
+            multiplication_operators(phi2, m2, f2, k),
+        )
+        terms.append(_commutator("mult_ops", mult, k, w_mult, 1.0))
     if orient_ops is not None and w_orient > 0:
-        if len(orient_ops) != 2:
-            raise ValueError(f"expected orient_ops = (ops1, ops2), got {len(orient_ops)} items")
-        o1 = _normalized_ops(orient_ops[0], k, "orient_ops[0]")
-        o2 = _normalized_ops(orient_ops[1], k, "orient_ops[1]")
-        if o1.shape[0] != o2.shape[0]:
-            raise ValueError(
-                f"expected as many orientation operators on both shapes, got {o1.shape[0]} and "
-                f"{o2.shape[0]}"
-            )
-        if orient_reversing:
-            o2 = -o2
-    return _Problem(a, b, lap, o1, o2, float(w_desc), float(w_lap), float(w_orient))
+        sign = -1.0 if orient_reversing else 1.0
+        terms.append(_commutator("orient_ops", orient_ops, k, w_orient, sign))
+    return _Problem(a, b, lap, w_desc / a.shape[1], float(w_lap), tuple(terms), float(w_orth))
 
 
 def _energy(pb: _Problem, c: NDArray[np.float64]) -> dict[str, float]:
-    q = pb.a.shape[1]
     out = {
-        "desc": pb.w_desc / q * float(np.sum((c @ pb.a - pb.b) ** 2)),
+        "desc": pb.w_desc * float(np.sum((c @ pb.a - pb.b) ** 2)),
         "lap": pb.w_lap * float(np.sum(pb.lap * c * c)),
+        "mult": 0.0,
         "orient": 0.0,
+        "orth": pb.w_orth * float(np.sum((c.T @ c - np.eye(c.shape[0])) ** 2)),
     }
-    if pb.o1 is not None and pb.o2 is not None:
-        res = c[None] @ pb.o1 - pb.o2 @ c[None]
-        out["orient"] = pb.w_orient / pb.o1.shape[0] * float(np.sum(res**2))
-    out["total"] = out["desc"] + out["lap"] + out["orient"]
+    for t in pb.terms:
+        res = c[None] @ t.o1 - t.o2 @ c[None]
+        out[t.name.removesuffix("_ops")] = t.weight * float(np.sum(res**2))
+    out["total"] = sum(out.values())
     return out
 
 
 def _solve(pb: _Problem) -> NDArray[np.float64]:
-    k, q = pb.a.shape
-    gram = pb.w_desc / q * (pb.a @ pb.a.T)  # (k, k)
-    rhs = pb.w_desc / q * (pb.b @ pb.a.T)  # row i: A b_i
-    if pb.o1 is None or pb.o2 is None:
+    """Minimise the quadratic part in closed form, then the full energy with L-BFGS."""
+    k = pb.a.shape[0]
+    gram = pb.w_desc * (pb.a @ pb.a.T)  # (k, k)
+    rhs = pb.w_desc * (pb.b @ pb.a.T)  # row i: A b_i
+    diag = pb.w_lap * pb.lap
+    hess: Callable[[NDArray[np.float64]], NDArray[np.float64]]
+    if not pb.terms:
         # decoupled rows: (w A Aᵀ + w_lap diag(lap[i])) c_i = w A b_i
-        systems = gram[None] + pb.w_lap * pb.lap[:, None, :] * np.eye(k)[None]
-        return np.linalg.solve(systems, rhs[:, :, None])[:, :, 0]
-    o1, o2 = pb.o1, pb.o2
-    wo = pb.w_orient / o1.shape[0]
-    # residual vec(C O1 - O2 C) = (I ⊗ O1ᵀ - O2 ⊗ I) vec(C) in row-major vec
-    s1 = wo * np.einsum("pij,pkj->ik", o1, o1)  # Σ O1 O1ᵀ
-    s2 = wo * np.einsum("pji,pjk->ik", o2, o2)  # Σ O2ᵀ O2
-    if k <= DENSE_SOLVE_MAX_K:
-        cross = (o2.reshape(-1, k * k).T @ o1.reshape(-1, k * k)).reshape(k, k, k, k)
-        cross = wo * cross.transpose(0, 2, 1, 3).reshape(k * k, k * k)  # Σ O2 ⊗ O1
-        eye = np.eye(k)
-        h = np.kron(eye, gram + s1) + np.kron(s2, eye) - cross - cross.T
-        h[np.diag_indices_from(h)] += pb.w_lap * pb.lap.ravel()
-        try:
-            x = sla.solve(h, rhs.ravel(), assume_a="pos")
-        except (np.linalg.LinAlgError, sla.LinAlgError):
-            x = sla.lstsq(h, rhs.ravel())[0]
-        return x.reshape(k, k)
-    return _solve_cg(pb, gram + s1, s2, rhs, wo)
+        systems = gram[None] + diag[:, None, :] * np.eye(k)[None]
+        c = np.asarray(np.linalg.solve(systems, rhs[:, :, None])[:, :, 0], dtype=np.float64)
+
+        def hess(x: NDArray[np.float64]) -> NDArray[np.float64]:
+            return (x.reshape(k, k) @ gram + diag * x.reshape(k, k)).ravel()
+
+    else:
+        # residual vec(C O1 - O2 C) = (I ⊗ O1ᵀ - O2 ⊗ I) vec(C) in row-major vec, so the
+        # normal equations hold I ⊗ Σ O1 O1ᵀ + Σ O2ᵀ O2 ⊗ I - Σ (O2 ⊗ O1 + O2ᵀ ⊗ O1ᵀ)
+        right = gram + sum(t.weight * np.einsum("pij,pkj->ik", t.o1, t.o1) for t in pb.terms)
+        left = np.asarray(sum(t.weight * np.einsum("pji,pjk->ik", t.o2, t.o2) for t in pb.terms))
+        if k <= DENSE_SOLVE_MAX_K:
+            h = _dense_hessian(pb, right, left, diag)
+            try:
+                x = sla.solve(h, rhs.ravel(), assume_a="pos")
+            except (np.linalg.LinAlgError, sla.LinAlgError):
+                x = sla.lstsq(h, rhs.ravel())[0]
+            c = x.reshape(k, k)
+
+            def hess(x: NDArray[np.float64]) -> NDArray[np.float64]:
+                return h @ x
+
+        else:
+            hess = _operator_hessian(pb, right, left, diag)
+            c = _solve_cg(pb, hess, rhs)
+    if pb.w_orth > 0:
+        c = _minimize_with_orth(c, hess, rhs, pb.w_orth)
+    return c
+
+
+def _dense_hessian(
+    pb: _Problem,
+    right: NDArray[np.float64],
+    left: NDArray[np.float64],
+    diag: NDArray[np.float64],
+) -> NDArray[np.float64]:
+    k = right.shape[0]
+    cross = np.zeros((k * k, k * k))
+    for t in pb.terms:
+        prod = t.o2.reshape(-1, k * k).T @ t.o1.reshape(-1, k * k)  # [(i, j), (k, l)]
+        cross += t.weight * prod.reshape(k, k, k, k).transpose(0, 2, 1, 3).reshape(k * k, k * k)
+    eye = np.eye(k)
+    h = np.kron(eye, right) + np.kron(left, eye) - cross - cross.T
+    h[np.diag_indices_from(h)] += diag.ravel()
+    return h
+
+
+def _operator_hessian(
+    pb: _Problem,
+    right: NDArray[np.float64],
+    left: NDArray[np.float64],
+    diag: NDArray[np.float64],
+) -> Callable[[NDArray[np.float64]], NDArray[np.float64]]:
+    k = right.shape[0]
+    pairs = [
+        (t.weight, t.o1, t.o2, t.o1.transpose(0, 2, 1), t.o2.transpose(0, 2, 1)) for t in pb.terms
+    ]
+
+    def apply(x: NDArray[np.float64]) -> NDArray[np.float64]:
+        c = x.reshape(k, k)
+        out = c @ right + left @ c + diag * c
+        for w, o1, o2, o1t, o2t in pairs:
+            out -= w * ((o2t @ c[None] @ o1).sum(axis=0) + (o2 @ c[None] @ o1t).sum(axis=0))
+        return out.ravel()
+
+    return apply
 
 
 def _solve_cg(
     pb: _Problem,
-    right: NDArray[np.float64],
-    left: NDArray[np.float64],
+    hess: Callable[[NDArray[np.float64]], NDArray[np.float64]],
     rhs: NDArray[np.float64],
-    wo: float,
 ) -> NDArray[np.float64]:
     import scipy.sparse.linalg as spla
 
-    assert pb.o1 is not None and pb.o2 is not None
-    o1, o2 = pb.o1, pb.o2
     k = rhs.shape[0]
-    o1t, o2t = o1.transpose(0, 2, 1), o2.transpose(0, 2, 1)
-    diag = pb.w_lap * pb.lap
-
-    def apply(x: NDArray[np.float64]) -> NDArray[np.float64]:
-        c = x.reshape(k, k)
-        cross = wo * ((o2t @ c[None] @ o1).sum(axis=0) + (o2 @ c[None] @ o1t).sum(axis=0))
-        return (c @ right + left @ c + diag * c - cross).ravel()
-
-    op = spla.LinearOperator((k * k, k * k), matvec=apply, dtype=np.float64)
-    x0 = _solve(_Problem(pb.a, pb.b, pb.lap, None, None, pb.w_desc, pb.w_lap, 0.0))
+    op = spla.LinearOperator((k * k, k * k), matvec=hess, dtype=np.float64)
+    x0 = _solve(_Problem(pb.a, pb.b, pb.lap, pb.w_desc, pb.w_lap, ()))
     x, info = spla.cg(op, rhs.ravel(), x0=x0.ravel(), rtol=1e-10, maxiter=20 * k)
     if info != 0:
         log.warning("fmap CG solve did not converge (info=%d)", info)
     return np.asarray(x).reshape(k, k)
+
+
+def _minimize_with_orth(
+    c0: NDArray[np.float64],
+    hess: Callable[[NDArray[np.float64]], NDArray[np.float64]],
+    rhs: NDArray[np.float64],
+    w_orth: float,
+) -> NDArray[np.float64]:
+    """L-BFGS on ``xᵀHx - 2 rhsᵀx + w_orth ||CᵀC - I||²`` (the energy up to a constant)."""
+    from scipy.optimize import minimize
+
+    k = c0.shape[0]
+    eye = np.eye(k)
+    r = rhs.ravel()
+
+    def fun(x: NDArray[np.float64]) -> tuple[float, NDArray[np.float64]]:
+        c = x.reshape(k, k)
+        hx = hess(x)
+        gap = c.T @ c - eye
+        value = float(x @ hx - 2.0 * r @ x + w_orth * np.sum(gap * gap))
+        grad = 2.0 * (hx - r) + 4.0 * w_orth * (c @ gap).ravel()
+        return value, grad
+
+    res = minimize(fun, c0.ravel(), jac=True, method="L-BFGS-B", options={"maxiter": 1000})
+    if not res.success:
+        log.debug("fmap L-BFGS stopped: %s", res.message)
+    return np.asarray(res.x).reshape(k, k)
 
 
 def fit_functional_map(
@@ -409,8 +583,10 @@ def fit_functional_map(
     *,
     k: int = 30,
     w_desc: float = 1.0,
-    w_lap: float = 1e-2,
-    w_orient: float = 1.0,
+    w_lap: float = 0.1,
+    w_mult: float = 1.0,
+    w_orient: float = 0.3,
+    w_orth: float = 0.1,
     orient_ops: tuple[ArrayLike, ArrayLike] | None = None,
     orient_reversing: bool = False,
 ) -> NDArray[np.float64]:
@@ -418,19 +594,25 @@ def fit_functional_map(
 
     Minimises
 
-    ``E(C) = w_desc/Q Σ_q ||C a_q - b_q||²
+    ``E(C) = w_desc/(Q+1) Σ_q ||C a_q - b_q||²
     + w_lap Σ_ij D_ij C_ij²
+    + w_mult/Q Σ_q ||C M1_q - M2_q C||²
     + w_orient/P Σ_p ||C O1_p - O2_p C||²``
 
-    with ``a_q = Φ1ᵀ A1 f1_q``, ``b_q = Φ2ᵀ A2 f2_q`` the coefficients of the
-    descriptors, each scaled to unit ``A``-norm on its shape
-    (:func:`descriptor_coefficients`); ``D_ij = (λ2_i - λ1_j)²`` divided by its
-    Frobenius norm (``||C Λ1 - Λ2 C||²``, scale-free); ``O1_p, O2_p`` the
-    orientation operators of the descriptors (:func:`orientation_operators`),
-    each divided by its Frobenius norm. Without the orientation term the
-    problem decouples into ``k`` systems of size ``k`` (one per row of
-    ``C``); with it, one SPD system of size ``k²`` is solved (dense Cholesky
-    for ``k <= 60``, conjugate gradients above).
+    where
+
+    * ``a_q = Φ1ᵀ A1 f1_q``, ``b_q = Φ2ᵀ A2 f2_q`` are the coefficients of the
+      descriptors, centred and scaled to unit ``A``-norm on their shape, plus
+      the unit constant function (:func:`descriptor_coefficients`);
+    * ``D_ij = (λ2_i - λ1_j)²`` divided by its Frobenius norm (Laplacian
+      commutativity ``||C Λ1 - Λ2 C||²``, scale-free);
+    * ``M_q`` are the descriptors' multiplication operators
+      (:func:`multiplication_operators`) and ``O_p`` the orientation operators
+      (:func:`orientation_operators`), each divided by its Frobenius norm.
+
+    Without operator terms the problem decouples into ``k`` systems of size
+    ``k`` (one per row of ``C``); with them one SPD system of size ``k²`` is
+    solved (dense Cholesky for ``k <= 60``, conjugate gradients above).
 
     Parameters
     ----------
@@ -445,7 +627,7 @@ def fit_functional_map(
         Descriptor ``q`` of shape 2 must correspond to descriptor ``q`` of shape 1.
     k : int
         Basis size on both shapes, ``k <= min(K1, K2)``.
-    w_desc, w_lap, w_orient : float
+    w_desc, w_lap, w_mult, w_orient : float
         Non-negative weights. ``w_orient`` is used only with ``orient_ops``.
     orient_ops : ((P, k1, k1), (P, k2, k2)) arrays, optional
         Orientation operators of shape 1 and 2 with ``k1, k2 >= k`` (the
@@ -460,7 +642,7 @@ def fit_functional_map(
     """
     pb = _problem(
         evals1, evecs1, mass1, desc1, evals2, evecs2, mass2, desc2,
-        k, w_desc, w_lap, w_orient, orient_ops, orient_reversing,
+        k, w_desc, w_lap, w_mult, w_orient, w_orth, orient_ops, orient_reversing,
     )  # fmt: skip
     return _solve(pb)
 
@@ -477,8 +659,10 @@ def functional_map_energy(
     desc2: ArrayLike,
     *,
     w_desc: float = 1.0,
-    w_lap: float = 1e-2,
-    w_orient: float = 1.0,
+    w_lap: float = 0.1,
+    w_mult: float = 1.0,
+    w_orient: float = 0.3,
+    w_orth: float = 0.1,
     orient_ops: tuple[ArrayLike, ArrayLike] | None = None,
     orient_reversing: bool = False,
 ) -> dict[str, float]:
@@ -489,12 +673,12 @@ def functional_map_energy(
     Returns
     -------
     energy : dict
-        ``desc``, ``lap``, ``orient`` (weighted terms) and their ``total``.
+        ``desc``, ``lap``, ``mult``, ``orient`` (weighted terms) and their ``total``.
     """
     c = _check_fmap(C_12)
     pb = _problem(
         evals1, evecs1, mass1, desc1, evals2, evecs2, mass2, desc2,
-        c.shape[0], w_desc, w_lap, w_orient, orient_ops, orient_reversing,
+        c.shape[0], w_desc, w_lap, w_mult, w_orient, w_orth, orient_ops, orient_reversing,
     )  # fmt: skip
     return _energy(pb, c)
 
@@ -502,13 +686,34 @@ def functional_map_energy(
 # --------------------------------------------------------------------------- point maps
 
 
+def _nearest(queries: NDArray[np.float64], points: NDArray[np.float64]) -> NDArray[np.int64]:
+    """Index of the nearest row of ``points`` for every row of ``queries``.
+
+    A k-d tree for up to :data:`KDTREE_MAX_DIM` dimensions, chunked brute force
+    (BLAS) above, where the tree degenerates into a slower linear scan.
+    """
+    if points.shape[1] <= KDTREE_MAX_DIM:
+        _, idx = cKDTree(points).query(queries, k=1)
+        return np.asarray(idx, dtype=np.int64)
+    sq = np.einsum("ij,ij->i", points, points)
+    out = np.empty(queries.shape[0], dtype=np.int64)
+    chunk = max(1, int(2**22 // max(points.shape[0], 1)))
+    half = 0.5 * sq
+    for start in range(0, queries.shape[0], chunk):
+        # argmin_j |q - p_j|² = argmin_j (|p_j|²/2 - q·p_j), in place on the product
+        prod = queries[start : start + chunk] @ points.T
+        np.subtract(half[None, :], prod, out=prod)
+        out[start : start + chunk] = np.argmin(prod, axis=1)
+    return out
+
+
 def p2p_from_fmap(C_12: ArrayLike, evecs1: ArrayLike, evecs2: ArrayLike) -> NDArray[np.int64]:
     """Point map of a functional map: nearest neighbours in the spectral embedding.
 
     Vertex ``j`` of shape 2 is matched to the vertex ``i`` of shape 1 whose
     row ``Φ1[i]`` is nearest to ``(Φ2 C_12)[j]`` (``Π_21 Φ1 ≈ Φ2 C_12``),
-    with a k-d tree over the ``k`` leading eigenvectors, ``k`` the size of
-    ``C_12``.
+    over the ``k`` leading eigenvectors, ``k`` the size of ``C_12`` (a k-d
+    tree for ``k <= 24``, blocked brute force above, which is faster there).
 
     Parameters
     ----------
@@ -525,8 +730,7 @@ def p2p_from_fmap(C_12: ArrayLike, evecs1: ArrayLike, evecs2: ArrayLike) -> NDAr
     k = c.shape[0]
     phi1, _ = _basis(evecs1, None, k, "1")
     phi2, _ = _basis(evecs2, None, k, "2")
-    _, idx = cKDTree(phi1).query(phi2 @ c, k=1)
-    return np.asarray(idx, dtype=np.int64)
+    return _nearest(phi2 @ c, phi1)
 
 
 def fmap_from_p2p(
@@ -565,7 +769,7 @@ def _fmap_from_p2p(
     mass2: NDArray[np.float64],
 ) -> NDArray[np.float64]:
     weighted = phi2.T * mass2[None, :]  # Φ2ᵀ A2
-    return np.linalg.solve(weighted @ phi2, weighted @ phi1[p2p_21])
+    return np.asarray(np.linalg.solve(weighted @ phi2, weighted @ phi1[p2p_21]), dtype=np.float64)
 
 
 def _check_p2p(p2p: ArrayLike, n_from: int, n_to: int, name: str) -> NDArray[np.int64]:
@@ -586,13 +790,17 @@ def zoomout(
     *,
     k_start: int | None = None,
     step: int = 1,
+    n_samples: int | None = None,
+    orthogonal: bool = False,
+    seed: int = 0,
 ) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
     """ZoomOut (Melzi et al. 2019): refine a functional map while growing its size.
 
     Starting from the leading ``k_start × k_start`` block of ``C_12``,
-    alternate ``p2p_21 = p2p_from_fmap(C)`` and ``C = Φ2⁺ Π_21 Φ1`` on ``k + step``
-    eigenvectors until the size reaches ``k_end``; the returned point map
-    comes from the final map.
+    alternate ``p2p_21 = p2p_from_fmap(C)`` and ``C = Φ2⁺ Π_21 Φ1`` (the
+    ``A2``-weighted least-squares fit of :func:`fmap_from_p2p`) on ``k + step``
+    eigenvectors until the size reaches ``k_end``. The returned point map
+    comes from the final map, on all vertices.
 
     Parameters
     ----------
@@ -606,6 +814,20 @@ def zoomout(
         Initial size, ``<= k0``; default ``k0``.
     step : int
         Growth of the basis per iteration (the last step may be shorter).
+    n_samples : int, optional
+        Run the iterations on this many vertices of shape 2 (drawn at random
+        without replacement, with probability proportional to ``mass``),
+        matched to all vertices of shape 1; the least-squares fit then
+        weights the samples by their mass. ``None`` (default) uses all
+        vertices. The final point map always covers every vertex.
+    orthogonal : bool
+        Replace every re-estimated map by the nearest orthogonal matrix
+        (``U Vᵀ`` of its SVD), the functional map of an area-preserving
+        correspondence between shapes of equal area. Not in the original
+        algorithm; on FAUST_r it lowers the error markedly (see
+        ``benchmarks/fmap_faust_r.py``).
+    seed : int
+        Seed of the sample draw.
 
     Returns
     -------
@@ -624,16 +846,25 @@ def zoomout(
     phi1, _ = _basis(evecs1, None, k_end, "1")
     phi2, m2 = _basis(evecs2, mass2, k_end, "2")
     assert m2 is not None
-    weighted = phi2.T * m2[None, :]  # Φ2ᵀ A2, (k_end, N2)
+    full1, full2 = phi1, phi2
+    if n_samples is not None:
+        n_samples = _check_k(n_samples, "n_samples")
+        rng = np.random.default_rng(seed)
+        if n_samples < phi2.shape[0]:
+            pick = rng.choice(phi2.shape[0], n_samples, replace=False, p=m2 / m2.sum())
+            phi2, m2 = phi2[pick], m2[pick]
+    weighted = phi2.T * m2[None, :]  # Φ2ᵀ A2, (k_end, n2)
     gram = weighted @ phi2
     c = c[:k0, :k0]
     k = k0
-    while True:
-        _, p2p = cKDTree(phi1[:, :k]).query(phi2[:, :k] @ c, k=1)
-        if k == k_end:
-            return c, np.asarray(p2p, dtype=np.int64)
+    while k < k_end:
+        p2p = _nearest(phi2[:, :k] @ c, phi1[:, :k])
         k = min(k + step, k_end)
-        c = np.linalg.solve(gram[:k, :k], weighted[:k] @ phi1[p2p, :k])
+        c = np.asarray(np.linalg.solve(gram[:k, :k], weighted[:k] @ phi1[p2p, :k]), np.float64)
+        if orthogonal:
+            u, _, vt = np.linalg.svd(c)
+            c = u @ vt
+    return c, _nearest(full2 @ c, full1)
 
 
 # --------------------------------------------------------------------------- one shot
@@ -704,12 +935,16 @@ def fmap_correspondence(
     faces2: ArrayLike | None = None,
     k_init: int = 30,
     k_final: int = 100,
-    step: int = 1,
+    step: int = 5,
+    n_samples: int | None = 1500,
+    orthogonal: bool = True,
     orientation: bool = True,
     orient_reversing: bool = False,
     w_desc: float = 1.0,
-    w_lap: float = 1e-2,
-    w_orient: float = 1.0,
+    w_lap: float = 0.1,
+    w_mult: float = 1.0,
+    w_orient: float = 0.3,
+    w_orth: float = 0.1,
 ) -> NDArray[np.int64]:
     """Vertex map from descriptors: functional map, ZoomOut, nearest neighbours.
 
@@ -735,11 +970,17 @@ def fmap_correspondence(
         skips ZoomOut).
     step : int
         ZoomOut basis growth per iteration.
+    n_samples : int, optional
+        Vertices of shape 1 sampled inside ZoomOut (:func:`zoomout` runs with
+        the shapes' roles swapped, to produce ``p2p_12``); ``None``: all.
+    orthogonal : bool
+        Orthogonal ZoomOut (see :func:`zoomout`); assumes shapes of equal
+        area, as with area-normalised spectra.
     orientation : bool
         Use the orientation-preserving term (meshes only).
     orient_reversing : bool
         Look for an orientation-reversing map instead (e.g. a left–right flip).
-    w_desc, w_lap, w_orient : float
+    w_desc, w_lap, w_mult, w_orient : float
         Weights of :func:`fit_functional_map`.
 
     Returns
@@ -765,8 +1006,17 @@ def fmap_correspondence(
     c_21 = fit_functional_map(
         spec2.evals, spec2.evecs, spec2.mass, desc2,
         spec1.evals, spec1.evecs, spec1.mass, desc1,
-        k=k_init, w_desc=w_desc, w_lap=w_lap, w_orient=w_orient,
+        k=k_init, w_desc=w_desc, w_lap=w_lap, w_mult=w_mult, w_orient=w_orient, w_orth=w_orth,
         orient_ops=ops, orient_reversing=orient_reversing,
     )  # fmt: skip
-    _, p2p_12 = zoomout(c_21, spec2.evecs, spec1.evecs, spec1.mass, k_final, step=step)
+    _, p2p_12 = zoomout(
+        c_21,
+        spec2.evecs,
+        spec1.evecs,
+        spec1.mass,
+        k_final,
+        step=step,
+        n_samples=n_samples,
+        orthogonal=orthogonal,
+    )
     return p2p_12

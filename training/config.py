@@ -11,7 +11,9 @@ Named configurations (``NAMED_CONFIGS``):
 ``fast``
     What fits this machine: K_out = 32 WFT output frequencies and 2048 vertex
     pairs per update (the WFT's inner products still run over all N
-    vertices), fewer updates. Every committed number says which config made it.
+    vertices), 3000 updates (validation peaks after 1000–2500). LSCNN2 takes
+    about 0.2 s per update on one core: about 11 minutes a run. Every
+    committed number says which config made it.
 ``tiny``
     CI's smoke run: a few updates on whatever data there is.
 """
@@ -50,7 +52,10 @@ class TrainConfig:
         shapes it would make the window a delta at λ = 0 (Case I), with no
         localisation at all.
     mu, margin : float
-        Loss trade-off μ and margin M of eq. 24–25.
+        Loss trade-off μ and margin M of eq. 24–25. The paper gives neither;
+        μ = 0.9 was chosen on the validation split (NN1, 1500 updates: val
+        score 0.30 at μ = 0.2, 0.41 at 0.5, 0.50 at 0.8, 0.53 at 0.9 and 0.95);
+        the margin only sets the descriptors' scale for the linear models.
     n_pairs : int or None
         Positive (and as many negative) pairs per update; None = all N.
     updates : int
@@ -73,10 +78,10 @@ class TrainConfig:
     k_out: int = 32
     window_m: int = 32
     window_sigma: float = 400.0
-    mu: float = 0.2
+    mu: float = 0.9
     margin: float = 1.0
     n_pairs: int | None = 2048
-    updates: int = 5000
+    updates: int = 3000
     lr: float = 1.0
     rho: float = 0.95
     eps: float = 1e-6

@@ -116,7 +116,7 @@ class Item:
     shape: Shape
     spectrum: Spectrum
     geovec: NDArray[np.float32]
-    t2v: NDArray[np.int64] | None = None
+    t2v: NDArray[np.int64]
     t2v_sym: NDArray[np.int64] | None = None
     extra: dict[str, object] = field(default_factory=dict)
 
@@ -183,7 +183,7 @@ def load_items(
         if ref.collection == "faust":
             if sid is None:
                 sid, sid_sym = sample_id(data_dir), faust_template_mirror(data_dir)
-            t2v: NDArray[np.int64] | None = sid
+            t2v: NDArray[np.int64] = sid
             t2v_sym: NDArray[np.int64] | None = sid_sym
         else:
             assert ref.vts is not None
@@ -211,8 +211,6 @@ def correspondence(a: Item, b: Item) -> tuple[NDArray[np.int64], NDArray[np.int6
     if a.ref.collection == "faust" and b.ref.collection == "faust":
         idx = np.arange(a.n_vertices)
         return idx, idx
-    if a.t2v is None or b.t2v is None:
-        raise ValueError(f"no ground truth between {a.ref.name} and {b.ref.name}")
     if a.t2v.shape != b.t2v.shape:
         raise ValueError(
             f"template sizes differ: {a.ref.name} {a.t2v.shape} vs {b.ref.name} {b.t2v.shape}"

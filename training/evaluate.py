@@ -93,11 +93,11 @@ def evaluate(
     from tqdm import tqdm
 
     rng = np.random.default_rng(seed)
-    t_size = items[0].t2v.shape[0]  # type: ignore[union-attr]
+    t_size = items[0].t2v.shape[0]
     pts = np.sort(rng.choice(t_size, size=n_points, replace=False))
     geo, geo_sym = [], []
     for it in tqdm(items, desc="geodesics", disable=not progress):
-        assert it.t2v is not None and it.t2v_sym is not None
+        assert it.t2v_sym is not None
         geo.append(geodesics_from(it, it.t2v[pts]))
         geo_sym.append(geodesics_from(it, it.t2v_sym[pts]))
     pairs = [(i, j) for i in range(len(items)) for j in range(i + 1, len(items))]

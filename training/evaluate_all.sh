@@ -4,6 +4,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ev() {  # TRAINSET TEST
   local set=$1 test=$2 m=()
+  local out="benchmarks/results/eval/${set}-trained__${test}.json"
+  # up to date already (newer than every checkpoint it reads): skip
+  if [ -f "$out" ] && [ -z "$(find runs/$set -name best.pt -newer "$out")" ]; then return; fi
   for model in osd nn1 lscnn1 lscnn2; do
     [ -f "runs/$set/$model/best.pt" ] && m+=("$model=runs/$set/$model/best.pt")
   done

@@ -131,8 +131,13 @@ def train(
     cache_dir: Path = CACHE_DIR,
     progress: bool = True,
     threads: int | None = None,
+    items: tuple[list[Item], list[Item]] | None = None,
 ) -> dict[str, Any]:
-    """Train one model; returns the final summary (also written to ``summary.json``)."""
+    """Train one model; returns the final summary (also written to ``summary.json``).
+
+    ``items`` = (train, val) preloaded shapes replaces the benchmark splits
+    (used by the tests on synthetic shapes).
+    """
     from tqdm import tqdm
 
     if threads:
@@ -141,11 +146,15 @@ def train(
     torch.manual_seed(cfg.seed)
     rng = np.random.default_rng(cfg.seed)
 
-    train_refs = [r for c in cfg.train_collections for r in split(c, "train")]
-    val_refs = split(cfg.val_collection, "val")
     t0 = time.perf_counter()
-    train_items = load_items(train_refs, cfg.spectral, cache_dir)
-    val_items = load_items(val_refs, cfg.spectral, cache_dir)
+    if items is None:
+        train_refs = [r for c in cfg.train_collections for r in split(c, "train")]
+        val_refs = split(cfg.val_collection, "val")
+        train_items = load_items(train_refs, cfg.spectral, cache_dir)
+        val_items = load_items(val_refs, cfg.spectral, cache_dir)
+    else:
+        train_items, val_items = items
+        train_refs, val_refs = [it.ref for it in train_items], [it.ref for it in val_items]
     log.info(
         "loaded %d train and %d val shapes in %.1fs",
         len(train_items),

@@ -1,0 +1,100 @@
+"""``/correspond`` quality on FAUST_r test pairs: ``nn`` against ``fmap``.
+
+Runs the code path of the route (registry model -> descriptors -> ``lscnn.fmap``)
+on all 190 pairs of the 20 FAUST_r test shapes, 1000 fixed template points per
+pair, heat-method geodesic errors on the unit-area target (units of
+sqrt(area)), and the share of left/right flips (error > 0.05 but within 0.05
+of the mirrored ground truth). Writes ``benchmarks/results/correspond_faust_r.json``.
+
+    python benchmarks/correspond_faust_r.py [--models lscnn2 wks] [--pairs 190]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def main() -> None:
+    from lscnn import fmap
+    from lscnn.registry import ModelRegistry
+    from lscnn.spectrum import SpectralShape, SpectrumCache
+    from training.data import CACHE_DIR, load_items, split
+    from training.geodesics import geodesics_from
+
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--models", nargs="+", default=["lscnn2", "wks"])
+    parser.add_argument("--pairs", type=int, default=190)
+    parser.add_argument("--points", type=int, default=1000)
+    parser.add_argument(
+        "--out", type=Path, default=ROOT / "benchmarks/results/correspond_faust_r.json"
+    )
+    args = parser.parse_args()
+    registry = ModelRegistry.discover()
+    items = load_items(split("faust_r", "test"), registry.get(args.models[0]).settings)
+    rng = np.random.default_rng(0)
+    pts = np.sort(rng.choice(items[0].t2v.shape[0], size=args.points, replace=False))
+    geo = [geodesics_from(it, it.t2v[pts]) for it in items]
+    geo_sym = []
+    for it in items:
+        assert it.t2v_sym is not None
+        geo_sym.append(geodesics_from(it, it.t2v_sym[pts]))
+    pairs = [(i, j) for i in range(len(items)) for j in range(i + 1, len(items))][: args.pairs]
+    results: dict[str, Any] = {}
+    for name in args.models:
+        model = registry.get(name)
+        cache = SpectrumCache(len(items), CACHE_DIR)  # the preprocessing cache
+        shapes = [SpectralShape(it.shape, model.settings, cache) for it in items]
+        desc = [model.describe(sh) for sh in shapes]
+        for method in ("nn", "fmap"):
+            errs, flips, times = [], [], []
+            for i, j in pairs:
+                t0 = time.perf_counter()
+                if method == "nn":
+                    p2p = fmap.nn_correspondence(desc[i], desc[j])
+                else:
+                    p2p = fmap.fmap_correspondence(
+                        shapes[i].spectrum,
+                        desc[i],
+                        shapes[j].spectrum,
+                        desc[j],
+                        vertices1=items[i].shape.vertices,
+                        faces1=items[i].shape.faces,
+                        vertices2=items[j].shape.vertices,
+                        faces2=items[j].shape.faces,
+                    )
+                times.append(time.perf_counter() - t0)
+                hit = p2p[items[i].t2v[pts]]
+                e = geo[j][np.arange(args.points), hit]
+                es = geo_sym[j][np.arange(args.points), hit]
+                errs.append(e)
+                flips.append((e > 0.05) & (es <= 0.05))
+            e_all = np.concatenate(errs)
+            results[f"{name}/{method}"] = {
+                "mean_geodesic_error": float(e_all.mean()),
+                "acc_r005": float(np.mean(e_all <= 0.05)),
+                "flip_share": float(np.mean(np.concatenate(flips))),
+                "median_seconds_per_pair": statistics.median(times),
+                "pairs": len(pairs),
+            }
+            print(name, method, {k: round(v, 4) for k, v in results[f"{name}/{method}"].items()})
+    report = {
+        "command": "python benchmarks/correspond_faust_r.py "
+        + " ".join(["--models", *args.models, "--pairs", str(args.pairs)]),
+        "protocol": "FAUST_r test, all pairs (i<j) of shapes 080-099, 1000 fixed template "
+        "points, heat-method geodesics on unit-area targets",
+        "results": results,
+    }
+    args.out.write_text(json.dumps(report, indent=2))
+
+
+if __name__ == "__main__":
+    main()

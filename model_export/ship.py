@@ -1,0 +1,117 @@
+"""Ship trained models: ONNX files, slim checkpoints and the model cards.
+
+    python -m model_export.ship --train-set faust_faust_r
+
+For each of osd, nn1, lscnn1, lscnn2 in ``runs/<train-set>/``: strip the
+checkpoint to config + weights + history (``models/checkpoints/<name>.pt``),
+export ``models/<name>.onnx`` with the evaluation numbers of
+``benchmarks/results/eval/<train-set>-trained__*.json`` in its metadata, and
+write ``models/README.md``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+from pathlib import Path
+
+import torch
+
+from lscnn.registry import OnnxDescriptor
+from model_export.export import ROOT, export
+
+MODELS = ("osd", "nn1", "lscnn1", "lscnn2")
+EVAL = ROOT / "benchmarks" / "results" / "eval"
+TESTS = {"faust": "FAUST test", "faust_r": "FAUST_r test", "scape_r": "SCAPE_r test"}
+
+
+def evaluations(train_set: str, model: str) -> dict[str, dict[str, float]]:
+    out = {}
+    for path in sorted(EVAL.glob(f"{train_set}-trained__*.json")):
+        rep = json.loads(path.read_text())
+        res = rep["results"].get(model)
+        if res is not None:
+            out[rep["test"]] = {
+                k: res[k] for k in ("acc_r005", "mean_geodesic_error", "cmc1", "eer", "flip_share")
+            }
+    return out
+
+
+def card(name: str, train_set: str, m: OnnxDescriptor) -> str:
+    meta = m.metadata
+    cfg = meta["config"]
+    val = meta.get("validation", {})
+    lines = [
+        f"## `{name}` ({m.kind}, Q = {m.dim})",
+        "",
+        f"* Trained on: {', '.join(cfg['train_collections'])} training split "
+        f"({len(meta['training_data']['train_shapes'])} shapes), validation split of "
+        f"{cfg['val_collection']} ({len(meta['training_data']['val_shapes'])} shapes), "
+        f"checkpoint selected at update {val.get('step')} of {cfg['updates']} "
+        f"(validation score {val.get('val_acc_r005_euclid', float('nan')):.3f}).",
+        f"* Config `{cfg['name']}`: K = {cfg['spectral']['k']}, M = {cfg['spectral']['bspline_m']}"
+        f" on {cfg['spectral']['bspline_interval']}, P = {cfg['p']}, K_out = {cfg['k_out']}, "
+        f"μ = {cfg['mu']}, margin = {cfg['margin']}, Adadelta; training took "
+        f"{(meta['training'].get('wall_clock_s') or 0) / 60:.1f} min on one CPU core.",
+        f"* Terms: {meta['training_data']['terms']}. The weights derive from these data: "
+        "research use only.",
+        f"* Weights SHA-256 `{meta['weights_sha256'][:16]}…`, lscnn {meta['lscnn_version']}.",
+        "",
+        "| test set | acc r<=0.05 | mean geodesic error | CMC@1 | EER | flips |",
+        "|---|---|---|---|---|---|",
+    ]
+    for test, r in meta.get("evaluation", {}).items():
+        lines.append(
+            f"| {TESTS.get(test, test)} | {r['acc_r005']:.3f} | {r['mean_geodesic_error']:.3f} | "
+            f"{r['cmc1']:.3f} | {r['eer']:.3f} | {r['flip_share']:.3f} |"
+        )
+    lines += [
+        "",
+        f"Rebuild: `bash training/reproduce.sh && python -m model_export.ship --train-set "
+        f"{train_set}`.",
+        "",
+    ]
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--train-set", default="faust_faust_r")
+    parser.add_argument("--runs", type=Path, default=ROOT / "runs")
+    args = parser.parse_args(argv)
+    logging.basicConfig(level=logging.INFO)
+    out_dir = ROOT / "models"
+    (out_dir / "checkpoints").mkdir(parents=True, exist_ok=True)
+    cards = []
+    for name in MODELS:
+        src = args.runs / args.train_set / name / "best.pt"
+        ck = torch.load(src, weights_only=False)
+        slim = {
+            k: ck[k]
+            for k in (
+                "config",
+                "state_dict",
+                "step",
+                "history",
+                "elapsed_s",
+                "train_shapes",
+                "val_shapes",
+            )
+        }
+        dst = out_dir / "checkpoints" / f"{name}.pt"
+        torch.save(slim, dst)
+        path = export(dst, out_dir / f"{name}.onnx", name, evaluations(args.train_set, name))
+        cards.append(card(name, args.train_set, OnnxDescriptor(path)))
+    header = (
+        "# Shipped models\n\nEach `.onnx` file is self-describing (`metadata_props`, see "
+        "`lscnn/registry.py`); `checkpoints/` holds the torch weights it was exported from. "
+        "Numbers: the training-side evaluator (`python -m training.evaluate`), 190 test pairs, "
+        "1000 template points each, heat-method geodesic errors in units of sqrt(area). "
+        f"Trained on `{args.train_set}`.\n\n"
+    )
+    (out_dir / "README.md").write_text(header + "\n".join(cards))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,334 @@
+"""Functional maps: fit, orientation operators, ZoomOut, point maps."""
+
+from __future__ import annotations
+
+import logging
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+import trimesh
+from conftest import bumpy, icosphere, needs_data
+from scipy.spatial import cKDTree
+
+from lscnn import fmap
+from lscnn.descriptors import wks
+from lscnn.shape import Shape
+from lscnn.spectrum import SpectralSettings, SpectralShape
+
+ST = SpectralSettings(k=40)
+
+
+def spectral(shape: Shape, k: int = 40) -> SpectralShape:
+    return SpectralShape(shape, SpectralSettings(k=k))
+
+
+def desc(spec: SpectralShape) -> np.ndarray:
+    return wks(spec.evals, spec.evecs, q=40)[:, ::2]
+
+
+def permuted(shape: Shape, seed: int = 1) -> tuple[Shape, np.ndarray]:
+    """A copy with vertex ``j`` = vertex ``perm[j]`` of ``shape``; returns it and ``gt_12``."""
+    n = shape.n_vertices
+    perm = np.random.default_rng(seed).permutation(n)
+    inv = np.argsort(perm)
+    assert shape.faces is not None
+    return Shape(shape.vertices[perm], inv[shape.faces]), inv
+
+
+def mirror_symmetric(subdivisions: int = 3, seed: int = 3) -> Shape:
+    """A bumpy ellipsoid whose only symmetry is the reflection x -> -x."""
+    s = icosphere(subdivisions)
+    unit = s.vertices
+    rng = np.random.default_rng(seed)
+    centres = rng.normal(size=(3, 3))
+    centres[:, 0] = np.abs(centres[:, 0]) + 0.3
+    centres /= np.linalg.norm(centres, axis=1, keepdims=True)
+    centres = np.vstack([centres, centres * [-1.0, 1.0, 1.0], [[0.0, 0.6, 0.8]]])
+    heights = np.concatenate([np.tile(rng.uniform(0.15, 0.3, size=3), 2), [0.2]])
+    r = np.ones(len(unit))
+    for c, h in zip(centres, heights, strict=True):
+        r += h * np.exp(-np.sum((unit - c) ** 2, axis=1) / 0.15)
+    return Shape(unit * [1.0, 0.8, 0.6] * r[:, None], s.faces)
+
+
+def reflection_permutation(shape: Shape) -> np.ndarray:
+    """``sigma[i]``: the vertex at the mirror image (x -> -x) of vertex i."""
+    dist, sigma = cKDTree(shape.vertices).query(shape.vertices * [-1.0, 1.0, 1.0])
+    assert dist.max() < 1e-9
+    return sigma
+
+
+def reflected(shape: Shape, *, keep_winding: bool = False) -> Shape:
+    """Mirror image in x; the face winding is reversed (normals stay outward) unless asked."""
+    assert shape.faces is not None
+    faces = shape.faces if keep_winding else shape.faces[:, ::-1].copy()
+    return Shape(shape.vertices * [-1.0, 1.0, 1.0], faces)
+
+
+@pytest.fixture(scope="module")
+def bumpy_spec() -> SpectralShape:
+    return spectral(bumpy(3))
+
+
+@pytest.fixture(scope="module")
+def symmetric_pair():
+    s = mirror_symmetric()
+    copy, gt = permuted(s, seed=5)
+    return spectral(s), spectral(copy), gt, gt[reflection_permutation(s)]
+
+
+# ----------------------------------------------------------------------------- exact cases
+
+
+@pytest.mark.parametrize("orientation", [True, False])
+def test_permuted_copy_recovers_the_permutation(bumpy_spec, orientation):
+    copy, gt_12 = permuted(bumpy_spec.shape)
+    spec2 = spectral(copy)
+    p2p_12 = fmap.fmap_correspondence(
+        bumpy_spec, desc(bumpy_spec), spec2, desc(spec2),
+        k_init=20, k_final=40, orientation=orientation,
+    )  # fmt: skip
+    assert p2p_12.shape == (bumpy_spec.shape.n_vertices,)
+    assert np.mean(p2p_12 == gt_12) > 0.99
+
+
+def test_identity_map_round_trip(bumpy_spec):
+    n, k = bumpy_spec.shape.n_vertices, 30
+    c = fmap.fmap_from_p2p(np.arange(n), bumpy_spec.evecs, bumpy_spec.evecs, bumpy_spec.mass, k)
+    np.testing.assert_allclose(c, np.eye(k), atol=1e-5)
+    np.testing.assert_array_equal(
+        fmap.p2p_from_fmap(np.eye(k), bumpy_spec.evecs, bumpy_spec.evecs), np.arange(n)
+    )
+
+
+def test_direction_conventions(bumpy_spec):
+    """C_12 maps coefficients on 1 to 2; p2p_from_fmap(C_12) is p2p_21."""
+    small = spectral(bumpy(2, seed=4), k=30)  # 162 vertices: a non-square correspondence
+    n1, n2 = bumpy_spec.shape.n_vertices, small.shape.n_vertices
+    d1, d2 = desc(bumpy_spec), desc(small)
+    c_12 = fmap.fit_functional_map(
+        bumpy_spec.evals, bumpy_spec.evecs, bumpy_spec.mass, d1,
+        small.evals, small.evecs, small.mass, d2, k=20,
+    )  # fmt: skip
+    p2p_21 = fmap.p2p_from_fmap(c_12, bumpy_spec.evecs, small.evecs)
+    assert p2p_21.shape == (n2,) and p2p_21.max() < n1
+    assert fmap.fmap_from_p2p(p2p_21, bumpy_spec.evecs, small.evecs, small.mass, 20).shape == (
+        20,
+        20,
+    )
+    p2p_12 = fmap.fmap_correspondence(bumpy_spec, d1, small, d2, k_init=20, k_final=30)
+    assert p2p_12.shape == (n1,) and p2p_12.max() < n2
+    assert fmap.nn_correspondence(d1, d2).shape == (n1,)
+
+
+# ----------------------------------------------------------------------------- orientation
+
+
+def test_orientation_operators_are_antisymmetric_and_scale_free(bumpy_spec):
+    s, d = bumpy_spec.shape, desc(bumpy_spec)
+    ops = fmap.orientation_operators(s.vertices, s.faces, bumpy_spec.evecs, d, 15)
+    assert ops.shape == (d.shape[1], 15, 15)
+    scale = np.abs(ops).max()
+    assert scale > 0
+    # ∫ φ_a <n × ∇f, ∇φ_b> = -∫ φ_b <n × ∇f, ∇φ_a> on a closed surface, exactly so discretely
+    np.testing.assert_allclose(ops, -ops.transpose(0, 2, 1), atol=1e-10 * scale)
+    scaled = fmap.orientation_operators(3.0 * s.vertices, s.faces, bumpy_spec.evecs, d, 15)
+    np.testing.assert_allclose(scaled, ops, atol=1e-10 * scale)
+    sub = fmap.orientation_operators(s.vertices, s.faces, bumpy_spec.evecs, d, 8)
+    np.testing.assert_allclose(sub, ops[:, :8, :8], atol=1e-12 * scale)
+
+
+def test_orientation_operators_flip_sign_under_reflection(bumpy_spec):
+    s = bumpy_spec.shape
+    mirror = spectral(reflected(s))  # same intrinsic geometry: same eigenbasis
+    np.testing.assert_allclose(mirror.evals, bumpy_spec.evals, rtol=1e-4)
+    ops = fmap.orientation_operators(s.vertices, s.faces, bumpy_spec.evecs, desc(bumpy_spec), 15)
+    m = mirror.shape
+    ops_m = fmap.orientation_operators(m.vertices, m.faces, mirror.evecs, desc(mirror), 15)
+    scale = np.abs(ops).max()
+    np.testing.assert_allclose(ops_m, -ops, atol=1e-3 * scale)
+    # reflecting without reversing the winding also flips the normals: no sign change
+    k = reflected(s, keep_winding=True)
+    ops_k = fmap.orientation_operators(k.vertices, k.faces, mirror.evecs, desc(mirror), 15)
+    np.testing.assert_allclose(ops_k, ops, atol=1e-3 * scale)
+
+
+def test_orientation_term_tells_a_map_from_its_mirror_image(symmetric_pair):
+    spec1, spec2, gt_direct, gt_mirror = symmetric_pair
+    assert np.mean(gt_direct == gt_mirror) < 0.1
+    d1, d2 = desc(spec1), desc(spec2)
+    k = 20
+    # the functional maps C_21 of the direct and of the mirrored point map
+    c_direct = fmap.fmap_from_p2p(gt_direct, spec2.evecs, spec1.evecs, spec1.mass, k)
+    c_mirror = fmap.fmap_from_p2p(gt_mirror, spec2.evecs, spec1.evecs, spec1.mass, k)
+    ops = tuple(
+        fmap.orientation_operators(s.shape.vertices, s.shape.faces, s.evecs, d, k)
+        for s, d in ((spec2, d2), (spec1, d1))
+    )
+    args = (spec2.evals, spec2.evecs, spec2.mass, d2, spec1.evals, spec1.evecs, spec1.mass, d1)
+    e_direct = fmap.functional_map_energy(c_direct, *args, orient_ops=ops)
+    e_mirror = fmap.functional_map_energy(c_mirror, *args, orient_ops=ops)
+    intrinsic = ("desc", "lap", "mult", "orth")
+    # intrinsic terms cannot tell them apart ...
+    for term in intrinsic:
+        assert e_mirror[term] == pytest.approx(e_direct[term], rel=0.05, abs=1e-6)
+    # ... the orientation term can, and its reversed form prefers the mirror image
+    assert e_mirror["orient"] > 100 * e_direct["orient"]
+    e_rev = fmap.functional_map_energy(c_mirror, *args, orient_ops=ops, orient_reversing=True)
+    assert e_rev["orient"] < e_mirror["orient"] / 100
+
+    def accuracy(p2p, gt):
+        return np.mean(p2p == gt)
+
+    common = {"k_init": k, "k_final": 40}
+    direct = fmap.fmap_correspondence(spec1, d1, spec2, d2, **common)
+    assert accuracy(direct, gt_direct) > 0.95
+    mirror = fmap.fmap_correspondence(spec1, d1, spec2, d2, orient_reversing=True, **common)
+    assert accuracy(mirror, gt_mirror) > 0.95
+
+
+# ----------------------------------------------------------------------------- fit and ZoomOut
+
+
+def test_fit_is_a_minimum_of_the_energy(bumpy_spec, monkeypatch):
+    s = bumpy_spec.shape
+    d1 = desc(bumpy_spec)
+    rng = np.random.default_rng(0)
+    d2 = d1 * (1 + 0.05 * rng.normal(size=d1.shape))
+    k = 12
+    ops = fmap.orientation_operators(s.vertices, s.faces, bumpy_spec.evecs, d1, k)
+    ops2 = fmap.orientation_operators(s.vertices, s.faces, bumpy_spec.evecs, d2, k)
+    sp = (bumpy_spec.evals, bumpy_spec.evecs, bumpy_spec.mass)
+    args = (*sp, d1, *sp, d2)
+    for kw in ({"w_orth": 0.0}, {"w_orth": 0.0, "orient_ops": (ops, ops2)}, {}):
+        kwargs = {"orient_ops": (ops, ops2)} | kw
+        c = fmap.fit_functional_map(*args, k=k, **kwargs)
+        e0 = fmap.functional_map_energy(c, *args, **kwargs)["total"]
+        for _ in range(10):
+            dc = 1e-3 * rng.normal(size=c.shape)
+            assert fmap.functional_map_energy(c + dc, *args, **kwargs)["total"] >= e0 - 1e-12
+    # the conjugate-gradient path (large k) solves the same system
+    kwargs = {"orient_ops": (ops, ops2), "w_orth": 0.0}
+    dense = fmap.fit_functional_map(*args, k=k, **kwargs)
+    monkeypatch.setattr(fmap, "DENSE_SOLVE_MAX_K", 0)
+    np.testing.assert_allclose(fmap.fit_functional_map(*args, k=k, **kwargs), dense, atol=1e-6)
+
+
+def test_zoomout_does_not_increase_the_error_on_a_near_isometric_pair(bumpy_spec):
+    s = bumpy_spec.shape
+    v = s.vertices
+    bent = v + 0.05 * np.stack([np.sin(2 * v[:, 1]), np.zeros(len(v)), np.cos(2 * v[:, 0])], 1)
+    copy, gt_12 = permuted(Shape(bent, s.faces), seed=7)
+    spec2 = spectral(copy)
+    d1, d2 = desc(bumpy_spec), desc(spec2)
+    area = float(trimesh.Trimesh(copy.vertices, copy.faces, process=False).area)
+
+    def error(p2p_12):
+        return np.mean(np.linalg.norm(copy.vertices[p2p_12] - copy.vertices[gt_12], axis=1))
+
+    c_21 = fmap.fit_functional_map(
+        spec2.evals, spec2.evecs, spec2.mass, d2,
+        bumpy_spec.evals, bumpy_spec.evecs, bumpy_spec.mass, d1, k=10,
+    )  # fmt: skip
+    before = error(fmap.p2p_from_fmap(c_21, spec2.evecs, bumpy_spec.evecs))
+    for kw in ({}, {"orthogonal": True}, {"n_samples": 300, "step": 5}):
+        c, p2p_12 = fmap.zoomout(c_21, spec2.evecs, bumpy_spec.evecs, bumpy_spec.mass, 40, **kw)
+        assert c.shape == (40, 40)
+        after = error(p2p_12)
+        assert after <= before
+        assert after < 0.02 * np.sqrt(area)
+
+
+def test_point_clouds_skip_the_orientation_term(bumpy_spec, caplog):
+    copy, gt_12 = permuted(bumpy_spec.shape)
+    spec2 = spectral(copy)
+    # bare spectra: no faces to build orientation operators from
+    bare1 = SimpleNamespace(evals=bumpy_spec.evals, evecs=bumpy_spec.evecs, mass=bumpy_spec.mass)
+    bare2 = SimpleNamespace(evals=spec2.evals, evecs=spec2.evecs, mass=spec2.mass)
+    with caplog.at_level(logging.INFO, logger="lscnn.fmap"):
+        p2p = fmap.fmap_correspondence(
+            bare1, desc(bumpy_spec), bare2, desc(spec2), k_init=20, k_final=40
+        )
+    assert "skipping the orientation term" in caplog.text
+    assert np.mean(p2p == gt_12) > 0.99
+
+
+def test_nn_correspondence(bumpy_spec):
+    d = desc(bumpy_spec)
+    np.testing.assert_array_equal(fmap.nn_correspondence(d, d), np.arange(len(d)))
+    m = bumpy_spec.mass
+    np.testing.assert_array_equal(
+        fmap.nn_correspondence(d, 3.0 * d, mass1=m, mass2=m), np.arange(len(d))
+    )
+
+
+# ----------------------------------------------------------------------------- validation
+
+
+def test_input_validation(bumpy_spec):
+    e, v, m = bumpy_spec.evals, bumpy_spec.evecs, bumpy_spec.mass
+    d = desc(bumpy_spec)
+    s = bumpy_spec.shape
+    with pytest.raises(ValueError, match="same number of descriptors"):
+        fmap.fit_functional_map(e, v, m, d, e, v, m, d[:, :3])
+    with pytest.raises(ValueError, match="k <= K"):
+        fmap.fit_functional_map(e, v, m, d, e, v, m, d, k=41)
+    with pytest.raises(ValueError, match="positive int"):
+        fmap.fit_functional_map(e, v, m, d, e, v, m, d, k=0)
+    with pytest.raises(ValueError, match="w_lap >= 0"):
+        fmap.fit_functional_map(e, v, m, d, e, v, m, d, w_lap=-1.0)
+    with pytest.raises(ValueError, match="mass1 of shape"):
+        fmap.fit_functional_map(e, v, m[:-1], d, e, v, m, d)
+    with pytest.raises(ValueError, match="desc"):
+        fmap.fit_functional_map(e, v, m, d[:-1], e, v, m, d)
+    with pytest.raises(ValueError, match="finite"):
+        fmap.fit_functional_map(e, v, m, np.full_like(d, np.nan), e, v, m, d)
+    ops = fmap.orientation_operators(s.vertices, s.faces, v, d, 10)
+    with pytest.raises(ValueError, match="k' >= k"):
+        fmap.fit_functional_map(e, v, m, d, e, v, m, d, k=20, orient_ops=(ops, ops))
+    with pytest.raises(ValueError, match="as many orient_ops"):
+        fmap.fit_functional_map(e, v, m, d, e, v, m, d, k=10, orient_ops=(ops, ops[:2]))
+    with pytest.raises(ValueError, match="square functional map"):
+        fmap.p2p_from_fmap(np.zeros((3, 4)), v, v)
+    with pytest.raises(ValueError, match=r"p2p_21 values in \[0, 642\)"):
+        fmap.fmap_from_p2p(np.full(len(m), 642), v, v, m, 10)
+    with pytest.raises(ValueError, match="p2p_21 of shape"):
+        fmap.fmap_from_p2p(np.zeros(5, dtype=int), v, v, m, 10)
+    with pytest.raises(ValueError, match="k_end >= k_start"):
+        fmap.zoomout(np.eye(20), v, v, m, 10)
+    with pytest.raises(ValueError, match="k_start <= 20"):
+        fmap.zoomout(np.eye(20), v, v, m, 30, k_start=25)
+    with pytest.raises(ValueError, match="faces of shape"):
+        fmap.orientation_operators(s.vertices, s.faces[:, :2], v, d, 10)
+    with pytest.raises(ValueError, match="face indices"):
+        fmap.orientation_operators(s.vertices, s.faces + len(m), v, d, 10)
+    with pytest.raises(ValueError, match="both mass1 and mass2"):
+        fmap.nn_correspondence(d, d, mass1=m)
+    with pytest.raises(ValueError, match="k_final >= k_init"):
+        fmap.fmap_correspondence(bumpy_spec, d, bumpy_spec, d, k_init=30, k_final=20)
+
+
+# ----------------------------------------------------------------------------- benchmark data
+
+
+def test_faust_r_pair_geodesic_error():
+    """tr_reg_080 -> tr_reg_081 (same subject): mean error well below 0.05 sqrt(area)."""
+    import potpourri3d as pp3d
+
+    from lscnn.groundtruth import read_vts
+    from lscnn.io import load_shape
+
+    root = needs_data("FAUST_r")
+    names = ("tr_reg_080", "tr_reg_081")
+    specs = [spectral(load_shape(root / "off" / f"{n}.off"), k=100) for n in names]
+    gts = [read_vts(root / "corres" / f"{n}.vts") for n in names]
+    d1, d2 = (wks(s.evals, s.evecs, q=100)[:, ::5] for s in specs)
+    p2p_12 = fmap.fmap_correspondence(specs[0], d1, specs[1], d2)
+    two = specs[1]
+    solver = pp3d.MeshHeatMethodDistanceSolver(
+        two.shape.vertices * two.spectrum.scale, two.shape.faces
+    )
+    points = np.arange(0, len(gts[0]), 25)  # 200 of the 5000 template points
+    err = [solver.compute_distance(int(gts[1][t]))[p2p_12[gts[0][t]]] for t in points]
+    assert np.mean(err) < 0.04

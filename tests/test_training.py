@@ -1,0 +1,136 @@
+"""Training side: torch twins of the core's maths, the loss, and a smoke run
+with checkpoint/resume on synthetic shapes (no benchmark data needed)."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+torch = pytest.importorskip("torch")
+
+from conftest import bumpy, needs_data  # noqa: E402
+
+from lscnn.bspline import bspline_basis  # noqa: E402
+from lscnn.spectrum import SpectralSettings, SpectralShape  # noqa: E402
+from lscnn.wft import wft  # noqa: E402
+from training.config import NAMED_CONFIGS, TrainConfig, named_config  # noqa: E402
+from training.data import Item, ShapeRef  # noqa: E402
+from training.models import BSplineBasis, build_model, wft_torch  # noqa: E402
+from training.train import siamese_loss, train  # noqa: E402
+
+
+def test_torch_wft_matches_numpy_wft():
+    """float64: agreement to 1e-10 relative; float32 (as trained): 1e-4."""
+    s = SpectralShape(bumpy(3), SpectralSettings(k=60))
+    rng = np.random.default_rng(0)
+    f = rng.normal(size=(s.shape.n_vertices, 5))
+    windows = rng.uniform(size=(5, 60))
+    pts = rng.choice(s.shape.n_vertices, 50, replace=False)
+    ref = wft(f, s.evecs, s.mass, windows, k_out=12, points=pts)
+    for dtype, tol in ((torch.float64, 1e-10), (torch.float32, 1e-4)):
+        got = wft_torch(
+            torch.tensor(f, dtype=dtype),
+            torch.tensor(s.evecs, dtype=dtype),
+            torch.tensor(s.mass, dtype=dtype),
+            torch.tensor(windows, dtype=dtype),
+            12,
+            torch.tensor(pts),
+        ).numpy()
+        assert np.abs(got - ref).max() < tol * np.abs(ref).max(), dtype
+
+
+def test_torch_bspline_matches_scipy():
+    """Knots are float32 constants in the graph: agreement to 5e-6 (measured
+    1.2e-6 with float64 inputs, 4.9e-6 with float32 inputs)."""
+    x = np.concatenate([np.linspace(-10, 4600, 3001), [0.0, 4500.0]])
+    ref = bspline_basis(x, 32, (0.0, 4500.0))
+    basis = BSplineBasis(32, (0.0, 4500.0))
+    got = basis(torch.tensor(x, dtype=torch.float64)).numpy()
+    np.testing.assert_allclose(got, ref, atol=5e-6)
+    got32 = basis(torch.tensor(x, dtype=torch.float32)).numpy()
+    np.testing.assert_allclose(got32, ref, atol=1e-5)
+    assert np.all(got[(x < 0) | (x > 4500)] == 0)
+
+
+def test_siamese_loss_is_eq_24_25():
+    f = torch.tensor([[0.0, 0.0], [1.0, 0.0]])
+    pos = torch.tensor([[0.0, 1.0], [1.0, 0.0]])  # squared distances 1, 0
+    neg = torch.tensor([[0.5, 0.0], [1.0, 3.0]])  # squared distances 0.25, 9
+    loss, lp, ln = siamese_loss(f, pos, neg, mu=0.25, margin=1.0)
+    assert float(lp) == pytest.approx(0.5)
+    assert float(ln) == pytest.approx((0.75 + 0.0) / 2)
+    assert float(loss) == pytest.approx(0.75 * 0.5 + 0.25 * 0.375)
+
+
+def test_lscnn2_initial_windows_are_lscnn1_gaussian():
+    cfg = named_config("fast", model="lscnn2")
+    m2, m1 = build_model(cfg), build_model(replace(cfg, model="lscnn1"))
+    ev = torch.linspace(0, 4400, 300)
+    g2, g1 = m2.windows(ev).detach(), m1.windows(ev)
+    assert torch.abs(g2 - g1).max() < 0.02
+
+
+def test_named_configs_roundtrip():
+    for cfg in NAMED_CONFIGS.values():
+        assert TrainConfig.from_dict(cfg.to_dict()) == cfg
+
+
+def _synthetic_items(n: int, k: int) -> list[Item]:
+    """Bumpy spheres in different random 'poses' (smooth random deformations)
+    sharing one mesh, so vertex i corresponds to vertex i."""
+    base = bumpy(3, seed=0)
+    items = []
+    for i in range(n):
+        rng = np.random.default_rng(100 + i)
+        v = base.vertices * (1.0 + 0.05 * np.sin(base.vertices @ rng.normal(size=(3, 1))))
+        from lscnn.shape import Shape
+
+        sh = SpectralShape(Shape(v, base.faces), SpectralSettings(k=k))
+        ref = ShapeRef("faust", f"tr_reg_{i:03d}", Path("synthetic"))
+        items.append(Item(ref, sh.shape, sh.spectrum, sh.geometry_vectors, np.arange(642)))
+    return items
+
+
+def test_smoke_training_improves_and_resumes_identically(tmp_path):
+    cfg = named_config(
+        "tiny", model="lscnn2", spectral=SpectralSettings(k=40), updates=6, val_every=3
+    )
+    items = _synthetic_items(4, 40)
+    data = (items[:3], items[3:] + items[:1])
+    full = train(cfg, tmp_path / "full", items=data, progress=False)
+    assert full["steps"] == 6 and len(full["history"]) == 2
+    ck = torch.load(tmp_path / "full" / "last.pt", weights_only=False)
+    assert TrainConfig.from_dict(ck["config"]) == cfg and ck["step"] == 6
+    assert (tmp_path / "full" / "best.pt").exists()
+    # stop at 3, resume to 6: the same weights as the straight run
+    half = replace(cfg, updates=3)
+    train(half, tmp_path / "half", items=data, progress=False)
+    part = torch.load(tmp_path / "half" / "last.pt", weights_only=False)
+    part["config"] = cfg.to_dict()
+    torch.save(part, tmp_path / "half" / "last.pt")
+    train(cfg, tmp_path / "half", items=data, progress=False, resume=tmp_path / "half" / "last.pt")
+    resumed = torch.load(tmp_path / "half" / "last.pt", weights_only=False)
+    for key, value in ck["state_dict"].items():
+        torch.testing.assert_close(resumed["state_dict"][key], value, rtol=0, atol=1e-6)
+    with pytest.raises(ValueError, match="another config"):
+        train(
+            replace(cfg, mu=0.5),
+            tmp_path / "x",
+            items=data,
+            progress=False,
+            resume=tmp_path / "full" / "last.pt",
+        )
+
+
+def test_smoke_training_on_benchmark_data(tmp_path):
+    """CI's smoke run on the real splits (skips without ../shared/data)."""
+    needs_data("FAUST", "off", "tr_reg_000.off")
+    from training.data import CACHE_DIR
+
+    cfg = named_config("tiny", model="nn1", updates=4, val_every=2)
+    summary = train(cfg, tmp_path / "run", cache_dir=CACHE_DIR, progress=False)
+    assert summary["steps"] == 4
+    assert 0.0 <= summary["best_val_acc_r005_euclid"] <= 1.0
