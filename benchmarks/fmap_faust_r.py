@@ -22,6 +22,14 @@ descriptors.
 
     python benchmarks/fmap_faust_r.py [--pairs 24] [--out results.json]
 
+Measured (all 24 pairs, defaults of ``fmap_correspondence``; 2 CPU cores shared with
+two training runs, ``OPENBLAS_NUM_THREADS=1``)::
+
+    method        mean    median  acc@0.05  flips   s/pair
+    nn            0.2138  0.0644  0.474     0.261   0.03
+    fmap          0.0845  0.0343  0.780     0.111   0.44
+    fmap+orient   0.0416  0.0166  0.896     0.013   0.48
+
 Spectra and geodesic distance matrices are cached under ``.cache/fmap_faust_r``.
 Set ``OPENBLAS_NUM_THREADS=1`` on a machine whose cores are busy: multithreaded
 BLAS then spins and small dense solves get 50-100× slower.

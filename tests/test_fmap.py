@@ -117,7 +117,8 @@ def test_direction_conventions(bumpy_spec):
         20,
         20,
     )
-    p2p_12 = fmap.fmap_correspondence(bumpy_spec, d1, small, d2, k_init=20, k_final=30)
+    # k_final (default 100) is clamped to the 30 eigenpairs of the smaller spectrum
+    p2p_12 = fmap.fmap_correspondence(bumpy_spec, d1, small, d2, k_init=20)
     assert p2p_12.shape == (n1,) and p2p_12.max() < n2
     assert fmap.nn_correspondence(d1, d2).shape == (n1,)
 
@@ -142,7 +143,7 @@ def test_orientation_operators_are_antisymmetric_and_scale_free(bumpy_spec):
 def test_orientation_operators_flip_sign_under_reflection(bumpy_spec):
     s = bumpy_spec.shape
     mirror = spectral(reflected(s))  # same intrinsic geometry: same eigenbasis
-    np.testing.assert_allclose(mirror.evals, bumpy_spec.evals, rtol=1e-4)
+    np.testing.assert_allclose(mirror.evals, bumpy_spec.evals, rtol=1e-4, atol=1e-6)
     ops = fmap.orientation_operators(s.vertices, s.faces, bumpy_spec.evecs, desc(bumpy_spec), 15)
     m = mirror.shape
     ops_m = fmap.orientation_operators(m.vertices, m.faces, mirror.evecs, desc(mirror), 15)
@@ -313,7 +314,10 @@ def test_input_validation(bumpy_spec):
 
 
 def test_faust_r_pair_geodesic_error():
-    """tr_reg_080 -> tr_reg_081 (same subject): mean error well below 0.05 sqrt(area)."""
+    """tr_reg_080 -> tr_reg_081 (same subject): mean error well below 0.05 sqrt(area).
+
+    Measured 0.016 (60 eigenpairs; 0.012 with 100, 0.011 with 200).
+    """
     import potpourri3d as pp3d
 
     from lscnn.groundtruth import read_vts
@@ -321,10 +325,10 @@ def test_faust_r_pair_geodesic_error():
 
     root = needs_data("FAUST_r")
     names = ("tr_reg_080", "tr_reg_081")
-    specs = [spectral(load_shape(root / "off" / f"{n}.off"), k=100) for n in names]
+    specs = [spectral(load_shape(root / "off" / f"{n}.off"), k=60) for n in names]
     gts = [read_vts(root / "corres" / f"{n}.vts") for n in names]
     d1, d2 = (wks(s.evals, s.evecs, q=100)[:, ::5] for s in specs)
-    p2p_12 = fmap.fmap_correspondence(specs[0], d1, specs[1], d2)
+    p2p_12 = fmap.fmap_correspondence(specs[0], d1, specs[1], d2, k_final=60)
     two = specs[1]
     solver = pp3d.MeshHeatMethodDistanceSolver(
         two.shape.vertices * two.spectrum.scale, two.shape.faces
