@@ -61,11 +61,12 @@ def main() -> None:
                 if method == "nn":
                     p2p = fmap.nn_correspondence(desc[i], desc[j])
                 else:
+                    si, sj = shapes[i].spectrum, shapes[j].spectrum
                     p2p = fmap.fmap_correspondence(
-                        shapes[i].spectrum,
-                        desc[i],
-                        shapes[j].spectrum,
-                        desc[j],
+                        si,
+                        fmap.fmap_descriptors(si.evals, si.evecs, desc[i]),
+                        sj,
+                        fmap.fmap_descriptors(sj.evals, sj.evecs, desc[j]),
                         vertices1=items[i].shape.vertices,
                         faces1=items[i].shape.faces,
                         vertices2=items[j].shape.vertices,

@@ -1,5 +1,6 @@
 # lscnn service image: slim, non-root, runtime dependencies only (no training stack),
-# with the shipped models.
+# with the shipped models. Parallelism comes from LSCNN_WORKERS; BLAS stays
+# single-threaded so that concurrent jobs do not oversubscribe the cores.
 #   docker compose -f docker/compose.yaml up
 FROM python:3.11-slim
 
@@ -7,7 +8,9 @@ ENV PYTHONDONTWRITEBYTECODE=1 \
     PYTHONUNBUFFERED=1 \
     PIP_NO_CACHE_DIR=1 \
     LSCNN_MODEL_DIR=/app/models \
-    LSCNN_CACHE_DIR=/data/cache
+    LSCNN_CACHE_DIR=/data/cache \
+    OPENBLAS_NUM_THREADS=1 \
+    OMP_NUM_THREADS=1
 
 WORKDIR /app
 COPY pyproject.toml README.md ./

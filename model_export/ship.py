@@ -52,8 +52,9 @@ def card(name: str, train_set: str, m: OnnxDescriptor) -> str:
         f"(validation score {val.get('val_acc_r005_euclid', float('nan')):.3f}).",
         f"* Config `{cfg['name']}`: K = {cfg['spectral']['k']}, M = {cfg['spectral']['bspline_m']}"
         f" on {cfg['spectral']['bspline_interval']}, P = {cfg['p']}, K_out = {cfg['k_out']}, "
-        f"μ = {cfg['mu']}, margin = {cfg['margin']}, Adadelta; training took "
-        f"{(meta['training'].get('wall_clock_s') or 0) / 60:.1f} min on one CPU core.",
+        f"μ = {cfg['mu']}, margin = {cfg['margin']}, Adadelta; the selected checkpoint was "
+        f"reached after {(meta['training'].get('wall_clock_s') or 0) / 60:.1f} min of "
+        "training on one CPU core (full-run times: benchmarks/results/training/).",
         f"* Terms: {meta['training_data']['terms']}. The weights derive from these data: "
         "research use only.",
         f"* Weights SHA-256 `{meta['weights_sha256'][:16]}…`, lscnn {meta['lscnn_version']}.",

@@ -259,9 +259,9 @@ async def correspond(
             sp2 = core.store.spectral(k2, s2, m.settings).spectrum
             p2p_12 = fmap.fmap_correspondence(
                 sp1,
-                d1,
+                fmap.fmap_descriptors(sp1.evals, sp1.evecs, d1),
                 sp2,
-                d2,
+                fmap.fmap_descriptors(sp2.evals, sp2.evecs, d2),
                 vertices1=s1.vertices,
                 faces1=None if s1.is_point_cloud else s1.faces,
                 vertices2=s2.vertices,

@@ -77,3 +77,30 @@ def test_image_install_step_in_a_fresh_venv(tmp_path):
     )
     assert probe.stdout.strip() == "True"
     assert sys.executable != str(python)
+    # the command line serves the shipped learned model from the registry, torch-free
+    import numpy as np
+    import trimesh
+    from conftest import bumpy
+
+    s = bumpy(3)
+    mesh = tmp_path / "shape.ply"
+    trimesh.Trimesh(s.vertices, s.faces, process=False).export(mesh)
+    out = tmp_path / "d.npy"
+    run = subprocess.run(
+        [
+            str(env_dir / "bin" / "lscnn"),
+            "describe",
+            str(mesh),
+            "--method",
+            "lscnn2",
+            "-o",
+            str(out),
+        ],
+        env={**env, "LSCNN_MODEL_DIR": str(ROOT / "models")},
+        capture_output=True,
+        text=True,
+        timeout=300,
+        check=False,
+    )
+    assert run.returncode == 0, run.stderr
+    assert np.load(out).shape == (s.n_vertices, 16)

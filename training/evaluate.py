@@ -82,6 +82,19 @@ def learned(checkpoint: Path) -> tuple[Describe, dict[str, Any]]:
     return describe, info
 
 
+def onnx_model(path: Path) -> tuple[Describe, dict[str, Any]]:
+    """Descriptors from an exported ONNX file (the serving path, no torch)."""
+    from lscnn.registry import OnnxDescriptor
+
+    model = OnnxDescriptor(path)
+
+    def describe(item: Item) -> NDArray[np.float32]:
+        s = item.spectrum
+        return model.run(item.geovec, s.evecs, s.evals, s.mass)
+
+    return describe, {"onnx": str(path), "model": model.kind, "name": model.name}
+
+
 def evaluate(
     items: list[Item],
     methods: dict[str, Describe],
@@ -161,7 +174,7 @@ def main(argv: list[str] | None = None) -> None:
         "--methods",
         nargs="+",
         required=True,
-        help="hks wks gps, or NAME=CHECKPOINT for learned models",
+        help="hks wks gps, or NAME=CHECKPOINT.pt or NAME=MODEL.onnx for learned models",
     )
     parser.add_argument("--tag", required=True, help="e.g. faust-trained")
     parser.add_argument("--k-classic", type=int, default=100)
@@ -177,7 +190,8 @@ def main(argv: list[str] | None = None) -> None:
     for spec in args.methods:
         if "=" in spec:
             name, path = spec.split("=", 1)
-            methods[name], info[name] = learned(Path(path))
+            loader = onnx_model if path.endswith(".onnx") else learned
+            methods[name], info[name] = loader(Path(path))
         else:
             methods[spec] = classic(spec, args.k_classic)
             info[spec] = {"k": args.k_classic, "q": 16}
