@@ -40,6 +40,7 @@ __all__ = [
     "SpectrumCache",
     "compute_spectrum",
     "content_hash",
+    "hash_shape",
 ]
 
 log = logging.getLogger(__name__)
@@ -135,10 +136,8 @@ class Spectrum:
         return int(self.evals.shape[0])
 
 
-def content_hash(shape: Shape, settings: SpectralSettings) -> str:
-    """SHA-256 of the vertex and face arrays (dtype, shape and bytes) and settings."""
-    h = hashlib.sha256()
-    h.update(f"lscnn-spectrum-v{_SPECTRUM_VERSION}".encode())
+def hash_shape(h: Any, shape: Shape) -> None:
+    """Feed a shape's vertex and face arrays (dtype, shape and bytes) to a hash object."""
     for arr in (shape.vertices, shape.faces):
         if arr is None:
             h.update(b"none")
@@ -146,6 +145,13 @@ def content_hash(shape: Shape, settings: SpectralSettings) -> str:
         a = np.ascontiguousarray(arr)
         h.update(f"{a.dtype.str}{a.shape}".encode())
         h.update(a.tobytes())
+
+
+def content_hash(shape: Shape, settings: SpectralSettings) -> str:
+    """SHA-256 of the vertex and face arrays (dtype, shape and bytes) and settings."""
+    h = hashlib.sha256()
+    h.update(f"lscnn-spectrum-v{_SPECTRUM_VERSION}".encode())
+    hash_shape(h, shape)
     h.update(json.dumps(settings.spectrum_dict(), sort_keys=True).encode())
     return h.hexdigest()
 

@@ -23,7 +23,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from lscnn.shape import Shape
-from lscnn.spectrum import SpectralSettings, SpectralShape, SpectrumCache
+from lscnn.spectrum import SpectralSettings, SpectralShape, SpectrumCache, hash_shape
 
 log = logging.getLogger(__name__)
 
@@ -31,13 +31,7 @@ log = logging.getLogger(__name__)
 def shape_id(shape: Shape) -> str:
     """Content hash of a shape's arrays (dtype, shape and bytes)."""
     h = hashlib.sha256(b"lscnn-shape-v1")
-    for arr in (shape.vertices, shape.faces):
-        if arr is None:
-            h.update(b"none")
-            continue
-        a = np.ascontiguousarray(arr)
-        h.update(f"{a.dtype.str}{a.shape}".encode())
-        h.update(a.tobytes())
+    hash_shape(h, shape)
     return h.hexdigest()[:32]
 
 
