@@ -291,3 +291,12 @@ def test_openapi_yaml_is_generated_from_the_app():
     committed = (Path(__file__).resolve().parents[1] / "openapi.yaml").read_text()
     assert yaml.safe_load(committed) == json.loads(json.dumps(yaml.safe_load(render())))
     assert committed == render(), "openapi.yaml is stale: run python -m service.openapi"
+
+
+def test_request_timeout_answers_503_and_server_keeps_serving(settings, mesh_bytes):
+    slow = settings.model_copy(update={"request_timeout_s": 0.001})
+    with TestClient(create_app(slow)) as c:
+        r = c.post("/descriptors", files=_files(mesh_bytes), data={"model": "hks"})
+        assert r.status_code == 503 and r.json()["error"] == "timeout"
+        assert "Retry-After" in r.headers
+        assert c.get("/healthz").status_code == 200
