@@ -14,7 +14,6 @@ import hashlib
 import json
 import logging
 import os
-import tempfile
 import threading
 from collections import OrderedDict
 from collections.abc import Mapping
@@ -26,6 +25,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from lscnn.atomic import atomic_savez
 from lscnn.descriptors import geometry_vectors, gps, hks, wks
 from lscnn.eigen import eigenbasis
 from lscnn.laplacian import NormalizationName, OperatorName, laplacian, normalization_factor
@@ -262,22 +262,13 @@ class SpectrumCache:
         header = json.dumps(
             {"key": spec.key, "scale": spec.scale, "operator": spec.operator, "meta": spec.meta}
         )
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp-", suffix=".npz")
-        try:
-            with os.fdopen(fd, "wb") as fh:
-                np.savez(
-                    fh,
-                    evals=spec.evals,
-                    evecs=spec.evecs,
-                    mass=spec.mass,
-                    header=np.frombuffer(header.encode(), dtype=np.uint8),
-                )
-                fh.flush()
-                os.fsync(fh.fileno())
-            os.replace(tmp, path)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
+        atomic_savez(
+            path,
+            evals=spec.evals,
+            evecs=spec.evecs,
+            mass=spec.mass,
+            header=np.frombuffer(header.encode(), dtype=np.uint8),
+        )
 
     def _load(self, key: str) -> Spectrum | None:
         path = self._path(key)

@@ -14,7 +14,6 @@ from __future__ import annotations
 import hashlib
 import logging
 import os
-import tempfile
 import threading
 from collections import OrderedDict
 from pathlib import Path
@@ -22,6 +21,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
+from lscnn.atomic import atomic_savez
 from lscnn.shape import Shape
 from lscnn.spectrum import SpectralSettings, SpectralShape, SpectrumCache, hash_shape
 
@@ -120,22 +120,10 @@ class ShapeStore:
 
     @staticmethod
     def _write(path: Path, shape: Shape) -> None:
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp-", suffix=".npz")
-        try:
-            with os.fdopen(fd, "wb") as fh:
-                faces = shape.faces if shape.faces is not None else np.zeros((0, 3), np.int64)
-                np.savez(
-                    fh,
-                    vertices=shape.vertices,
-                    faces=faces,
-                    has_faces=np.array(shape.faces is not None),
-                )
-                fh.flush()
-                os.fsync(fh.fileno())
-            os.replace(tmp, path)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
+        faces = shape.faces if shape.faces is not None else np.zeros((0, 3), np.int64)
+        atomic_savez(
+            path, vertices=shape.vertices, faces=faces, has_faces=np.array(shape.faces is not None)
+        )
 
     def _evict_disk(self) -> None:
         if self.directory is None:
