@@ -16,9 +16,9 @@ import time
 from pathlib import Path
 
 import numpy as np
-from lscnn.io import load_shape
 
 from lscnn.groundtruth import read_vts
+from lscnn.io import load_shape
 from lscnn.spectrum import SpectralSettings, SpectralShape
 
 ROOT = Path(__file__).resolve().parents[1]

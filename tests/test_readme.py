@@ -28,8 +28,8 @@ def test_ci_runs_exactly_the_readme_test_command():
 @pytest.mark.parametrize(
     "tool,args",
     [
-        ("ruff", ["check", "."]),
-        ("ruff", ["format", "--check", "."]),
+        ("ruff", ["check", "--no-cache", "."]),
+        ("ruff", ["format", "--no-cache", "--check", "."]),
         ("mypy", []),
     ],
 )
