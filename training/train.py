@@ -236,8 +236,8 @@ def train(
             rec = {
                 "step": step,
                 "loss": float(np.mean(running[-cfg.val_every :])),
-                "pos": float(pos),
-                "neg": float(negl),
+                "pos": float(pos.detach()),
+                "neg": float(negl.detach()),
                 "elapsed_s": elapsed,
                 **metrics,
             }
