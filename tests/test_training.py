@@ -126,11 +126,24 @@ def test_smoke_training_improves_and_resumes_identically(tmp_path):
 
 
 def test_smoke_training_on_benchmark_data(tmp_path):
-    """CI's smoke run on the real splits (skips without ../shared/data)."""
+    """CI's smoke run on real FAUST/FAUST_r shapes (a few of each split, K = 40, so a clean
+    clone needs no long preprocessing); skips without ../shared/data."""
     needs_data("FAUST", "off", "tr_reg_000.off")
-    from training.data import CACHE_DIR
+    from training.data import load_items, split
 
-    cfg = named_config("tiny", model="nn1", updates=4, val_every=2)
-    summary = train(cfg, tmp_path / "run", cache_dir=CACHE_DIR, progress=False)
+    cfg = named_config(
+        "tiny",
+        model="lscnn2",
+        spectral=SpectralSettings(k=40),
+        updates=4,
+        val_every=2,
+        train_collections=("faust", "faust_r"),
+    )
+    cache = tmp_path / "cache"
+    train_items = load_items(
+        split("faust", "train")[:2] + split("faust_r", "train")[:2], cfg.spectral, cache
+    )
+    val_items = load_items(split("faust", "val")[:2], cfg.spectral, cache)
+    summary = train(cfg, tmp_path / "run", items=(train_items, val_items), progress=False)
     assert summary["steps"] == 4
     assert 0.0 <= summary["best_val_acc_r005_euclid"] <= 1.0
