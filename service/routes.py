@@ -92,13 +92,6 @@ class Core:
             return cached
         self.metrics.inc("lscnn_descriptor_cache_misses_total")
         t0 = time.perf_counter()
-        if shape.n_vertices < model.settings.k + 1:
-            from lscnn.errors import TooFewVerticesError
-
-            raise TooFewVerticesError(
-                f"expected at least K + 1 = {model.settings.k + 1} vertices for model "
-                f"{model.name} (K = {model.settings.k}), got {shape.n_vertices}"
-            )
         sshape = self.store.spectral(key, shape, model.settings)
         t0 = self.stage("spectrum", t0)
         desc = model.describe(sshape)

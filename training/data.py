@@ -22,7 +22,7 @@ import logging
 import os
 from collections.abc import Iterable, Sequence
 from concurrent.futures import ProcessPoolExecutor
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
 
@@ -118,7 +118,6 @@ class Item:
     geovec: NDArray[np.float32]
     t2v: NDArray[np.int64]
     t2v_sym: NDArray[np.int64] | None = None
-    extra: dict[str, object] = field(default_factory=dict)
 
     @property
     def n_vertices(self) -> int:
@@ -132,7 +131,6 @@ class Item:
 
 def _preprocess_one(args: tuple[ShapeRef, SpectralSettings, str]) -> str:
     ref, settings, cache_dir = args
-    os.environ.setdefault("OMP_NUM_THREADS", "1")
     sshape = SpectralShape(load_shape(ref.path), settings, SpectrumCache(2, cache_dir))
     _ = sshape.spectrum
     return sshape.key
