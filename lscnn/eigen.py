@@ -8,10 +8,18 @@
 * A shape with ``c`` connected components has ``c`` zero eigenvalues whose
   eigenvectors are (combinations of) the indicator functions of the
   components; the higher spectra of the components interleave.
-* Solver: ARPACK shift-invert around a small negative shift (``W - σA`` is
-  then positive definite, so its factorisation is stable). On failure the
-  shift is moved and the Krylov space enlarged; small problems (N <= 2000)
-  and the last resort use a dense solver. If everything fails,
+* Solver (``method="auto"``): spectrum slicing. ``[0, λ_K]`` is cut into
+  slices of about 60 eigenvalues; each slice is solved by shift-invert
+  Lanczos (full reorthogonalisation, one sparse ``LDLᵀ`` factorisation of
+  ``W - σA`` at the slice centre σ), in the spirit of the band-by-band
+  manifold harmonics of Vallet & Lévy (2008). Sylvester's law of inertia on
+  the same factorisations counts the eigenvalues below every centre, so a
+  missed eigenvalue (an exact multiplicity, say) is detected, not guessed;
+  the result is also checked for A-orthonormality and residuals. Any failed
+  check falls back to ARPACK shift-invert around a small negative shift
+  (``method="arpack"``; ``W - σA`` is then positive definite), then with a
+  larger Krylov space, then a dense solver. Small problems (N <= 2000) use
+  the dense solver. If everything fails,
   :class:`~lscnn.errors.EigensolverError` is raised.
 * Signs are fixed deterministically: the entry of largest magnitude of every
   eigenvector is positive.
@@ -20,6 +28,7 @@
 from __future__ import annotations
 
 import logging
+from typing import Any
 
 import numpy as np
 import scipy.linalg as sla
@@ -74,10 +83,188 @@ def _arpack(
     return evals, evecs
 
 
-def _orthonormalize(evecs: NDArray[np.float64], mass: NDArray[np.float64]) -> NDArray:
-    gram = evecs.T @ (mass[:, None] * evecs)
+class _SliceFailed(Exception):
+    """A check of the sliced solver failed; the caller falls back to ARPACK."""
+
+
+SLICE_SIZE = 60
+"""Eigenvalues per slice of the sliced solver."""
+
+
+def _factor(w: sp.csr_matrix, mass: NDArray[np.float64], sigma: float) -> tuple[Any, int]:
+    """``LDLᵀ`` of ``W - σA`` (SuperLU, symmetric mode, diagonal pivots) and its inertia.
+
+    Returns the factorisation and the number of eigenvalues below ``sigma``
+    (negative pivots, by Sylvester's law of inertia).
+    """
+    op = (w - sp.diags(sigma * mass)).tocsc()
+    try:
+        lu = spla.splu(
+            op,
+            permc_spec="MMD_AT_PLUS_A",
+            diag_pivot_thresh=0.0,
+            options={"SymmetricMode": True},
+        )
+    except RuntimeError as exc:  # exactly singular: sigma is an eigenvalue
+        raise _SliceFailed(f"factorisation at sigma={sigma:.6g}: {exc}") from exc
+    if not np.array_equal(lu.perm_r, lu.perm_c):
+        raise _SliceFailed("off-diagonal pivots: inertia unknown")
+    d = lu.U.diagonal()
+    if not np.all(np.isfinite(d)) or np.any(d == 0):
+        raise _SliceFailed(f"singular or non-finite pivots at sigma={sigma:.6g}")
+    return lu, int(np.count_nonzero(d < 0))
+
+
+def _lanczos_slice(
+    lu: Any,
+    mass: NDArray[np.float64],
+    sigma: float,
+    lo: float,
+    hi: float,
+    max_steps: int,
+    seed: int,
+    tol: float = 1e-9,
+    check_every: int = 5,
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Eigenpairs with ``lo <= λ < hi`` by shift-invert Lanczos around ``sigma``.
+
+    The operator is ``(W - σA)⁻¹ A`` in the A-inner product; its Ritz values
+    θ map back to ``λ = σ + 1/θ``. After the three-term recurrence every new
+    vector is reorthogonalised against all earlier ones by classical
+    Gram-Schmidt, a second time only when the first pass removed most of it
+    ("twice is enough"). The slice has converged when every Ritz value within
+    the slice's half-width of ``sigma`` (plus 10%) has a residual bound below
+    ``tol * |λ|``. A single start vector cannot see more than one copy of an
+    exactly multiple eigenvalue; the caller's inertia count catches that.
+    """
+    n = mass.shape[0]
+    max_steps = min(max_steps, n - 1)
+    basis = np.empty((max_steps + 1, n))  # rows: A-orthonormal Lanczos vectors
+    q = np.random.default_rng(seed).standard_normal(n)
+    basis[0] = q / np.sqrt(q @ (mass * q))
+    alpha = np.zeros(max_steps)
+    beta = np.zeros(max_steps)
+    reach = 1.1 * max(hi - sigma, sigma - lo)
+    for j in range(max_steps):
+        z = lu.solve(mass * basis[j])
+        alpha[j] = basis[j] @ (mass * z)
+        z -= alpha[j] * basis[j]
+        if j:
+            z -= beta[j - 1] * basis[j - 1]
+        done = basis[: j + 1]
+        norm0 = np.sqrt(max(z @ (mass * z), 0.0))
+        for _ in range(2):
+            z -= (done @ (mass * z)) @ done
+            norm = np.sqrt(max(z @ (mass * z), 0.0))
+            if norm > 0.7 * norm0:
+                break
+            norm0 = norm
+        if not np.isfinite(norm) or norm <= 1e-14 * max(abs(alpha[j]), 1e-300):
+            raise _SliceFailed(f"Lanczos breakdown at step {j} (sigma={sigma:.6g})")
+        beta[j] = norm
+        basis[j + 1] = z / norm
+        if (j + 1) % check_every and j + 1 < max_steps:
+            continue
+        theta, s = sla.eigh_tridiagonal(alpha[: j + 1], beta[:j])
+        nonzero = np.abs(theta) > 0
+        lam = np.full_like(theta, np.inf)
+        lam[nonzero] = sigma + 1.0 / theta[nonzero]
+        err = np.full_like(theta, np.inf)
+        err[nonzero] = np.abs(norm * s[-1, nonzero]) / theta[nonzero] ** 2
+        near = np.abs(lam - sigma) <= reach
+        if np.any(near) and np.all(err[near] <= tol * np.maximum(np.abs(lam[near]), 1e-300)):
+            take = (lam >= lo) & (lam < hi)
+            return lam[take], (s[:, take].T @ done).T
+    raise _SliceFailed(f"slice around sigma={sigma:.6g} did not converge in {max_steps} steps")
+
+
+def _sliced(
+    w: sp.csr_matrix, mass: NDArray[np.float64], k: int, lower: float
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """The first ``k`` eigenpairs by spectrum slicing; raises ``_SliceFailed``."""
+    # Weyl's law for a surface of area |A|: λ_k ≈ 4πk / |A|; refined by inertia.
+    upper = 1.15 * 4.0 * np.pi * (k + 1) / float(mass.sum())
+    for _ in range(12):
+        _, count = _factor(w, mass, upper)
+        if count >= k + 1:
+            break
+        upper *= 1.25 * (k + 1) / max(count, (k + 1) / 4)
+    else:
+        raise _SliceFailed(f"no shift with {k + 1} eigenvalues below it found")
+    if count > 1.1 * (k + 1):  # too generous: every extra eigenpair costs a slice's share
+        tighter = upper * 1.04 * (k + 1) / count
+        _, tighter_count = _factor(w, mass, tighter)
+        if tighter_count >= k + 1:
+            upper, count = tighter, tighter_count
+    n_slices = max(1, int(np.ceil(count / SLICE_SIZE)))
+    bounds = np.linspace(lower, upper, n_slices + 1)
+    centres = 0.5 * (bounds[:-1] + bounds[1:])
+    evals, evecs = [], []
+    below = [0]  # eigenvalues below each check point: lower, centres..., upper
+    found: list[NDArray[np.float64]] = []
+    for i, c in enumerate(centres):
+        lu, n_below = _factor(w, mass, float(c))
+        below.append(n_below)
+        expected = count / n_slices
+        lam, vec = _lanczos_slice(
+            lu,
+            mass,
+            float(c),
+            float(bounds[i]),
+            float(bounds[i + 1]),
+            max_steps=int(4 * expected + 100),
+            seed=i,
+        )
+        evals.append(lam)
+        evecs.append(vec)
+        found.append(lam)
+    below.append(count)
+    checks = np.concatenate([[lower], centres, [upper]])
+    every = np.sort(np.concatenate(found))
+    got = np.histogram(every, bins=checks)[0]
+    want = np.diff(below)
+    if not np.array_equal(got, want):
+        raise _SliceFailed(f"inertia counts {want.tolist()} but found {got.tolist()}")
+    lam_all = np.concatenate(evals)
+    vec_all = np.concatenate(evecs, axis=1)
+    order = np.argsort(lam_all)[:k]
+    return lam_all[order], vec_all[:, order]
+
+
+def _gram(evecs: NDArray[np.float64], mass: NDArray[np.float64]) -> NDArray[np.float64]:
+    scaled = np.sqrt(mass)[:, None] * evecs
+    return scaled.T @ scaled
+
+
+def _check(
+    w: sp.csr_matrix, mass: NDArray[np.float64], evals: NDArray, evecs: NDArray, tol: float
+) -> NDArray[np.float64]:
+    """``ΦᵀAΦ``, after checking that it is close to I and that the residuals are small.
+
+    Raises ``_SliceFailed`` when either check fails.
+    """
+    gram = _gram(evecs, mass)
+    off = float(np.abs(gram - np.eye(evals.shape[0])).max())
+    if off > 1e-6:
+        raise _SliceFailed(f"eigenvectors not A-orthonormal (max |ΦᵀAΦ - I| = {off:.2g})")
+    resid = w @ evecs - (mass[:, None] * evecs) * evals
+    scale = max(float(evals[-1]), 1.0) * float(np.sqrt(mass.max()))
+    worst = float(np.abs(resid).max()) / scale
+    if worst > tol:
+        raise _SliceFailed(f"residual {worst:.2g} over {tol:.2g}")
+    return gram
+
+
+def _orthonormalize(
+    evecs: NDArray[np.float64], mass: NDArray[np.float64], gram: NDArray | None = None
+) -> NDArray:
+    """``Φ`` made exactly A-orthonormal (``gram``: ``ΦᵀAΦ`` when already known)."""
+    if gram is None:
+        gram = _gram(evecs, mass)
+    if np.abs(gram - np.eye(gram.shape[0])).max() < 1e-12:
+        return evecs
     chol = np.linalg.cholesky(0.5 * (gram + gram.T))
-    return np.linalg.solve(chol, evecs.T).T
+    return sla.solve_triangular(chol, evecs.T, lower=True).T
 
 
 def eigenbasis(
@@ -86,6 +273,7 @@ def eigenbasis(
     k: int,
     *,
     sigma: float | None = None,
+    method: str = "auto",
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """The first ``k`` eigenpairs of ``W Φ = diag(mass) Φ Λ``.
 
@@ -141,11 +329,26 @@ def eigenbasis(
         raise EigensolverError(f"expected a positive operator scale, got {scale}")
     base_sigma = sigma if sigma is not None else -1e-3 * scale
 
+    if method not in ("auto", "sliced", "arpack", "dense"):
+        raise ValueError(
+            f"expected method in ('auto', 'sliced', 'arpack', 'dense'), got {method!r}"
+        )
     attempts: list[str] = []
     result: tuple[NDArray, NDArray] | None = None
-    if n <= DENSE_MAX_N:
+    gram: NDArray | None = None
+    if method == "dense" or (method == "auto" and n <= DENSE_MAX_N):
         result = _dense(wl, ml, k)
-    else:
+    elif method in ("auto", "sliced"):
+        try:
+            result = _sliced(wl, ml, k, base_sigma)
+            gram = _check(wl, ml, *result, tol=1e-6)
+        except _SliceFailed as exc:
+            if method == "sliced":
+                raise EigensolverError(f"sliced eigensolver failed: {exc}") from exc
+            attempts.append(f"sliced: {exc}")
+            log.info("sliced eigensolver fell back to ARPACK: %s", exc)
+            result = None
+    if result is None and method != "dense":
         for shift, ncv in ((base_sigma, None), (10 * base_sigma, min(n, 4 * k + 1))):
             try:
                 result = _arpack(wl, ml, k, shift, ncv)
@@ -164,14 +367,16 @@ def eigenbasis(
     evals, evecs = result
     if not (np.all(np.isfinite(evals)) and np.all(np.isfinite(evecs))):
         raise EigensolverError("eigensolver returned non-finite values")
-    order = np.argsort(evals)
+    order = np.argsort(evals, kind="stable")
+    if gram is not None and not np.array_equal(order, np.arange(order.size)):
+        gram = gram[np.ix_(order, order)]
     evals, evecs = evals[order], evecs[:, order]
     tol = 1e-8 * max(float(evals[-1]), 1.0)
     if evals[0] < -tol:
         raise EigensolverError(f"expected eigenvalues >= 0, got {evals[0]:.3g}")
     evals = np.maximum(evals, 0.0)
     try:
-        evecs = _orthonormalize(evecs, ml)
+        evecs = _orthonormalize(evecs, ml, gram)
     except np.linalg.LinAlgError as exc:
         raise EigensolverError(f"eigenvectors are not linearly independent: {exc}") from exc
     evecs = fix_signs(evecs)

@@ -5,11 +5,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import scipy.sparse as sp
-from conftest import bumpy
+from conftest import bumpy, icosphere
 
 from lscnn.eigen import DENSE_MAX_N, eigenbasis
 from lscnn.errors import EigensolverError, TooFewVerticesError
 from lscnn.laplacian import laplacian
+from lscnn.shape import Shape
 from lscnn.spectrum import SpectralSettings, compute_spectrum
 
 
@@ -69,3 +70,72 @@ def test_too_few_vertices_and_broken_operators_raise():
         eigenbasis(w[:10, :10], mass, 5)
     with pytest.raises(EigensolverError):
         eigenbasis(sp.csr_matrix(w.shape), mass, 5)  # zero operator: no scale
+
+
+@pytest.mark.parametrize("operator", ["cotangent", "robust", "graph"])
+def test_sliced_solver_matches_arpack(operator):
+    """Spectrum slicing (the default for N > 2000) agrees with ARPACK on every operator."""
+    shape = bumpy(4)
+    if operator != "cotangent":
+        shape = Shape(shape.vertices, None)  # point cloud
+    w, mass, _ = laplacian(shape, operator=operator)
+    m = mass / mass.sum()
+    ev, phi = eigenbasis(w, m, 150, method="sliced")
+    ev_ref, phi_ref = eigenbasis(w, m, 150, method="arpack")
+    np.testing.assert_allclose(ev[1:], ev_ref[1:], rtol=1e-8)
+    assert abs(ev[0]) < 1e-8 * ev[-1]
+    gram = phi.T @ (m[:, None] * phi)
+    assert np.abs(gram - np.eye(150)).max() < 1e-10
+    dots = np.abs(np.sum(phi * m[:, None] * phi_ref, axis=0))
+    np.testing.assert_allclose(dots[1:], 1.0, atol=1e-6)
+
+
+def test_exact_multiplicities_from_identical_components():
+    """Two exactly identical components make every eigenvalue double."""
+    w1, m1, _ = laplacian(bumpy(4))
+    w = sp.block_diag([w1, w1]).tocsr()
+    m = np.concatenate([m1, m1]) / (2 * m1.sum())
+    ev, phi = eigenbasis(w, m, 40)
+    ev_one, _ = eigenbasis(w1, m1 / (2 * m1.sum()), 20, method="arpack")
+    assert np.abs(ev[:2]).max() < 1e-8 * ev[-1]  # two components: two zero eigenvalues
+    np.testing.assert_allclose(ev[2::2], ev_one[1:], rtol=1e-8)  # every eigenvalue twice
+    np.testing.assert_allclose(ev[3::2], ev_one[1:], rtol=1e-8)
+    assert np.abs(phi.T @ (m[:, None] * phi) - np.eye(40)).max() < 1e-10
+
+
+def test_a_missed_eigenvalue_is_caught_by_the_inertia_count(monkeypatch):
+    """Fault injection: a slice that loses one eigenpair must not go unnoticed."""
+    import lscnn.eigen as eig
+
+    shape = bumpy(4)
+    w, mass, _ = laplacian(shape)
+    m = mass / mass.sum()
+    real = eig._lanczos_slice
+
+    def lossy(*args, **kwargs):
+        lam, vec = real(*args, **kwargs)
+        return lam[1:], vec[:, 1:]
+
+    monkeypatch.setattr(eig, "_lanczos_slice", lossy)
+    with pytest.raises(EigensolverError, match="inertia"):
+        eigenbasis(w, m, 100, method="sliced")
+    ev, _ = eigenbasis(w, m, 100)  # auto falls back to ARPACK
+    monkeypatch.setattr(eig, "_lanczos_slice", real)
+    np.testing.assert_allclose(ev[1:], eigenbasis(w, m, 100)[0][1:], rtol=1e-8)
+
+
+def test_sphere_multiplicities_survive_the_default_solver():
+    """icosphere(4) keeps exact (icosahedral) multiplicities; the default path still
+    gives l(l+1) with multiplicity 2l + 1."""
+    s = icosphere(4)  # 2562 vertices: above the dense limit
+    w, mass, _ = laplacian(s)  # unit sphere: mass is not normalised here
+    ev, _ = eigenbasis(w, mass, 25)
+    want = np.concatenate([[n * (n + 1)] * (2 * n + 1) for n in range(5)])
+    np.testing.assert_allclose(ev, want, rtol=0.01, atol=1e-8)
+
+
+def test_unknown_method_is_refused():
+    shape = bumpy(1)
+    w, mass, _ = laplacian(shape)
+    with pytest.raises(ValueError, match="expected method"):
+        eigenbasis(w, mass, 5, method="lobpcg")
