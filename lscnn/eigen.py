@@ -371,7 +371,9 @@ def eigenbasis(
     if gram is not None and not np.array_equal(order, np.arange(order.size)):
         gram = gram[np.ix_(order, order)]
     evals, evecs = evals[order], evecs[:, order]
-    tol = 1e-8 * max(float(evals[-1]), 1.0)
+    # rounding in W - λA is relative to the largest eigenvalue, bounded by max(diag W / mass)
+    top = float(np.max(wl.diagonal() / ml))
+    tol = max(1e-8 * max(float(evals[-1]), 1.0), 1e-12 * top)
     if evals[0] < -tol:
         raise EigensolverError(f"expected eigenvalues >= 0, got {evals[0]:.3g}")
     evals = np.maximum(evals, 0.0)
