@@ -3,7 +3,8 @@
 Stages for one shape (default ``FAUST/off/tr_reg_080.off``, 6890 vertices), at
 each K: load, operator (cotangent + lumped mass), eigenbasis (ours), the
 baseline ``scipy.sparse.linalg.eigsh(L, K, M, sigma=-0.01)`` on the same
-matrices in the same process (what pyFM and DiffusionNet call), HKS, WKS,
+matrices in the same process (what pyFM and DiffusionNet call; ours and the
+baseline alternate run by run), our ARPACK fallback path once, HKS, WKS,
 GPS, geometry vectors, and the WFT with P = 16 channels (K_out = K and 16).
 Every figure is the median of ``--repeats`` runs; the JSON keeps all runs.
 
@@ -52,11 +53,26 @@ def bench_k(w: sp.csr_matrix, m: np.ndarray, k: int, repeats: int) -> dict[str, 
     """Eigenbasis (ours and baseline), descriptors and WFT at one K."""
     r: dict[str, Any] = {}
     eig_reps = max(3, repeats // 2)
-    r["eigenbasis"], (ev, phi) = timed(lambda: eigenbasis(w, m, k), eig_reps)
     msp = sp.diags(m)
-    r["baseline_eigsh"], (bev, _) = timed(lambda: spla.eigsh(w, k, msp, sigma=-0.01), eig_reps)
-    bev = np.sort(bev)
+    # alternate ours and the baseline so that machine noise hits both alike
+    ours, base = [], []
+    for _ in range(eig_reps):
+        t0 = time.perf_counter()
+        ev, phi = eigenbasis(w, m, k)
+        ours.append(time.perf_counter() - t0)
+        t0 = time.perf_counter()
+        bev, bphi = spla.eigsh(w, k, msp, sigma=-0.01)
+        base.append(time.perf_counter() - t0)
+    r["eigenbasis"] = {"median_s": statistics.median(ours), "runs_s": ours}
+    r["baseline_eigsh"] = {"median_s": statistics.median(base), "runs_s": base}
+    r["eigenbasis_arpack_path"], _ = timed(lambda: eigenbasis(w, m, k, method="arpack"), 1)
+    order = np.argsort(bev)
+    bev, bphi = bev[order], bphi[:, order]
     r["eigenvalue_max_rel_diff_vs_baseline"] = float(np.max(np.abs(ev[1:] - bev[1:]) / bev[1:]))
+    dots = np.abs(np.sum(phi * (m[:, None] * bphi), axis=0)) / np.sqrt(
+        np.sum(bphi * (m[:, None] * bphi), axis=0)
+    )
+    r["eigenvector_min_abs_cosine_vs_baseline"] = float(dots.min())
     r["speedup_vs_baseline"] = r["baseline_eigsh"]["median_s"] / r["eigenbasis"]["median_s"]
     r["hks"], _ = timed(lambda: hks(ev, phi), repeats)
     r["wks"], _ = timed(lambda: wks(ev, phi), repeats)

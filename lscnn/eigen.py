@@ -261,7 +261,7 @@ def _orthonormalize(
     """``Φ`` made exactly A-orthonormal (``gram``: ``ΦᵀAΦ`` when already known)."""
     if gram is None:
         gram = _gram(evecs, mass)
-    if np.abs(gram - np.eye(gram.shape[0])).max() < 1e-12:
+    if np.abs(gram - np.eye(gram.shape[0])).max() < 1e-11:
         return evecs
     chol = np.linalg.cholesky(0.5 * (gram + gram.T))
     return sla.solve_triangular(chol, evecs.T, lower=True).T
@@ -285,8 +285,11 @@ def eigenbasis(
         Number of eigenpairs, ``1 <= k <= N - 1`` (counted on the vertices
         with positive mass).
     sigma : float, optional
-        Shift for shift-invert; default ``-1e-2 * mean(diag(W) / mass)`` scaled
-        so that it sits just below zero whatever the shape's normalisation.
+        Shift for shift-invert, ``< 0``; default ``-0.01 * 4π / sum(mass)``, a
+        hundredth of Weyl's estimate of the first non-zero eigenvalue of a
+        surface of that area, so that it sits just below zero whatever the
+        shape's normalisation (and whatever a few slivers do to the top of
+        the spectrum).
 
     Returns
     -------
@@ -327,7 +330,9 @@ def eigenbasis(
     scale = float(np.mean(wl.diagonal() / ml))
     if not np.isfinite(scale) or scale <= 0:
         raise EigensolverError(f"expected a positive operator scale, got {scale}")
-    base_sigma = sigma if sigma is not None else -1e-3 * scale
+    base_sigma = sigma if sigma is not None else -0.01 * 4.0 * np.pi / float(ml.sum())
+    if not base_sigma < 0:
+        raise ValueError(f"expected a negative shift sigma, got {base_sigma}")
 
     if method not in ("auto", "sliced", "arpack", "dense"):
         raise ValueError(

@@ -85,7 +85,8 @@ def is_clean_manifold(vertices: NDArray[np.float64], faces: NDArray[np.int64]) -
     if faces.shape[0] == 0:
         return False
     edges = np.sort(faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1)
-    _, counts = np.unique(edges, axis=0, return_counts=True)
+    keys = edges[:, 0].astype(np.int64) * (int(edges.max()) + 1) + edges[:, 1]
+    _, counts = np.unique(keys, return_counts=True)
     if counts.max() > 2:
         return False
     areas = face_areas(vertices, faces)
@@ -235,14 +236,16 @@ def laplacian(
     v, f = shape.vertices, shape.faces
     if shape.is_point_cloud:
         f = None
+    checked = False
     if operator == "auto":
-        operator = "robust" if f is None or not is_clean_manifold(v, f) else "cotangent"
+        checked = f is not None and is_clean_manifold(v, f)
+        operator = "cotangent" if checked else "robust"
     if operator == "cotangent":
         if f is None:
             raise ValueError(
                 "expected a triangle mesh for the cotangent operator, got a point cloud"
             )
-        if not is_clean_manifold(v, f):
+        if not checked and not is_clean_manifold(v, f):
             raise ValueError(
                 "expected an edge-manifold mesh without zero-area faces for the cotangent "
                 "operator; use operator='robust' (or 'auto') for this mesh"

@@ -99,12 +99,16 @@ def _mesh_proxy(shape: Shape, n_target: int) -> Proxy:
         raise ValueError("expected a mesh, got a point cloud")
     n_faces = int(shape.faces.shape[0])
     target_faces = min(n_faces - 1, max(4, round(n_faces * n_target / shape.n_vertices)))
-    _, _, collapses = fast_simplification.simplify(
+    points, faces, collapses = fast_simplification.simplify(
         shape.vertices, shape.faces, target_count=target_faces, return_collapses=True
     )
-    points, faces, mapping = fast_simplification.replay_simplification(
+    # the replay gives the original -> proxy vertex map (same faces, same vertex order);
+    # the positions are simplify's own (quadric-optimal: no slivers the replay may leave)
+    _, replay_faces, mapping = fast_simplification.replay_simplification(
         shape.vertices, shape.faces, collapses
     )
+    if not np.array_equal(np.asarray(replay_faces), np.asarray(faces)):
+        raise RuntimeError("fast-simplification's replay disagrees with its simplification")
     points = np.asarray(points, dtype=np.float64)
     faces = np.asarray(faces, dtype=np.int64)
     mapping = np.asarray(mapping, dtype=np.int64)

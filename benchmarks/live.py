@@ -1,0 +1,80 @@
+"""A real ``lscnn serve`` process on 127.0.0.1 for the HTTP benchmarks."""
+
+from __future__ import annotations
+
+import os
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+
+import httpx
+import numpy as np
+import trimesh
+
+LOG = ("--log-level", "warning")
+
+
+def ply_bytes(vertices: np.ndarray, faces: np.ndarray | None) -> bytes:
+    """A mesh (or point cloud) as binary PLY, vertices in the given order."""
+    if faces is None:
+        out = trimesh.PointCloud(vertices).export(file_type="ply")
+    else:
+        out = trimesh.Trimesh(vertices, faces, process=False).export(file_type="ply")
+    if not isinstance(out, bytes):
+        raise TypeError(f"expected PLY bytes from trimesh, got {type(out).__name__}")
+    return out
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+def peak_rss_bytes(pid: int) -> int:
+    """Peak resident memory of a process (``VmHWM``), Linux only; 0 if unknown."""
+    try:
+        for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+            if line.startswith("VmHWM:"):
+                return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    return 0
+
+
+@contextmanager
+def server(env: dict[str, str] | None = None) -> Iterator[tuple[str, subprocess.Popen[bytes]]]:
+    """Start ``lscnn serve`` with a fresh cache folder; yield its base URL and process."""
+    port = free_port()
+    with tempfile.TemporaryDirectory(prefix="lscnn-bench-") as tmp:
+        full_env = {**os.environ, "LSCNN_CACHE_DIR": str(Path(tmp) / "cache"), **(env or {})}
+        proc = subprocess.Popen(
+            [sys.executable, "-m", "lscnn.cli", "serve", "--port", str(port), *LOG],
+            env=full_env,
+        )
+        base = f"http://127.0.0.1:{port}"
+        try:
+            deadline = time.monotonic() + 120
+            while True:
+                try:
+                    if httpx.get(f"{base}/readyz", timeout=2).status_code == 200:
+                        break
+                except httpx.TransportError:
+                    pass
+                if proc.poll() is not None:
+                    raise RuntimeError(f"server exited with {proc.returncode}")
+                if time.monotonic() > deadline:
+                    raise RuntimeError("server did not become ready in 120 s")
+                time.sleep(0.2)
+            yield base, proc
+        finally:
+            proc.terminate()
+            try:
+                proc.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                proc.kill()

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Every performance benchmark of issue 6, one after the other, on a quiet machine.
+# Each writes its JSON under benchmarks/results/; the README's performance table is
+# made from those files. Needs ../shared/data (FAUST, FAUST_r) and the shipped models;
+# pyFM for the correspondence baseline: pip install -e ".[bench]".
+#   bash benchmarks/run_all.sh            (about 12 minutes on 2 cores)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+python benchmarks/spectral.py --k 100 300 --repeats 5
+python benchmarks/onnx_stage.py
+python -m benchmarks.service_latency --cold 9 --warm 30
+python -m benchmarks.correspond_speed --pairs 10
+python -m benchmarks.big_mesh --repeats 3
+python -m benchmarks.load --clients 4 --seconds 60
+python -m benchmarks.load --clients 16 --seconds 30
+python -m benchmarks.report
