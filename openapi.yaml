@@ -63,6 +63,20 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '408':
+          description: the request body stalled
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '401':
+          description: missing or wrong X-API-Key (only when a key is configured)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+      security:
+      - ApiKeyHeader: []
   /similarity:
     post:
       summary: Descriptor distance from given vertices to every vertex (JSON, .npy
@@ -125,6 +139,20 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '408':
+          description: the request body stalled
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '401':
+          description: missing or wrong X-API-Key (only when a key is configured)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+      security:
+      - ApiKeyHeader: []
   /correspond:
     post:
       summary: Dense correspondence source -> target (nearest neighbour or functional
@@ -185,6 +213,20 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '408':
+          description: the request body stalled
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '401':
+          description: missing or wrong X-API-Key (only when a key is configured)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+      security:
+      - ApiKeyHeader: []
   /shapes:
     post:
       summary: Store an upload; returns its content-hash id
@@ -232,6 +274,20 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '408':
+          description: the request body stalled
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '401':
+          description: missing or wrong X-API-Key (only when a key is configured)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+      security:
+      - ApiKeyHeader: []
   /shapes/{shape_id}:
     get:
       summary: Get Shape
@@ -280,6 +336,14 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '401':
+          description: missing or wrong X-API-Key (only when a key is configured)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+      security:
+      - ApiKeyHeader: []
     delete:
       summary: Delete Shape
       operationId: delete_shape_shapes__shape_id__delete
@@ -323,6 +387,14 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '401':
+          description: missing or wrong X-API-Key (only when a key is configured)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+      security:
+      - ApiKeyHeader: []
   /models:
     get:
       summary: Models
@@ -334,6 +406,14 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ModelsOut'
+        '401':
+          description: missing or wrong X-API-Key (only when a key is configured)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+      security:
+      - ApiKeyHeader: []
   /healthz:
     get:
       summary: Healthz
@@ -373,6 +453,53 @@ paths:
             text/plain:
               schema:
                 type: string
+        '401':
+          description: missing or wrong X-API-Key (only when a key is configured)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+      security:
+      - ApiKeyHeader: []
+  /shapes/{shape_id}/geometry:
+    get:
+      summary: Vertices and faces of a stored shape, exactly as the server indexes
+        them
+      operationId: geometry_shapes__shape_id__geometry_get
+      parameters:
+      - name: shape_id
+        in: path
+        required: true
+        schema:
+          type: string
+          title: Shape Id
+      responses:
+        '200':
+          description: Successful Response
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/GeometryOut'
+        '404':
+          description: unknown shape id
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '422':
+          description: Validation Error
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/HTTPValidationError'
+        '401':
+          description: missing or wrong X-API-Key (only when a key is configured)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+      security:
+      - ApiKeyHeader: []
 components:
   schemas:
     Body_correspond_correspond_post:
@@ -541,6 +668,14 @@ components:
         n_target:
           type: integer
           title: N Target
+        source_computed_on:
+          type: integer
+          title: Source Computed On
+          description: see DescriptorsOut.computed_on
+        target_computed_on:
+          type: integer
+          title: Target Computed On
+          description: see DescriptorsOut.computed_on
         map:
           items:
             type: integer
@@ -561,6 +696,8 @@ components:
       - target_id
       - n_source
       - n_target
+      - source_computed_on
+      - target_computed_on
       - map
       - distance
       title: CorrespondOut
@@ -575,6 +712,11 @@ components:
         n_vertices:
           type: integer
           title: N Vertices
+        computed_on:
+          type: integer
+          title: Computed On
+          description: 'vertices of the shape the spectrum was computed on: n_vertices,
+            or a simplified proxy''s for shapes above LSCNN_PROXY_ABOVE vertices'
         dim:
           type: integer
           title: Dim
@@ -591,6 +733,7 @@ components:
       - model
       - shape_id
       - n_vertices
+      - computed_on
       - dim
       - descriptors
       title: DescriptorsOut
@@ -609,6 +752,54 @@ components:
       - error
       - detail
       title: ErrorBody
+    GeometryOut:
+      properties:
+        shape_id:
+          type: string
+          title: Shape Id
+        n_vertices:
+          type: integer
+          title: N Vertices
+        n_faces:
+          type: integer
+          title: N Faces
+        is_point_cloud:
+          type: boolean
+          title: Is Point Cloud
+        vertices:
+          items:
+            items:
+              type: number
+            type: array
+          type: array
+          title: Vertices
+          description: '[N, 3] coordinates, in the server''s order'
+        faces:
+          items:
+            items:
+              type: integer
+            type: array
+          type: array
+          title: Faces
+          description: '[F, 3] 0-based vertex indices; [] for a cloud'
+      type: object
+      required:
+      - shape_id
+      - n_vertices
+      - n_faces
+      - is_point_cloud
+      - vertices
+      - faces
+      title: GeometryOut
+    HTTPValidationError:
+      properties:
+        detail:
+          items:
+            $ref: '#/components/schemas/ValidationError'
+          type: array
+          title: Detail
+      type: object
+      title: HTTPValidationError
     Health:
       properties:
         status:
@@ -723,3 +914,36 @@ components:
       - vertex
       - distance
       title: SimilarityOut
+    ValidationError:
+      properties:
+        loc:
+          items:
+            anyOf:
+            - type: string
+            - type: integer
+          type: array
+          title: Location
+        msg:
+          type: string
+          title: Message
+        type:
+          type: string
+          title: Error Type
+        input:
+          title: Input
+        ctx:
+          type: object
+          title: Context
+      type: object
+      required:
+      - loc
+      - msg
+      - type
+      title: ValidationError
+  securitySchemes:
+    ApiKeyHeader:
+      type: apiKey
+      in: header
+      name: X-API-Key
+      description: Required only when the server sets LSCNN_API_KEY (off by default);
+        /healthz, /readyz and the viewer page never need it.

@@ -12,3 +12,5 @@ if python -c "import torch" 2>/dev/null; then
   exit 1
 fi
 python -c "import lscnn, service.app, onnxruntime; print('lscnn', lscnn.__version__, 'ok')"
+# the viewer's built files must be in the installed package (package data)
+python -c "import sys, importlib.resources as r; sys.exit(0 if (r.files('service') / 'static' / 'viewer.js').is_file() else 'viewer static files missing from the installed package')"

@@ -30,6 +30,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from lscnn.bspline import bspline_basis
+from lscnn.errors import DegenerateShapeError
 
 __all__ = [
     "geometry_vectors",
@@ -54,7 +55,11 @@ def _nonzero(evals: NDArray[np.float64]) -> NDArray[np.float64]:
     ev = np.asarray(evals, dtype=np.float64)
     nz = ev[ev > zero_eigenvalue_tolerance(ev)]
     if nz.size == 0:
-        raise ValueError("expected at least one non-zero eigenvalue, got none")
+        raise DegenerateShapeError(
+            f"expected at least one non-zero eigenvalue, got none of K = {ev.size}: the shape "
+            "has at least K connected components (the triangles of an STL file, for example, "
+            "share no vertices)"
+        )
     return nz
 
 
@@ -180,7 +185,10 @@ def gps(evals: ArrayLike, evecs: NDArray, *, q: int = 16) -> NDArray[np.float64]
     ev = np.asarray(evals, dtype=np.float64)
     idx = np.flatnonzero(ev > zero_eigenvalue_tolerance(ev))[:q]
     if idx.size < q:
-        raise ValueError(f"expected at least Q = {q} non-zero eigenvalues, got {idx.size}")
+        raise DegenerateShapeError(
+            f"expected at least Q = {q} non-zero eigenvalues, got {idx.size} of K = {ev.size} "
+            "(each connected component adds a zero eigenvalue)"
+        )
     phi = np.asarray(evecs, dtype=np.float64)
     return phi[:, idx] / np.sqrt(ev[idx])
 

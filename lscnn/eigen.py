@@ -381,7 +381,8 @@ def eigenbasis(
     tol = max(1e-8 * max(float(evals[-1]), 1.0), 1e-12 * top)
     if evals[0] < -tol:
         raise EigensolverError(f"expected eigenvalues >= 0, got {evals[0]:.3g}")
-    evals = np.maximum(evals, 0.0)
+    # eigenvalues within rounding of zero are zero (one per component)
+    evals = np.where(evals <= 1e-12 * top, 0.0, evals)
     try:
         evecs = _orthonormalize(evecs, ml, gram)
     except np.linalg.LinAlgError as exc:

@@ -42,7 +42,8 @@ class FaceIndexError(ShapeError):
 
 class DegenerateShapeError(ShapeError):
     """The shape spans no surface: zero total area, or points that are all
-    equal or collinear."""
+    equal or collinear; or its spectrum has too few non-zero eigenvalues for a
+    descriptor (more connected components than eigenpairs, as in a triangle soup)."""
 
 
 class TooFewVerticesError(ShapeError):

@@ -28,6 +28,7 @@ from numpy.typing import ArrayLike, NDArray
 from lscnn.atomic import atomic_savez
 from lscnn.descriptors import geometry_vectors, gps, hks, wks
 from lscnn.eigen import eigenbasis
+from lscnn.errors import DegenerateShapeError
 from lscnn.laplacian import NormalizationName, OperatorName, laplacian, normalization_factor
 from lscnn.shape import Shape, validate_shape
 from lscnn.wft import wft
@@ -182,10 +183,25 @@ def _compute(shape: Shape, st: SpectralSettings, key: str) -> Spectrum:
     w, mass, used = laplacian(shape, st.operator, n_neighbors=st.n_neighbors)
     c = normalization_factor(shape, mass, st.normalization)
     evals, evecs = eigenbasis(w, mass * c, st.k)
+    mass32 = (mass * c).astype(np.float32)
+    evals32 = evals.astype(np.float32)
+    tiny = np.finfo(np.float32).tiny
+    if not (
+        np.all(np.isfinite(mass32))
+        and np.all(np.isfinite(evals32))
+        and np.all((mass32 >= tiny) | (mass == 0))
+        and np.all((evals32 >= tiny) | (evals == 0))
+    ):
+        raise DegenerateShapeError(
+            "expected masses and eigenvalues within float32 range (1.2e-38 to 3.4e38), got "
+            f"mass in [{mass[mass > 0].min() * c:.3g}, {mass.max() * c:.3g}] and eigenvalues "
+            f"up to {evals.max():.3g} with normalization={st.normalization!r}; use "
+            "normalization='area'"
+        )
     return Spectrum(
-        evals=evals.astype(np.float32),
+        evals=evals32,
         evecs=evecs.astype(np.float32),
-        mass=(mass * c).astype(np.float32),
+        mass=mass32,
         scale=float(np.sqrt(c)),
         operator=used,
         key=key,
@@ -248,7 +264,10 @@ class SpectrumCache:
         self._remember(spec.key, spec)
         path = self._path(spec.key)
         if path is not None:
-            self._save(path, spec)
+            try:
+                self._save(path, spec)
+            except OSError as exc:  # disk full, read-only folder: keep it in memory only
+                log.warning("could not write spectrum cache entry %s: %s", path, exc)
 
     def _remember(self, key: str, spec: Spectrum) -> None:
         with self._lock:

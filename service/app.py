@@ -5,6 +5,7 @@ uvicorn --factory service.app:create_app      # or: lscnn serve
 
 from __future__ import annotations
 
+import asyncio
 import logging
 import time
 from collections.abc import AsyncIterator, Awaitable, Callable
@@ -14,6 +15,8 @@ from typing import Any
 from fastapi import FastAPI, HTTPException, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse, Response
+from starlette.exceptions import HTTPException as StarletteHTTPException
+from starlette.routing import Match
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 import lscnn
@@ -52,10 +55,15 @@ def _body(code: str, detail: str) -> dict[str, str]:
 
 
 class BodyLimit:
-    """Refuse request bodies over ``limit`` bytes while they stream in (413)."""
+    """Refuse request bodies over ``limit`` bytes while they stream in (413), and bodies
+    that stall for more than ``timeout_s`` seconds between two chunks (408).
 
-    def __init__(self, app: ASGIApp, limit: int):
-        self.app, self.limit = app, limit
+    The stall timeout is per chunk, like nginx's ``client_body_timeout``: an upload
+    that keeps moving may take as long as it needs, one that stops is dropped.
+    """
+
+    def __init__(self, app: ASGIApp, limit: int, timeout_s: float | None = None):
+        self.app, self.limit, self.timeout_s = app, limit, timeout_s
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http":
@@ -66,16 +74,30 @@ class BodyLimit:
                 await self._refuse(send, int(value))
                 return
         seen = 0
+        done = False
 
         async def limited() -> Message:
-            nonlocal seen
-            message = await receive()
+            nonlocal seen, done
+            if done or self.timeout_s is None:
+                message = await receive()
+            else:
+                try:
+                    message = await asyncio.wait_for(receive(), self.timeout_s)
+                except TimeoutError:
+                    raise HTTPException(
+                        408,
+                        detail=f"expected the next part of the request body within "
+                        f"{self.timeout_s:g} s, got nothing after {seen} bytes",
+                    ) from None
             if message["type"] == "http.request":
                 seen += len(message.get("body", b""))
                 if seen > self.limit:
                     raise HTTPException(
                         413, detail=f"expected a body of at most {self.limit} bytes, got more"
                     )
+                done = not message.get("more_body", False)
+            else:
+                done = True
             return message
 
         await self.app(scope, limited, send)
@@ -85,6 +107,29 @@ class BodyLimit:
             _body("upload_too_large", f"expected at most {self.limit} bytes, got {size}"), 413
         )
         await resp({"type": "http"}, _no_receive, send)
+
+
+_HTTP_CODES = {
+    400: "bad_request",
+    404: "not_found",
+    405: "method_not_allowed",
+    408: "body_timeout",
+    413: "upload_too_large",
+}
+
+
+def _allowed_methods(app: FastAPI, scope: Scope) -> list[str]:
+    """Every method some route serves at this path (Starlette's 405 names only one route's).
+
+    Empty when the path is served by something that takes any method (a mount),
+    whose own ``Allow`` header then stands.
+    """
+    allowed = []
+    for method in ("GET", "HEAD", "POST", "PUT", "PATCH", "DELETE", "OPTIONS"):
+        probe = {**scope, "method": method}
+        if any(route.matches(probe)[0] is Match.FULL for route in app.router.routes):
+            allowed.append(method)
+    return [] if scope.get("method") in allowed else allowed
 
 
 async def _no_receive() -> Message:  # pragma: no cover - never awaited for a plain response
@@ -104,9 +149,16 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         app.state.registry = registry
         app.state.store = ShapeStore(st.cache_entries, st.cache_dir, st.cache_disk_entries)
         app.state.pool = ComputePool(st.workers, st.queue_size, st.request_timeout_s)
+        blas = None
+        if st.blas_threads is not None:
+            from threadpoolctl import threadpool_limits
+
+            blas = threadpool_limits(limits=st.blas_threads)
         log.info("models: %s (default %s)", registry.names(), registry.default)
         yield
         app.state.pool.shutdown()
+        if blas is not None:
+            blas.restore_original_limits()
 
     app = FastAPI(
         title="lscnn",
@@ -117,8 +169,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     if settings is not None:
         app.dependency_overrides[get_settings] = lambda: settings
     app.state.metrics = Metrics()
-    limit = (settings or get_settings()).max_upload_bytes
-    app.add_middleware(BodyLimit, limit=limit)
+    st = settings or get_settings()
+    app.add_middleware(BodyLimit, limit=st.max_upload_bytes, timeout_s=st.body_timeout_s)
 
     @app.middleware("http")
     async def timing(request: Request, call_next: Callable[[Request], Awaitable[Response]]) -> Any:
@@ -159,12 +211,18 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     async def timeout(_: Request, exc: ComputeTimeout) -> JSONResponse:
         return JSONResponse(_body("timeout", str(exc)), 503, headers={"Retry-After": "5"})
 
-    @app.exception_handler(HTTPException)
-    async def http_error(_: Request, exc: HTTPException) -> JSONResponse:
-        code = {404: "not_found", 405: "method_not_allowed", 413: "upload_too_large"}.get(
-            exc.status_code, "http_error"
-        )
-        return JSONResponse(_body(code, str(exc.detail)), exc.status_code, headers=exc.headers)
+    @app.exception_handler(StarletteHTTPException)  # also FastAPI's subclass
+    async def http_error(request: Request, exc: StarletteHTTPException) -> JSONResponse:
+        code = _HTTP_CODES.get(exc.status_code, "http_error")
+        headers = dict(exc.headers or {})
+        detail = str(exc.detail)
+        allowed = _allowed_methods(app, request.scope) if exc.status_code == 405 else []
+        if allowed:
+            headers["Allow"] = ", ".join(allowed)
+            detail = f"expected method {' or '.join(allowed)}, got {request.method}"
+        elif exc.status_code == 404 and detail == "Not Found":
+            detail = f"expected a path of the API (see /docs), got {request.url.path!r}"
+        return JSONResponse(_body(code, detail), exc.status_code, headers=headers)
 
     @app.exception_handler(RequestValidationError)
     async def invalid(_: Request, exc: RequestValidationError) -> JSONResponse:
@@ -173,7 +231,12 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         ]
         return JSONResponse(_body("invalid_request", "; ".join(parts)), 422)
 
+    from service import security
     from service.routes import router
 
+    security.install(app, st)
     app.include_router(router)
+    from service.viewer import router as viewer_router
+
+    app.include_router(viewer_router)
     return app

@@ -11,8 +11,10 @@ from fastapi.responses import JSONResponse, PlainTextResponse, Response
 from numpy.typing import NDArray
 
 from lscnn.io import SUPPORTED_FORMATS, load_shape, sniff_format
+from lscnn.proxy import Proxy
 from lscnn.registry import Descriptor, ModelRegistry
 from lscnn.shape import Shape
+from lscnn.spectrum import SpectralShape
 from service.app import ApiError
 from service.encoding import JSON, NPY, PLY, json_bytes, npy_bytes, ply_bytes, wants
 from service.metrics import Metrics
@@ -85,19 +87,42 @@ class Core:
         self.stage("parse", t0)
         return key, shape
 
+    def basis(
+        self, key: str, shape: Shape, model: Descriptor
+    ) -> tuple[SpectralShape, Proxy | None]:
+        """The spectral precomputation a model runs on: of the shape, or of its proxy
+        when the shape has more than ``settings.proxy_above`` vertices."""
+        t0 = time.perf_counter()
+        proxy = None
+        if shape.n_vertices > self.settings.proxy_above:
+            pkey, proxy = self.store.proxy(key, shape, self.settings.proxy_vertices)
+            t0 = self.stage("proxy", t0)
+            key, shape = pkey, proxy.shape
+        sshape = self.store.spectral(key, shape, model.settings)
+        _ = sshape.spectrum
+        self.stage("spectrum", t0)
+        return sshape, proxy
+
     def describe(self, key: str, shape: Shape, model: Descriptor) -> NDArray[np.float32]:
         cached = self.store.descriptors(key, model.name)
         if cached is not None:
             self.metrics.inc("lscnn_descriptor_cache_hits_total")
             return cached
         self.metrics.inc("lscnn_descriptor_cache_misses_total")
+        sshape, proxy = self.basis(key, shape, model)
         t0 = time.perf_counter()
-        sshape = self.store.spectral(key, shape, model.settings)
-        t0 = self.stage("spectrum", t0)
         desc = model.describe(sshape)
+        if proxy is not None:
+            desc = proxy.transfer(desc).astype(np.float32)
         self.stage("descriptor", t0)
         self.store.put_descriptors(key, model.name, desc)
         return desc
+
+    def computed_on(self, key: str, shape: Shape) -> int:
+        """Vertices of what the spectrum of a stored shape is computed on."""
+        if shape.n_vertices > self.settings.proxy_above:
+            return self.store.proxy(key, shape, self.settings.proxy_vertices)[1].shape.n_vertices
+        return shape.n_vertices
 
     async def shape(
         self, file: UploadFile | None, shape_id: str | None, fmt: str | None, what: str = "file"
@@ -163,6 +188,7 @@ async def descriptors(
             "model": m.name,
             "shape_id": key,
             "n_vertices": shape.n_vertices,
+            "computed_on": core.computed_on(key, shape),
             "dim": int(desc.shape[1]),
             "descriptors": desc.tolist() if not wants(accept, NPY) else [],
         }
@@ -248,18 +274,29 @@ async def correspond(
         if method == "nn":
             p2p_12 = fmap.nn_correspondence(d1, d2)
         else:
-            sp1 = core.store.spectral(k1, s1, m.settings).spectrum
-            sp2 = core.store.spectral(k2, s2, m.settings).spectrum
+            b1, proxy1 = core.basis(k1, s1, m)
+            b2, proxy2 = core.basis(k2, s2, m)
+            on1 = s1 if proxy1 is None else proxy1.shape
+            on2 = s2 if proxy2 is None else proxy2.shape
+            e1 = d1 if proxy1 is None else m.describe(b1)
+            e2 = d2 if proxy2 is None else m.describe(b2)
+            sp1, sp2 = b1.spectrum, b2.spectrum
             p2p_12 = fmap.fmap_correspondence(
                 sp1,
-                fmap.fmap_descriptors(sp1.evals, sp1.evecs, d1),
+                fmap.fmap_descriptors(sp1.evals, sp1.evecs, e1),
                 sp2,
-                fmap.fmap_descriptors(sp2.evals, sp2.evecs, d2),
-                vertices1=s1.vertices,
-                faces1=None if s1.is_point_cloud else s1.faces,
-                vertices2=s2.vertices,
-                faces2=None if s2.is_point_cloud else s2.faces,
+                fmap.fmap_descriptors(sp2.evals, sp2.evecs, e2),
+                vertices1=on1.vertices,
+                faces1=None if on1.is_point_cloud else on1.faces,
+                vertices2=on2.vertices,
+                faces2=None if on2.is_point_cloud else on2.faces,
             )
+            if proxy2 is not None:  # proxy target vertex -> nearest original target vertex
+                from scipy.spatial import cKDTree
+
+                p2p_12 = cKDTree(s2.vertices).query(proxy2.shape.vertices)[1][p2p_12]
+            if proxy1 is not None:  # every original source vertex takes its proxy's match
+                p2p_12 = p2p_12[proxy1.nearest]
         dist = np.linalg.norm(d1.astype(np.float64) - d2[p2p_12], axis=1)
         core.stage("match", t0)
         payload = {
@@ -269,6 +306,8 @@ async def correspond(
             "target_id": k2,
             "n_source": s1.n_vertices,
             "n_target": s2.n_vertices,
+            "source_computed_on": core.computed_on(k1, s1),
+            "target_computed_on": core.computed_on(k2, s2),
             "map": p2p_12.tolist() if not wants(accept, NPY) else [],
             "distance": dist.astype(np.float32).tolist() if not wants(accept, NPY) else [],
         }

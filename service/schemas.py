@@ -16,6 +16,10 @@ class DescriptorsOut(BaseModel):
     model: str
     shape_id: str
     n_vertices: int
+    computed_on: int = Field(
+        description="vertices of the shape the spectrum was computed on: n_vertices, or "
+        "a simplified proxy's for shapes above LSCNN_PROXY_ABOVE vertices"
+    )
     dim: int
     descriptors: list[list[float]] = Field(description="[N, Q] float32 values")
 
@@ -37,6 +41,8 @@ class CorrespondOut(BaseModel):
     target_id: str
     n_source: int
     n_target: int
+    source_computed_on: int = Field(description="see DescriptorsOut.computed_on")
+    target_computed_on: int = Field(description="see DescriptorsOut.computed_on")
     map: list[int] = Field(description="map[i]: target vertex matched to source vertex i")
     distance: list[float] = Field(description="descriptor distance of each matched pair")
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 from functools import lru_cache
 from pathlib import Path
 
-from pydantic import Field
+from pydantic import Field, SecretStr, field_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 from lscnn.registry import default_model_dir
@@ -30,7 +30,37 @@ class Settings(BaseSettings):
     workers: int = Field(2, ge=1, description="concurrent compute jobs")
     queue_size: int = Field(8, ge=0, description="jobs waiting beyond workers before 503")
     onnx_threads: int | None = Field(None, ge=1, description="onnxruntime intra-op threads")
+    blas_threads: int | None = Field(
+        1,
+        ge=1,
+        description="BLAS threads per process (None: the library's default); several "
+        "workers on few cores are much faster with 1",
+    )
     retry_after_s: int = Field(2, ge=1, description="Retry-After on 503")
+    proxy_above: int = Field(
+        30_000,
+        ge=200,
+        description="shapes with more vertices get their spectrum on a simplified proxy",
+    )
+    proxy_vertices: int = Field(10_000, ge=100, description="vertices of that proxy")
+    body_timeout_s: float = Field(
+        30.0, gt=0, description="408 when a request body stalls this long between two chunks"
+    )
+    api_key: SecretStr | None = Field(
+        None, description="when set, the X-API-Key every request but the probes must carry"
+    )
+    cors_origins: list[str] = Field(
+        default_factory=list,
+        description='origins allowed by CORS, a JSON list such as ["https://a.example"] '
+        "(empty: no CORS headers)",
+    )
+
+    @field_validator("api_key")
+    @classmethod
+    def _key_not_blank(cls, v: SecretStr | None) -> SecretStr | None:
+        if v is not None and not v.get_secret_value().strip():
+            raise ValueError("expected a non-blank API key (unset LSCNN_API_KEY to turn it off)")
+        return v
 
 
 @lru_cache

@@ -7,6 +7,15 @@ live in an in-memory LRU and, when a directory is configured, on disk
 count with least-recently-used files removed first). Spectra go to a
 :class:`lscnn.spectrum.SpectrumCache` beside them. Concurrent requests for the
 same spectrum compute it once.
+
+Crash safety: every file is written to a ``.tmp-*`` file beside it and renamed
+over the final name (:func:`lscnn.atomic.atomic_savez`), so a process killed
+mid-write leaves at most a temporary file, which is never read (lookups use
+``<id>.npz`` only), never counted or evicted as an entry, and deleted by the
+next store opened on the folder once it is older than ``stale_temp_s``. A file
+that fails to load or whose content does not hash to its id is discarded with a
+warning and recomputed. A failed cache write (disk full, read-only folder) is
+logged and the shape stays in memory; the request still succeeds.
 """
 
 from __future__ import annotations
@@ -15,6 +24,7 @@ import hashlib
 import logging
 import os
 import threading
+import time
 from collections import OrderedDict
 from pathlib import Path
 
@@ -22,6 +32,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from lscnn.atomic import atomic_savez
+from lscnn.proxy import Proxy, make_proxy
 from lscnn.shape import Shape
 from lscnn.spectrum import SpectralSettings, SpectralShape, SpectrumCache, hash_shape
 
@@ -39,11 +50,38 @@ def valid_id(key: str) -> bool:
     return len(key) == 32 and all(c in "0123456789abcdef" for c in key)
 
 
+TEMP_PREFIX = ".tmp-"  # what lscnn.atomic.atomic_savez names its temporary files
+
+
+def clean_stale_temp(folder: Path, older_than_s: float) -> int:
+    """Delete temporary files that a killed writer left in ``folder``; return how many.
+
+    Only files older than ``older_than_s`` go: another process sharing the
+    folder may be writing a younger one right now.
+    """
+    removed = 0
+    cutoff = time.time() - older_than_s
+    for tmp in folder.glob(TEMP_PREFIX + "*"):
+        try:
+            if tmp.stat().st_mtime < cutoff:
+                tmp.unlink()
+                removed += 1
+        except OSError:  # gone already, or not ours to delete
+            continue
+    if removed:
+        log.warning("removed %d stale temporary cache files in %s", removed, folder)
+    return removed
+
+
 class ShapeStore:
     """Shapes by id, with their spectral precomputations and descriptors."""
 
     def __init__(
-        self, max_entries: int = 64, directory: Path | None = None, max_disk_entries: int = 2000
+        self,
+        max_entries: int = 64,
+        directory: Path | None = None,
+        max_disk_entries: int = 2000,
+        stale_temp_s: float = 3600.0,
     ):
         self.max_entries = max_entries
         self.max_disk_entries = max_disk_entries
@@ -51,6 +89,7 @@ class ShapeStore:
         self._shapes: OrderedDict[str, Shape] = OrderedDict()
         self._spectral: OrderedDict[tuple[str, str], SpectralShape] = OrderedDict()
         self._desc: OrderedDict[tuple[str, str, str], NDArray[np.float32]] = OrderedDict()
+        self._proxies: OrderedDict[tuple[str, str, str], tuple[str, Proxy]] = OrderedDict()
         self._lock = threading.Lock()
         self._key_locks: dict[tuple[str, str], threading.Lock] = {}
         spectra = None
@@ -58,6 +97,9 @@ class ShapeStore:
             (directory / "shapes").mkdir(parents=True, exist_ok=True)
             spectra = directory / "spectra"
         self.spectra = SpectrumCache(max_entries, spectra)
+        if directory is not None:
+            for folder in (directory / "shapes", directory / "spectra"):
+                clean_stale_temp(folder, stale_temp_s)
         self.hits = 0
         self.misses = 0
 
@@ -74,8 +116,12 @@ class ShapeStore:
                 self._shapes.popitem(last=False)
         path = self._path(key)
         if path is not None and not path.exists():
-            self._write(path, shape)
-            self._evict_disk()
+            try:
+                self._write(path, shape)
+            except OSError as exc:
+                log.warning("could not write shape file %s (kept in memory): %s", path.name, exc)
+            else:
+                self._evict_disk()
         return key
 
     def get(self, key: str) -> Shape | None:
@@ -99,7 +145,10 @@ class ShapeStore:
             log.warning("discarding corrupted shape file %s: %s", path.name, exc)
             path.unlink(missing_ok=True)
             return None
-        os.utime(path)
+        try:
+            os.utime(path)
+        except OSError:  # evicted meanwhile; the shape is still good
+            pass
         with self._lock:
             self._shapes[key] = shape
         return shape
@@ -114,7 +163,7 @@ class ShapeStore:
                 del self._desc[dk]
         path = self._path(key)
         if path is not None and path.exists():
-            path.unlink()
+            path.unlink(missing_ok=True)
             found = True
         return found
 
@@ -128,8 +177,16 @@ class ShapeStore:
     def _evict_disk(self) -> None:
         if self.directory is None:
             return
-        files = sorted((self.directory / "shapes").glob("*.npz"), key=lambda p: p.stat().st_mtime)
-        for old in files[: max(0, len(files) - self.max_disk_entries)]:
+        files = []
+        for p in (self.directory / "shapes").glob("*.npz"):
+            if p.name.startswith(TEMP_PREFIX):
+                continue  # another writer's, mid-write
+            try:
+                files.append((p.stat().st_mtime, p))
+            except OSError:
+                continue
+        files.sort()
+        for _, old in files[: max(0, len(files) - self.max_disk_entries)]:
             old.unlink(missing_ok=True)
 
     # -- derived data ---------------------------------------------------
@@ -158,6 +215,22 @@ class ShapeStore:
                     self._spectral.popitem(last=False)
                 self._key_locks.pop(skey, None)
         return sshape
+
+    def proxy(self, key: str, shape: Shape, n_vertices: int) -> tuple[str, Proxy]:
+        """The simplified proxy of a big stored shape and the proxy's own id (memory LRU)."""
+        pkey = (key, str(n_vertices), "proxy")
+        with self._lock:
+            hit = self._proxies.get(pkey)
+            if hit is not None:
+                self._proxies.move_to_end(pkey)
+                return hit
+        proxy = make_proxy(shape, n_vertices)
+        entry = (shape_id(proxy.shape), proxy)
+        with self._lock:
+            self._proxies[pkey] = entry
+            while len(self._proxies) > self.max_entries:
+                self._proxies.popitem(last=False)
+        return entry
 
     def descriptors(self, key: str, model: str) -> NDArray[np.float32] | None:
         with self._lock:

@@ -1,0 +1,112 @@
+"""A real ``lscnn serve`` subprocess on 127.0.0.1 for tests that need sockets and signals.
+
+    with LiveServer(tmp_path, LSCNN_WORKERS="1") as server:
+        httpx.get(server.url + "/healthz")
+
+The server's output goes to ``<folder>/server.log`` (a file, not a pipe, so a
+chatty server can never block on a full pipe); :meth:`LiveServer.log` reads it.
+Settings are ``LSCNN_*`` environment variables; the cache and model folders
+default to fresh ones inside ``folder``.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+from types import TracebackType
+
+import httpx
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+class LiveServer:
+    """Start, wait for, stop or SIGKILL one server process."""
+
+    def __init__(self, folder: Path, ready_timeout: float = 60.0, **env: str):
+        self.folder = Path(folder)
+        self.folder.mkdir(parents=True, exist_ok=True)
+        self.env = {
+            "LSCNN_CACHE_DIR": str(self.folder / "cache"),
+            "LSCNN_MODEL_DIR": str(self.folder / "no-models"),
+            **env,
+        }
+        self.ready_timeout = ready_timeout
+        self.port = 0
+        self.proc: subprocess.Popen[bytes] | None = None
+        self.log_path = self.folder / "server.log"
+        self.headers: dict[str, str] = {}
+        if "LSCNN_API_KEY" in env:
+            self.headers["X-API-Key"] = env["LSCNN_API_KEY"]
+
+    @property
+    def url(self) -> str:
+        return f"http://127.0.0.1:{self.port}"
+
+    def start(self) -> LiveServer:
+        self.port = free_port()
+        cmd = [sys.executable, "-m", "lscnn.cli", "serve", "--port", str(self.port)]
+        with open(self.log_path, "ab") as log:
+            self.proc = subprocess.Popen(
+                [*cmd, "--log-level", "warning"],
+                env={**os.environ, **self.env},
+                cwd=ROOT,
+                stdout=log,
+                stderr=subprocess.STDOUT,
+            )
+        deadline = time.monotonic() + self.ready_timeout
+        while True:
+            try:
+                if httpx.get(f"{self.url}/readyz", timeout=2).status_code == 200:
+                    return self
+            except httpx.TransportError:
+                pass
+            if self.proc.poll() is not None:
+                raise RuntimeError(f"server exited with {self.proc.returncode}:\n{self.log()}")
+            if time.monotonic() > deadline:
+                self.kill()
+                raise RuntimeError(f"server not ready after {self.ready_timeout} s:\n{self.log()}")
+            time.sleep(0.2)
+
+    def log(self) -> str:
+        return self.log_path.read_text(errors="replace") if self.log_path.exists() else ""
+
+    def alive(self) -> bool:
+        return self.proc is not None and self.proc.poll() is None
+
+    def kill(self) -> None:
+        """SIGKILL: no cleanup, no atexit, no flushing."""
+        if self.proc is not None and self.proc.poll() is None:
+            self.proc.send_signal(signal.SIGKILL)
+            self.proc.wait(timeout=20)
+
+    def stop(self) -> None:
+        if self.proc is None or self.proc.poll() is not None:
+            return
+        self.proc.terminate()
+        try:
+            self.proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:  # a timed-out compute thread may still run
+            self.kill()
+
+    def __enter__(self) -> LiveServer:
+        return self.start()
+
+    def __exit__(
+        self,
+        exc_type: type[BaseException] | None,
+        exc: BaseException | None,
+        tb: TracebackType | None,
+    ) -> None:
+        self.stop()
