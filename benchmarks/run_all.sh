@@ -3,10 +3,14 @@
 # Each writes its JSON under benchmarks/results/; the README's performance table is
 # made from those files. Needs ../shared/data (FAUST, FAUST_r) and the shipped models;
 # pyFM for the correspondence baseline: pip install -e ".[bench]".
-#   bash benchmarks/run_all.sh            (about 12 minutes on 2 cores)
+#   bash benchmarks/run_all.sh            (about 15 minutes on 2 cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 python benchmarks/spectral.py --k 100 300 --repeats 5
+# LSCNN2's FAUST test accuracy with spectra recomputed by today's eigensolver
+rm -rf .cache/spectra-eigencheck
+python -m training.evaluate --test faust --methods lscnn2=models/lscnn2.onnx \
+    --tag sliced-eigensolver --cache .cache/spectra-eigencheck --out benchmarks/results/eigen_accuracy
 python benchmarks/onnx_stage.py
 python -m benchmarks.service_latency --cold 9 --warm 30
 python -m benchmarks.correspond_speed --pairs 10

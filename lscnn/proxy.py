@@ -2,8 +2,8 @@
 
 The eigenbasis of a 200K-vertex scan costs minutes and gigabytes, but the
 first few hundred Laplace–Beltrami eigenfunctions are smooth: a proxy of
-about 10K vertices resolves them (the descriptors were trained on FAUST's
-6890). :func:`make_proxy` simplifies the shape and records, for every
+about 20K vertices resolves them well enough that learned descriptors lose
+nothing measurable (see :data:`PROXY_VERTICES`). :func:`make_proxy` simplifies the shape and records, for every
 original vertex, a few proxy vertices and interpolation weights;
 :meth:`Proxy.transfer` carries any per-vertex array back.
 
@@ -36,8 +36,11 @@ __all__ = ["PROXY_VERTICES", "Proxy", "make_proxy"]
 
 log = logging.getLogger(__name__)
 
-PROXY_VERTICES = 10_000
-"""Default proxy size (vertices)."""
+PROXY_VERTICES = 20_000
+"""Default proxy size (vertices). Measured on FAUST tr_reg_080 subdivided to 198K
+vertices (``benchmarks/big_mesh.py``): LSCNN2 correspondence accuracy at r = 0.05 of
+0.267 / 0.337 / 0.405 / 0.449 / 0.470 with proxies of 5K / 7K / 10K / 15K / 20K
+vertices, against 0.469 at the original resolution; K = 300 needs the detail."""
 
 _NEIGHBOURS = 8  # candidate proxy vertices per original vertex
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 from functools import lru_cache
 from pathlib import Path
 
-from pydantic import Field, SecretStr, field_validator
+from pydantic import Field, SecretStr, field_validator, model_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 from lscnn.registry import default_model_dir
@@ -42,7 +42,7 @@ class Settings(BaseSettings):
         ge=200,
         description="shapes with more vertices get their spectrum on a simplified proxy",
     )
-    proxy_vertices: int = Field(10_000, ge=100, description="vertices of that proxy")
+    proxy_vertices: int = Field(20_000, ge=100, description="vertices of that proxy")
     body_timeout_s: float = Field(
         30.0, gt=0, description="408 when a request body stalls this long between two chunks"
     )
@@ -54,6 +54,15 @@ class Settings(BaseSettings):
         description='origins allowed by CORS, a JSON list such as ["https://a.example"] '
         "(empty: no CORS headers)",
     )
+
+    @model_validator(mode="after")
+    def _proxy_smaller(self) -> Settings:
+        if self.proxy_vertices >= self.proxy_above:
+            raise ValueError(
+                f"expected proxy_vertices below proxy_above ({self.proxy_above}), "
+                f"got {self.proxy_vertices}"
+            )
+        return self
 
     @field_validator("api_key")
     @classmethod

@@ -112,3 +112,12 @@ def test_service_computes_big_shapes_on_a_proxy(tmp_path):
         assert out["target_computed_on"] == small.n_vertices
         p2p = np.asarray(out["map"])
         assert p2p.shape == (fine.n_vertices,) and 0 <= p2p.min() and p2p.max() < small.n_vertices
+
+
+def test_proxy_settings_are_consistent():
+    from pydantic import ValidationError
+
+    from service.settings import Settings
+
+    with pytest.raises(ValidationError, match="expected proxy_vertices below proxy_above"):
+        Settings(proxy_above=1000, proxy_vertices=2000)

@@ -1,0 +1,193 @@
+"""The performance table, made from the benchmark JSON files.
+
+Reads ``benchmarks/results/{spectral,onnx_stage,service_latency,correspond_speed,
+big_mesh,load_4clients,load_16clients}.json`` and writes the table between the
+``<!-- performance:start -->`` and ``<!-- performance:end -->`` markers of
+``README.md`` (and the same table to ``benchmarks/results/performance.md``).
+
+    python -m benchmarks.report
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+ROOT = Path(__file__).resolve().parents[1]
+RESULTS = ROOT / "benchmarks" / "results"
+START, END = "<!-- performance:start -->", "<!-- performance:end -->"
+
+
+def _load(name: str) -> dict[str, Any] | None:
+    path = RESULTS / f"{name}.json"
+    return json.loads(path.read_text()) if path.exists() else None
+
+
+def _ok(flag: bool) -> str:
+    return "met" if flag else "**missed**"
+
+
+def rows() -> list[tuple[str, str, str, str]]:
+    """(target, measured, verdict, command) for every issue-6 target with results."""
+    out: list[tuple[str, str, str, str]] = []
+    spec = _load("spectral")
+    if spec is not None:
+        r = spec["results"]["per_k"].get("300")
+        if r is not None:
+            ratio = r["speedup_vs_baseline"]
+            err = r["eigenvalue_max_rel_diff_vs_baseline"]
+            out.append(
+                (
+                    "eigenbasis K = 300, 6890 vertices: >= 4x `eigsh`, eigenvalues within 1e-3",
+                    f"{r['eigenbasis']['median_s'] * 1e3:.0f} ms vs "
+                    f"{r['baseline_eigsh']['median_s'] * 1e3:.0f} ms: {ratio:.2f}x; "
+                    f"max rel. eigenvalue diff {err:.1e}",
+                    _ok(ratio >= 4 and err <= 1e-3),
+                    spec["command"],
+                )
+            )
+    acc = RESULTS / "eigen_accuracy" / "sliced-eigensolver__faust.json"
+    ref = RESULTS / "eval" / "faust_faust_r-trained__faust.json"
+    if acc.exists() and ref.exists():
+        a = json.loads(acc.read_text())["results"]["lscnn2"]["acc_r005"]
+        b = json.loads(ref.read_text())["results"]["lscnn2"]["acc_r005"]
+        out.append(
+            (
+                "LSCNN2 FAUST test acc@0.05 unchanged within 1 point",
+                f"{a:.4f} with the new solver vs {b:.4f} (ARPACK)",
+                _ok(abs(a - b) <= 0.01),
+                json.loads(acc.read_text())["command"],
+            )
+        )
+    lat = _load("service_latency")
+    if lat is not None:
+        out.append(
+            (
+                "cold `POST /descriptors`, 6890 vertices, p50 <= 1.0 s",
+                f"p50 {lat['cold_npy']['p50_s'] * 1e3:.0f} ms, p90 "
+                f"{lat['cold_npy']['p90_s'] * 1e3:.0f} ms ({lat['model']})",
+                _ok(lat["cold_npy"]["p50_s"] <= 1.0),
+                lat["command"],
+            )
+        )
+        out.append(
+            (
+                "warm (by `shape_id`) p50 <= 100 ms",
+                f"p50 {lat['warm_npy']['p50_s'] * 1e3:.1f} ms (.npy), "
+                f"{lat['warm_json']['p50_s'] * 1e3:.1f} ms (JSON)",
+                _ok(lat["warm_npy"]["p50_s"] <= 0.1),
+                lat["command"],
+            )
+        )
+    onnx = _load("onnx_stage")
+    if onnx is not None:
+        r2 = onnx["results"]["lscnn2"]
+        rates = {n: v["onnx_vertices_per_s"] for n, v in r2.items()}
+        worst = min(rates.values())
+        out.append(
+            (
+                "ONNX stage >= 100,000 vertices/s",
+                ", ".join(f"{float(v) / 1e3:.0f}k/s at N = {n}" for n, v in rates.items()),
+                _ok(worst >= 1e5),
+                onnx["command"],
+            )
+        )
+    big = _load("big_mesh")
+    if big is not None:
+        h = big["http"]
+        gib = h["server_peak_rss_bytes"]["max"] / 2**30
+        out.append(
+            (
+                f"{big['n_vertices']:,}-vertex mesh end to end <= 15 s, peak memory <= 4 GiB",
+                f"{h['end_to_end_s']['median']:.1f} s, server peak RSS {gib:.2f} GiB "
+                f"(spectrum on a {h.get('computed_on', '?')}-vertex proxy)",
+                _ok(big["targets"]["end_to_end_le_15s"] and big["targets"]["peak_memory_le_4GiB"]),
+                big["command"],
+            )
+        )
+        if "accuracy" in big:
+            a2 = big["accuracy"]
+            accs = a2["acc_r005_mean_over_targets"]
+            out.append(
+                (
+                    "what the proxy costs (198K mesh vs original, 19 FAUST targets)",
+                    f"descriptor distance at true points / random pairs {a2['ratio']:.3f}; "
+                    f"acc@0.05 {accs['big_via_proxy']:.3f} vs {accs['original']:.3f}",
+                    "measured",
+                    big["command"],
+                )
+            )
+    cor = _load("correspond_speed")
+    if cor is not None:
+        pyfm = cor.get("pyfm")
+        ref_txt = ""
+        if isinstance(pyfm, dict):
+            ref_txt = (
+                f"; pyFM {pyfm['p50_s']:.2f} s, error {pyfm['mean_geodesic_error']:.4f} "
+                f"(same pairs, same process)"
+            )
+        out.append(
+            (
+                "`/correspond` fmap, two ~5K FAUST_r uploads, p50 <= 1.5 s",
+                f"cold p50 {cor['ours_cold']['p50_s']:.2f} s, warm "
+                f"{cor['ours_warm']['p50_s']:.2f} s, error "
+                f"{cor['ours_mean_geodesic_error']:.4f} √area" + ref_txt,
+                _ok(cor["ours_cold"]["p50_s"] <= 1.5),
+                cor["command"],
+            )
+        )
+    for clients in (4, 16):
+        ld = _load(f"load_{clients}clients")
+        if ld is None:
+            continue
+        ep = ld["endpoints"]
+        per = "; ".join(
+            f"{k} {v['ok_per_s']:.2f}/s p50 {v['ok_p50_s'] * 1e3:.0f} p99 "
+            f"{v['ok_p99_s'] * 1e3:.0f} ms"
+            for k, v in ep.items()
+        )
+        n503 = ld["status_counts"].get("503", 0)
+        p503 = max(
+            (v["503_p99_s"] for v in ep.values() if v["status_counts"].get("503")), default=0.0
+        )
+        bad = ld["5xx_other_than_503"] + ld["n_transport_errors"]
+        if clients == 4:
+            target = "load, 4 clients, 60 s: zero 5xx"
+            verdict = _ok(bad == 0 and n503 == 0)
+        else:
+            target = "16 clients: overflow gets quick 503s, not time-outs"
+            verdict = _ok(bad == 0 and p503 < 0.5)
+        out.append(
+            (
+                target,
+                f"{ld['requests_per_s']:.1f} req/s, codes {ld['status_counts']}, "
+                f"503 p99 {p503 * 1e3:.0f} ms; {per}",
+                verdict,
+                ld["command"],
+            )
+        )
+    return out
+
+
+def table() -> str:
+    lines = ["| target | measured | | command |", "|---|---|---|---|"]
+    for target, measured, verdict, command in rows():
+        lines.append(f"| {target} | {measured} | {verdict} | `{command}` |")
+    return "\n".join(lines) + "\n"
+
+
+def main() -> None:
+    text = table()
+    (RESULTS / "performance.md").write_text("# Performance (issue 6)\n\n" + text)
+    readme = ROOT / "README.md"
+    content = readme.read_text()
+    if START in content and END in content:
+        head, rest = content.split(START, 1)
+        _, tail = rest.split(END, 1)
+        readme.write_text(f"{head}{START}\n{text}{END}{tail}")
+    print(text)
+
+
+if __name__ == "__main__":
+    main()
