@@ -57,8 +57,13 @@ def fix_signs(evecs: NDArray[np.float64]) -> NDArray[np.float64]:
     evecs : (N, K) float
         A new array.
     """
-    idx = np.argmax(np.abs(evecs), axis=0)
-    signs = np.sign(evecs[idx, np.arange(evecs.shape[1])])
+    cols = np.arange(evecs.shape[1])
+    rows = np.ascontiguousarray(evecs.T)  # one eigenvector per contiguous row: fast scans
+    hi, lo = np.argmax(rows, axis=1), np.argmin(rows, axis=1)
+    top, bottom = evecs[hi, cols], evecs[lo, cols]
+    # the entry of largest magnitude is the maximum or the minimum (first one on ties)
+    idx = np.where((top > -bottom) | ((top == -bottom) & (hi < lo)), hi, lo)
+    signs = np.sign(evecs[idx, cols])
     signs[signs == 0] = 1.0
     return evecs * signs
 
@@ -86,6 +91,9 @@ def _arpack(
 class _SliceFailed(Exception):
     """A check of the sliced solver failed; the caller falls back to ARPACK."""
 
+
+REACH = 1.02
+"""A slice has converged when every Ritz value this many half-widths from its centre has."""
 
 SLICE_SIZE = 60
 """Eigenvalues per slice of the sliced solver."""
@@ -125,6 +133,7 @@ def _lanczos_slice(
     seed: int,
     tol: float = 1e-9,
     check_every: int = 5,
+    first_check: int = 0,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Eigenpairs with ``lo <= λ < hi`` by shift-invert Lanczos around ``sigma``.
 
@@ -136,6 +145,13 @@ def _lanczos_slice(
     the slice's half-width of ``sigma`` (plus 10%) has a residual bound below
     ``tol * |λ|``. A single start vector cannot see more than one copy of an
     exactly multiple eigenvalue; the caller's inertia count catches that.
+
+    Returns
+    -------
+    evals : (m,) float
+        Ascending.
+    evecs : (m, N) float
+        One eigenvector per row.
     """
     n = mass.shape[0]
     max_steps = min(max_steps, n - 1)
@@ -144,7 +160,7 @@ def _lanczos_slice(
     basis[0] = q / np.sqrt(q @ (mass * q))
     alpha = np.zeros(max_steps)
     beta = np.zeros(max_steps)
-    reach = 1.1 * max(hi - sigma, sigma - lo)
+    reach = REACH * max(hi - sigma, sigma - lo)
     for j in range(max_steps):
         z = lu.solve(mass * basis[j])
         alpha[j] = basis[j] @ (mass * z)
@@ -163,7 +179,7 @@ def _lanczos_slice(
             raise _SliceFailed(f"Lanczos breakdown at step {j} (sigma={sigma:.6g})")
         beta[j] = norm
         basis[j + 1] = z / norm
-        if (j + 1) % check_every and j + 1 < max_steps:
+        if j + 1 < max_steps and (j + 1 < first_check or (j + 1) % check_every):
             continue
         theta, s = sla.eigh_tridiagonal(alpha[: j + 1], beta[:j])
         nonzero = np.abs(theta) > 0
@@ -173,8 +189,9 @@ def _lanczos_slice(
         err[nonzero] = np.abs(norm * s[-1, nonzero]) / theta[nonzero] ** 2
         near = np.abs(lam - sigma) <= reach
         if np.any(near) and np.all(err[near] <= tol * np.maximum(np.abs(lam[near]), 1e-300)):
-            take = (lam >= lo) & (lam < hi)
-            return lam[take], (s[:, take].T @ done).T
+            take = np.flatnonzero((lam >= lo) & (lam < hi))
+            take = take[np.argsort(lam[take])]
+            return lam[take], s[:, take].T @ done
     raise _SliceFailed(f"slice around sigma={sigma:.6g} did not converge in {max_steps} steps")
 
 
@@ -214,6 +231,7 @@ def _sliced(
             float(bounds[i + 1]),
             max_steps=int(4 * expected + 100),
             seed=i,
+            first_check=int(1.5 * expected),
         )
         evals.append(lam)
         evecs.append(vec)
@@ -225,10 +243,17 @@ def _sliced(
     want = np.diff(below)
     if not np.array_equal(got, want):
         raise _SliceFailed(f"inertia counts {want.tolist()} but found {got.tolist()}")
-    lam_all = np.concatenate(evals)
-    vec_all = np.concatenate(evecs, axis=1)
-    order = np.argsort(lam_all)[:k]
-    return lam_all[order], vec_all[:, order]
+    # slices are disjoint and ascending, each sorted: the first k rows are the answer
+    lam_all = np.concatenate(evals)[:k]
+    rows = np.empty((k, mass.shape[0]))
+    start = 0
+    for vec in evecs:
+        take = min(vec.shape[0], k - start)
+        rows[start : start + take] = vec[:take]
+        start += take
+        if start == k:
+            break
+    return lam_all, rows.T
 
 
 def _gram(evecs: NDArray[np.float64], mass: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -247,9 +272,10 @@ def _check(
     off = float(np.abs(gram - np.eye(evals.shape[0])).max())
     if off > 1e-6:
         raise _SliceFailed(f"eigenvectors not A-orthonormal (max |ΦᵀAΦ - I| = {off:.2g})")
-    resid = w @ evecs - (mass[:, None] * evecs) * evals
+    resid = w @ evecs
+    resid -= (mass[:, None] * evecs) * evals
     scale = max(float(evals[-1]), 1.0) * float(np.sqrt(mass.max()))
-    worst = float(np.abs(resid).max()) / scale
+    worst = max(float(resid.max()), -float(resid.min())) / scale
     if worst > tol:
         raise _SliceFailed(f"residual {worst:.2g} over {tol:.2g}")
     return gram
@@ -261,7 +287,7 @@ def _orthonormalize(
     """``Φ`` made exactly A-orthonormal (``gram``: ``ΦᵀAΦ`` when already known)."""
     if gram is None:
         gram = _gram(evecs, mass)
-    if np.abs(gram - np.eye(gram.shape[0])).max() < 1e-11:
+    if np.abs(gram - np.eye(gram.shape[0])).max() < 1e-10:
         return evecs
     chol = np.linalg.cholesky(0.5 * (gram + gram.T))
     return sla.solve_triangular(chol, evecs.T, lower=True).T
@@ -373,9 +399,10 @@ def eigenbasis(
     if not (np.all(np.isfinite(evals)) and np.all(np.isfinite(evecs))):
         raise EigensolverError("eigensolver returned non-finite values")
     order = np.argsort(evals, kind="stable")
-    if gram is not None and not np.array_equal(order, np.arange(order.size)):
-        gram = gram[np.ix_(order, order)]
-    evals, evecs = evals[order], evecs[:, order]
+    if not np.array_equal(order, np.arange(order.size)):
+        if gram is not None:
+            gram = gram[np.ix_(order, order)]
+        evals, evecs = evals[order], evecs[:, order]
     # rounding in W - λA is relative to the largest eigenvalue, bounded by max(diag W / mass)
     top = float(np.max(wl.diagonal() / ml))
     tol = max(1e-8 * max(float(evals[-1]), 1.0), 1e-12 * top)
@@ -388,6 +415,8 @@ def eigenbasis(
     except np.linalg.LinAlgError as exc:
         raise EigensolverError(f"eigenvectors are not linearly independent: {exc}") from exc
     evecs = fix_signs(evecs)
+    if n == n_all:
+        return evals, evecs
     full = np.zeros((n_all, k), dtype=np.float64)
     full[idx] = evecs
     return evals, full

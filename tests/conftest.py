@@ -2,7 +2,12 @@
 
 from __future__ import annotations
 
+import builtins
+import io
+import os
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -55,3 +60,22 @@ def needs_data(*parts: str) -> Path:
     if not path.exists():
         pytest.skip(f"benchmark data not found at {path} (../shared/data is absent)")
     return path
+
+
+@pytest.fixture
+def opened(monkeypatch: pytest.MonkeyPatch) -> list[str]:
+    """Every path given to ``open``/``os.open`` while the test runs (in any thread)."""
+    seen: list[str] = []
+
+    def recording(real: Callable[..., Any]) -> Callable[..., Any]:
+        def wrapper(file: Any, *args: Any, **kwargs: Any) -> Any:
+            if not isinstance(file, int):
+                seen.append(str(os.fspath(file)))
+            return real(file, *args, **kwargs)
+
+        return wrapper
+
+    monkeypatch.setattr(builtins, "open", recording(builtins.open))
+    monkeypatch.setattr(io, "open", recording(io.open))
+    monkeypatch.setattr(os, "open", recording(os.open))
+    return seen

@@ -114,7 +114,7 @@ def test_a_missed_eigenvalue_is_caught_by_the_inertia_count(monkeypatch):
 
     def lossy(*args, **kwargs):
         lam, vec = real(*args, **kwargs)
-        return lam[1:], vec[:, 1:]
+        return lam[1:], vec[1:]  # eigenvectors are rows
 
     monkeypatch.setattr(eig, "_lanczos_slice", lossy)
     with pytest.raises(EigensolverError, match="inertia"):

@@ -9,16 +9,13 @@ resources must not make the server open a file or a socket.
 
 from __future__ import annotations
 
-import builtins
-import io
 import json
-import os
 import socket
 import struct
 import threading
 import time
 import tracemalloc
-from collections.abc import Callable, Iterator
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -357,25 +354,6 @@ class _Listener:
         self._stop.set()
         self._thread.join(timeout=2)
         self.sock.close()
-
-
-@pytest.fixture
-def opened(monkeypatch: pytest.MonkeyPatch) -> list[str]:
-    """Every path given to ``open``/``os.open`` while the test runs (in any thread)."""
-    seen: list[str] = []
-
-    def recording(real: Callable[..., Any]) -> Callable[..., Any]:
-        def wrapper(file: Any, *args: Any, **kwargs: Any) -> Any:
-            if not isinstance(file, int):
-                seen.append(str(os.fspath(file)))
-            return real(file, *args, **kwargs)
-
-        return wrapper
-
-    monkeypatch.setattr(builtins, "open", recording(builtins.open))
-    monkeypatch.setattr(io, "open", recording(io.open))
-    monkeypatch.setattr(os, "open", recording(os.open))
-    return seen
 
 
 def test_external_references_are_never_opened(

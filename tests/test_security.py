@@ -3,10 +3,7 @@
 from __future__ import annotations
 
 import ast
-import builtins
-import io
-import os
-from collections.abc import Callable, Iterator
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -179,24 +176,6 @@ def test_cors_allows_exactly_the_configured_origins(tmp_path: Path) -> None:
 
 # ---------------------------------------------------------------------------
 # nothing from a request reaches the file system or the network
-
-
-@pytest.fixture
-def opened(monkeypatch: pytest.MonkeyPatch) -> list[str]:
-    seen: list[str] = []
-
-    def recording(real: Callable[..., Any]) -> Callable[..., Any]:
-        def wrapper(file: Any, *args: Any, **kwargs: Any) -> Any:
-            if not isinstance(file, int):
-                seen.append(str(os.fspath(file)))
-            return real(file, *args, **kwargs)
-
-        return wrapper
-
-    monkeypatch.setattr(builtins, "open", recording(builtins.open))
-    monkeypatch.setattr(io, "open", recording(io.open))
-    monkeypatch.setattr(os, "open", recording(os.open))
-    return seen
 
 
 def test_ids_and_file_names_never_become_paths(tmp_path: Path, opened: list[str]) -> None:
