@@ -3,9 +3,10 @@
 The eigenbasis of a 200K-vertex scan costs minutes and gigabytes, but the
 first few hundred Laplace–Beltrami eigenfunctions are smooth: a proxy of
 about 20K vertices resolves them well enough that learned descriptors lose
-nothing measurable (see :data:`PROXY_VERTICES`). :func:`make_proxy` simplifies the shape and records, for every
-original vertex, a few proxy vertices and interpolation weights;
-:meth:`Proxy.transfer` carries any per-vertex array back.
+nothing measurable (see :data:`PROXY_VERTICES`). :func:`make_proxy`
+simplifies the shape and records, for every original vertex, a few proxy
+vertices and interpolation weights; :meth:`Proxy.transfer` carries any
+per-vertex array back.
 
 * Meshes: quadric edge-collapse decimation (``fast-simplification``). Every
   original vertex knows the proxy vertex it was collapsed into; it is
