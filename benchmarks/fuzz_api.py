@@ -20,19 +20,18 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import secrets
 import shlex
-import socket
 import subprocess
 import sys
 import tempfile
 import time
-import urllib.request
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
+
+from benchmarks.live import server
 
 ROOT = Path(__file__).resolve().parents[1]
 SCHEMA = ROOT / "openapi.yaml"
@@ -54,51 +53,19 @@ CHECKS = (
 )
 
 
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
-
-
 @contextmanager
-def serve(folder: Path, api_key: str, timeout: float = 60.0) -> Iterator[tuple[str, Path]]:
+def serve(folder: Path, api_key: str) -> Iterator[tuple[str, Path]]:
     """Run ``lscnn serve`` with an API key; yield its base URL and log file."""
-    port = _free_port()
     log_path = folder / "server.log"
     env = {
-        **os.environ,
         "LSCNN_API_KEY": api_key,
         "LSCNN_CACHE_DIR": str(folder / "cache"),
         "LSCNN_MODEL_DIR": str(folder / "no-models"),
         "LSCNN_MAX_UPLOAD_BYTES": "2000000",
         "LSCNN_MAX_VERTICES": "20000",
     }
-    cmd = [sys.executable, "-m", "lscnn.cli", "serve", "--port", str(port)]
-    with open(log_path, "ab") as log:
-        proc = subprocess.Popen(
-            [*cmd, "--log-level", "warning"], env=env, cwd=ROOT, stdout=log, stderr=log
-        )
-    url = f"http://127.0.0.1:{port}"
-    try:
-        deadline = time.monotonic() + timeout
-        while True:
-            try:
-                with urllib.request.urlopen(f"{url}/readyz", timeout=2) as r:
-                    if r.status == 200:
-                        break
-            except OSError:
-                pass
-            if proc.poll() is not None or time.monotonic() > deadline:
-                raise RuntimeError(f"server did not start:\n{log_path.read_text()}")
-            time.sleep(0.2)
+    with server(env, log_path=log_path) as (url, _):
         yield url, log_path
-    finally:
-        proc.terminate()
-        try:
-            proc.wait(timeout=15)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
 
 
 def fuzz(

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
 import socket
 import subprocess
@@ -48,18 +49,30 @@ def peak_rss_bytes(pid: int) -> int:
 
 
 @contextmanager
-def server(env: dict[str, str] | None = None) -> Iterator[tuple[str, subprocess.Popen[bytes]]]:
-    """Start ``lscnn serve`` with a fresh cache folder; yield its base URL and process."""
+def server(
+    env: dict[str, str] | None = None, log_path: Path | None = None, timeout: float = 120.0
+) -> Iterator[tuple[str, subprocess.Popen[bytes]]]:
+    """Start ``lscnn serve`` with a fresh cache folder; yield its base URL and process.
+
+    ``env`` adds or overrides ``LSCNN_*`` settings; with ``log_path`` the server's
+    output goes to that file (and is quoted if it fails to start).
+    """
     port = free_port()
+    root = Path(__file__).resolve().parents[1]
     with tempfile.TemporaryDirectory(prefix="lscnn-bench-") as tmp:
         full_env = {**os.environ, "LSCNN_CACHE_DIR": str(Path(tmp) / "cache"), **(env or {})}
-        proc = subprocess.Popen(
-            [sys.executable, "-m", "lscnn.cli", "serve", "--port", str(port), *LOG],
-            env=full_env,
-        )
+        cmd = [sys.executable, "-m", "lscnn.cli", "serve", "--port", str(port), *LOG]
+        with contextlib.ExitStack() as stack:
+            out = stack.enter_context(open(log_path, "ab")) if log_path is not None else None
+            proc = subprocess.Popen(cmd, env=full_env, cwd=root, stdout=out, stderr=out)
         base = f"http://127.0.0.1:{port}"
+
+        def failed(why: str) -> RuntimeError:
+            tail = log_path.read_text(errors="replace")[-4000:] if log_path else ""
+            return RuntimeError(f"{why}\n{tail}".rstrip())
+
         try:
-            deadline = time.monotonic() + 120
+            deadline = time.monotonic() + timeout
             while True:
                 try:
                     if httpx.get(f"{base}/readyz", timeout=2).status_code == 200:
@@ -67,9 +80,9 @@ def server(env: dict[str, str] | None = None) -> Iterator[tuple[str, subprocess.
                 except httpx.TransportError:
                     pass
                 if proc.poll() is not None:
-                    raise RuntimeError(f"server exited with {proc.returncode}")
+                    raise failed(f"server exited with {proc.returncode}")
                 if time.monotonic() > deadline:
-                    raise RuntimeError("server did not become ready in 120 s")
+                    raise failed(f"server did not become ready in {timeout:g} s")
                 time.sleep(0.2)
             yield base, proc
         finally:
@@ -78,3 +91,4 @@ def server(env: dict[str, str] | None = None) -> Iterator[tuple[str, subprocess.
                 proc.wait(timeout=20)
             except subprocess.TimeoutExpired:
                 proc.kill()
+                proc.wait()

@@ -1,6 +1,7 @@
 # lscnn service image: slim, non-root, runtime dependencies only (no training stack),
-# with the shipped models. Parallelism comes from LSCNN_WORKERS; BLAS stays
-# single-threaded so that concurrent jobs do not oversubscribe the cores.
+# with the shipped models. Parallelism comes from LSCNN_WORKERS; the service shares
+# the cores' BLAS threads among the jobs running at the moment (LSCNN_BLAS_THREADS
+# fixes the count instead), so concurrent jobs do not oversubscribe the cores.
 #   docker compose -f docker/compose.yaml up
 FROM python:3.11-slim
 
@@ -8,9 +9,7 @@ ENV PYTHONDONTWRITEBYTECODE=1 \
     PYTHONUNBUFFERED=1 \
     PIP_NO_CACHE_DIR=1 \
     LSCNN_MODEL_DIR=/app/models \
-    LSCNN_CACHE_DIR=/data/cache \
-    OPENBLAS_NUM_THREADS=1 \
-    OMP_NUM_THREADS=1
+    LSCNN_CACHE_DIR=/data/cache
 
 WORKDIR /app
 COPY pyproject.toml README.md ./

@@ -148,7 +148,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             registry.default = st.default_model
         app.state.registry = registry
         app.state.store = ShapeStore(st.cache_entries, st.cache_dir, st.cache_disk_entries)
-        app.state.pool = ComputePool(st.workers, st.queue_size, st.request_timeout_s)
+        app.state.pool = ComputePool(
+            st.workers, st.queue_size, st.request_timeout_s, adaptive_blas=st.blas_threads is None
+        )
         blas = None
         if st.blas_threads is not None:
             from threadpoolctl import threadpool_limits

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import asyncio
+import os
 import threading
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
@@ -24,13 +25,39 @@ class ComputePool:
 
     A job that times out keeps its slot until it really ends (threads cannot
     be killed), so the bound holds for actual work, not just for requests.
+
+    With ``adaptive_blas`` the BLAS thread count follows the load: a job that
+    runs alone gets every core, ``n`` jobs in flight share them (one thread
+    each on a 2-core machine), so a lone request is fast and a busy server
+    does not oversubscribe its cores. (A job already running when a second
+    one arrives continues with the smaller count: OpenBLAS's pool is global.)
     """
 
-    def __init__(self, workers: int, queue_size: int, timeout_s: float):
+    def __init__(
+        self, workers: int, queue_size: int, timeout_s: float, *, adaptive_blas: bool = False
+    ):
         self.workers, self.queue_size, self.timeout_s = workers, queue_size, timeout_s
         self._executor = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="lscnn")
         self._lock = threading.Lock()
         self.pending = 0
+        self._blas: Any = None
+        self.cores = os.cpu_count() or 1
+        if adaptive_blas:
+            import scipy.linalg  # noqa: F401  (load scipy's BLAS so that it is controlled too)
+            from threadpoolctl import ThreadpoolController
+
+            self._blas = ThreadpoolController()
+            self._retune()
+
+    def blas_threads(self) -> int:
+        """BLAS threads for the jobs running now: the cores shared among them."""
+        return max(1, self.cores // max(1, min(self.pending, self.workers)))
+
+    def _retune(self) -> None:
+        # always called from the event loop's thread: threadpoolctl lets one thread
+        # control OpenBLAS's process-wide pool
+        if self._blas is not None:
+            self._blas.limit(limits=self.blas_threads(), user_api="blas")
 
     def _release(self, _: Any) -> None:
         with self._lock:
@@ -41,12 +68,16 @@ class ComputePool:
             if self.pending >= self.workers + self.queue_size:
                 raise Overloaded(f"{self.pending} jobs in flight")
             self.pending += 1
+            self._retune()
         fut = self._executor.submit(fn, *args)
         fut.add_done_callback(self._release)
         try:
             return await asyncio.wait_for(asyncio.wrap_future(fut), self.timeout_s)
         except TimeoutError as exc:
             raise ComputeTimeout(f"compute exceeded {self.timeout_s:g} s") from exc
+        finally:
+            with self._lock:
+                self._retune()
 
     def shutdown(self) -> None:
         self._executor.shutdown(wait=False, cancel_futures=True)

@@ -31,10 +31,10 @@ class Settings(BaseSettings):
     queue_size: int = Field(8, ge=0, description="jobs waiting beyond workers before 503")
     onnx_threads: int | None = Field(None, ge=1, description="onnxruntime intra-op threads")
     blas_threads: int | None = Field(
-        1,
+        None,
         ge=1,
-        description="BLAS threads per process (None: the library's default); several "
-        "workers on few cores are much faster with 1",
+        description="BLAS threads per process; unset: the cores shared among the jobs "
+        "running at the moment (all for a lone job, one each when busy on 2 cores)",
     )
     retry_after_s: int = Field(2, ge=1, description="Retry-After on 503")
     proxy_above: int = Field(

@@ -13,12 +13,8 @@ from __future__ import annotations
 import argparse
 import contextlib
 import logging
-import os
 import shutil
-import socket
-import subprocess
 import sys
-import time
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -51,57 +47,22 @@ def find_chromium() -> str | None:
     return "/usr/bin/chromium" if Path("/usr/bin/chromium").exists() else None
 
 
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
-
-
 @contextlib.contextmanager
 def serve(
     cache_dir: Path,
     model_dir: Path | None = None,
-    timeout: float = 60,
     env: dict[str, str] | None = None,
 ) -> Iterator[str]:
     """``lscnn serve`` on a free port of 127.0.0.1, until the block ends; yields its URL."""
-    import httpx
+    if str(ROOT) not in sys.path:  # run as a script: the repository's benchmarks package
+        sys.path.insert(0, str(ROOT))
+    from benchmarks.live import server
 
-    port = free_port()
-    env = {**os.environ, **(env or {}), "LSCNN_CACHE_DIR": str(cache_dir)}
+    extra = {**(env or {}), "LSCNN_CACHE_DIR": str(cache_dir)}
     if model_dir is not None:
-        env["LSCNN_MODEL_DIR"] = str(model_dir)
-    cmd = [sys.executable, "-m", "lscnn.cli", "serve", "--port", str(port)]
-    proc = subprocess.Popen(
-        [*cmd, "--log-level", "warning"],
-        cwd=ROOT,
-        env=env,
-        stdout=subprocess.PIPE,
-        stderr=subprocess.STDOUT,
-    )
-    base = f"http://127.0.0.1:{port}"
-    try:
-        deadline = time.monotonic() + timeout
-        while True:
-            try:
-                if httpx.get(f"{base}/readyz", timeout=2).status_code == 200:
-                    break
-            except httpx.TransportError:
-                pass
-            if proc.poll() is not None:
-                out = proc.stdout.read().decode() if proc.stdout else ""
-                raise RuntimeError(f"server exited with {proc.returncode}:\n{out}")
-            if time.monotonic() > deadline:
-                raise RuntimeError("server did not become ready")
-            time.sleep(0.2)
+        extra["LSCNN_MODEL_DIR"] = str(model_dir)
+    with server(extra) as (base, _):
         yield base
-    finally:
-        proc.terminate()
-        try:
-            proc.wait(timeout=20)
-        except subprocess.TimeoutExpired:  # pragma: no cover
-            proc.kill()
-            proc.wait()
 
 
 def launch(playwright: Any, executable: str) -> Any:
