@@ -154,7 +154,7 @@ def main() -> None:
     res["command"] = (
         f"python benchmarks/load.py --clients {args.clients} --seconds {args.seconds:g}"
     )
-    res["server"] = "lscnn serve defaults: 2 workers, queue 8, BLAS 1 thread each"
+    res["server"] = "lscnn serve defaults: 2 workers, queue 8, single-threaded BLAS"
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(res, indent=2) + "\n")
     print(

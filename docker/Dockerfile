@@ -1,7 +1,7 @@
 # lscnn service image: slim, non-root, runtime dependencies only (no training stack),
-# with the shipped models. Parallelism comes from LSCNN_WORKERS; the service shares
-# the cores' BLAS threads among the jobs running at the moment (LSCNN_BLAS_THREADS
-# fixes the count instead), so concurrent jobs do not oversubscribe the cores.
+# with the shipped models. Parallelism comes from LSCNN_WORKERS; BLAS stays
+# single-threaded (LSCNN_BLAS_THREADS=1, the service's default) so that concurrent
+# jobs and onnxruntime do not oversubscribe the cores.
 #   docker compose -f docker/compose.yaml up
 FROM python:3.11-slim
 

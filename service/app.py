@@ -149,10 +149,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         app.state.registry = registry
         app.state.store = ShapeStore(st.cache_entries, st.cache_dir, st.cache_disk_entries)
         app.state.pool = ComputePool(
-            st.workers, st.queue_size, st.request_timeout_s, adaptive_blas=st.blas_threads is None
+            st.workers, st.queue_size, st.request_timeout_s, adaptive_blas=st.adaptive_blas
         )
         blas = None
-        if st.blas_threads is not None:
+        if st.blas_threads is not None and not st.adaptive_blas:
             from threadpoolctl import threadpool_limits
 
             blas = threadpool_limits(limits=st.blas_threads)

@@ -31,10 +31,16 @@ class Settings(BaseSettings):
     queue_size: int = Field(8, ge=0, description="jobs waiting beyond workers before 503")
     onnx_threads: int | None = Field(None, ge=1, description="onnxruntime intra-op threads")
     blas_threads: int | None = Field(
-        None,
+        1,
         ge=1,
-        description="BLAS threads per process; unset: the cores shared among the jobs "
-        "running at the moment (all for a lone job, one each when busy on 2 cores)",
+        description="BLAS threads per process (None: the library's default); 1 keeps "
+        "concurrent jobs and onnxruntime from oversubscribing the cores",
+    )
+    adaptive_blas: bool = Field(
+        False,
+        description="instead, share the cores' BLAS threads among the jobs in flight (all "
+        "for a lone job): lone eigenbases are about 15% faster, functional maps and big "
+        "shapes slower (measured in benchmarks/results)",
     )
     retry_after_s: int = Field(2, ge=1, description="Retry-After on 503")
     proxy_above: int = Field(
