@@ -38,6 +38,7 @@ from lscnn.io import load_shape
 ROOT = Path(__file__).resolve().parents[1]
 DEFAULT_SHAPE = ROOT.parent / "shared" / "data" / "FAUST" / "off" / "tr_reg_080.off"
 NPY = {"accept": "application/x-npy"}
+DEFAULT_OUT = ROOT / "benchmarks" / "results" / "service_latency.json"
 
 
 def moved_ply(vertices: np.ndarray, faces: np.ndarray, seed: int) -> bytes:
@@ -49,6 +50,10 @@ def moved_ply(vertices: np.ndarray, faces: np.ndarray, seed: int) -> bytes:
         q[:, 0] *= -1
     v = vertices @ q.T + rng.normal(size=3)
     return ply_bytes(v, faces)
+
+
+def _rel(path: Path) -> Path:
+    return path.relative_to(ROOT) if path.is_relative_to(ROOT) else path
 
 
 def stats(runs: list[float]) -> dict[str, Any]:
@@ -76,17 +81,19 @@ def main() -> None:
     parser.add_argument("--shape", type=Path, default=DEFAULT_SHAPE)
     parser.add_argument("--cold", type=int, default=7)
     parser.add_argument("--warm", type=int, default=30)
-    parser.add_argument(
-        "--out", type=Path, default=ROOT / "benchmarks/results/service_latency.json"
-    )
+    parser.add_argument("--out", type=Path, default=DEFAULT_OUT)
     args = parser.parse_args()
     shape = load_shape(args.shape)
     if shape.faces is None:
         raise ValueError(f"expected a mesh, got a point cloud from {args.shape}")
     v, f = shape.vertices, shape.faces
     bodies = [moved_ply(v, f, seed) for seed in range(args.cold + 1)]
+    env = " ".join(f"{k}={v}" for k, v in sorted(os.environ.items()) if k.startswith("LSCNN_"))
+    out = args.out.resolve()
     res: dict[str, Any] = {
-        "command": f"python benchmarks/service_latency.py --cold {args.cold} --warm {args.warm}",
+        "command": (env + " " if env else "")
+        + f"python benchmarks/service_latency.py --cold {args.cold} --warm {args.warm}"
+        + (f" --out {_rel(out)}" if out != DEFAULT_OUT else ""),
         "shape": str(args.shape.name),
         "n_vertices": int(v.shape[0]),
         "machine": {"cpus": os.cpu_count(), "python": platform.python_version()},

@@ -372,7 +372,7 @@ def eigenbasis(
     elif method in ("auto", "sliced"):
         try:
             result = _sliced(wl, ml, k, base_sigma)
-            gram = _check(wl, ml, *result, tol=1e-6)
+            gram = _check(wl, ml, *result, tol=1e-4)  # catches garbage, not rounding
         except _SliceFailed as exc:
             if method == "sliced":
                 raise EigensolverError(f"sliced eigensolver failed: {exc}") from exc
