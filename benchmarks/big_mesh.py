@@ -17,7 +17,7 @@ ones, so every original vertex has an exact counterpart.
   FAUST test shapes (081-099, original resolution) on 1000 fixed points, for
   the big source and for the original source.
 
-    python benchmarks/big_mesh.py [--repeats 3]
+    python -m benchmarks.big_mesh [--repeats 3]
 """
 
 from __future__ import annotations
@@ -141,7 +141,7 @@ def main() -> None:
     args = parser.parse_args()
     big = big_faust(DATA / "FAUST" / "off" / "tr_reg_080.off")
     res: dict[str, Any] = {
-        "command": f"python benchmarks/big_mesh.py --repeats {args.repeats}",
+        "command": f"python -m benchmarks.big_mesh --repeats {args.repeats}",
         "mesh": "FAUST tr_reg_080 subdivided (2x midpoint + 40% 1-to-3)",
         "n_vertices": big.n_vertices,
         "n_faces": int(big.faces.shape[0]) if big.faces is not None else 0,

@@ -18,7 +18,7 @@ vertices each), uploaded as their OFF files.
 Quality for both: mean geodesic error (unit area, heat method) of the map at
 1000 fixed template points (``.vts`` ground truth), in units of sqrt(area).
 
-    python benchmarks/correspond_speed.py [--pairs 10]
+    python -m benchmarks.correspond_speed [--pairs 10]
 """
 
 from __future__ import annotations
@@ -81,7 +81,7 @@ def main() -> None:
         return float(np.mean(geo[np.arange(len(pts)), p2p_12[s.t2v[pts]]]))
 
     res: dict[str, Any] = {
-        "command": f"python benchmarks/correspond_speed.py --pairs {args.pairs}",
+        "command": f"python -m benchmarks.correspond_speed --pairs {args.pairs}",
         "pairs": [(a.name, b.name) for a, b in pairs],
     }
     cold, warm, err_ours, n_vertices = [], [], [], []

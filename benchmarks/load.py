@@ -18,8 +18,8 @@ A 503 is answered by waiting its ``Retry-After`` capped at 0.2 s (to keep the
 pressure on) and counted. The report gives, per endpoint, requests/s, the
 status codes and p50/p99 latency, and for 503s how fast they came back.
 
-    python benchmarks/load.py --clients 4 --seconds 60
-    python benchmarks/load.py --clients 16 --seconds 30 --tag overload
+    python -m benchmarks.load --clients 4 --seconds 60
+    python -m benchmarks.load --clients 16 --seconds 30 --tag overload
 """
 
 from __future__ import annotations
@@ -152,7 +152,7 @@ def main() -> None:
     with server() as (base, _):
         res = run(base, args.clients, args.seconds)
     res["command"] = (
-        f"python benchmarks/load.py --clients {args.clients} --seconds {args.seconds:g}"
+        f"python -m benchmarks.load --clients {args.clients} --seconds {args.seconds:g}"
     )
     res["server"] = "lscnn serve defaults: 2 workers, queue 8, single-threaded BLAS"
     out.parent.mkdir(parents=True, exist_ok=True)

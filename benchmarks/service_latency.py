@@ -15,7 +15,7 @@ Responses are ``.npy`` (``Accept: application/x-npy``); JSON is timed too.
 Each figure is the median (p50) and p90 over ``--cold`` / ``--warm`` requests,
 timed in the client, end to end. Server-side stage times come from /metrics.
 
-    python benchmarks/service_latency.py [--cold 7] [--warm 30]
+    python -m benchmarks.service_latency [--cold 7] [--warm 30]
 """
 
 from __future__ import annotations
@@ -92,7 +92,7 @@ def main() -> None:
     out = args.out.resolve()
     res: dict[str, Any] = {
         "command": (env + " " if env else "")
-        + f"python benchmarks/service_latency.py --cold {args.cold} --warm {args.warm}"
+        + f"python -m benchmarks.service_latency --cold {args.cold} --warm {args.warm}"
         + (f" --out {_rel(out)}" if out != DEFAULT_OUT else ""),
         "shape": str(args.shape.name),
         "n_vertices": int(v.shape[0]),
