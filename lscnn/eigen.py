@@ -273,7 +273,9 @@ def _check(
     if off > 1e-6:
         raise _SliceFailed(f"eigenvectors not A-orthonormal (max |ΦᵀAΦ - I| = {off:.2g})")
     resid = w @ evecs
-    resid -= (mass[:, None] * evecs) * evals
+    scaled = mass[:, None] * evecs
+    scaled *= evals
+    resid -= scaled
     scale = max(float(evals[-1]), 1.0) * float(np.sqrt(mass.max()))
     worst = max(float(resid.max()), -float(resid.min())) / scale
     if worst > tol:
@@ -282,12 +284,15 @@ def _check(
 
 
 def _orthonormalize(
-    evecs: NDArray[np.float64], mass: NDArray[np.float64], gram: NDArray | None = None
+    evecs: NDArray[np.float64],
+    mass: NDArray[np.float64],
+    gram: NDArray | None = None,
+    tol: float = 1e-10,
 ) -> NDArray:
-    """``Φ`` made exactly A-orthonormal (``gram``: ``ΦᵀAΦ`` when already known)."""
+    """``Φ`` made A-orthonormal to ``tol`` (``gram``: ``ΦᵀAΦ`` when already known)."""
     if gram is None:
         gram = _gram(evecs, mass)
-    if np.abs(gram - np.eye(gram.shape[0])).max() < 1e-10:
+    if np.abs(gram - np.eye(gram.shape[0])).max() < tol:
         return evecs
     chol = np.linalg.cholesky(0.5 * (gram + gram.T))
     return sla.solve_triangular(chol, evecs.T, lower=True).T
@@ -300,6 +305,7 @@ def eigenbasis(
     *,
     sigma: float | None = None,
     method: str = "auto",
+    orthonormal_tol: float = 1e-10,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """The first ``k`` eigenpairs of ``W Φ = diag(mass) Φ Λ``.
 
@@ -316,6 +322,13 @@ def eigenbasis(
         surface of that area, so that it sits just below zero whatever the
         shape's normalisation (and whatever a few slivers do to the top of
         the spectrum).
+    method : {"auto", "sliced", "arpack", "dense"}
+        ``auto``: dense for N <= 2000, else sliced with ARPACK as fallback.
+        ``sliced`` raises :class:`~lscnn.errors.EigensolverError` instead of
+        falling back (for tests and benchmarks).
+    orthonormal_tol : float
+        ``max |ΦᵀAΦ - I|`` guaranteed; a looser value (1e-7 for float32
+        storage, which cannot hold better) can skip a final Cholesky step.
 
     Returns
     -------
@@ -411,7 +424,7 @@ def eigenbasis(
     # eigenvalues within rounding of zero are zero (one per component)
     evals = np.where(evals <= 1e-12 * top, 0.0, evals)
     try:
-        evecs = _orthonormalize(evecs, ml, gram)
+        evecs = _orthonormalize(evecs, ml, gram, tol=orthonormal_tol)
     except np.linalg.LinAlgError as exc:
         raise EigensolverError(f"eigenvectors are not linearly independent: {exc}") from exc
     evecs = fix_signs(evecs)

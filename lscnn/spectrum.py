@@ -16,9 +16,8 @@ import logging
 import os
 import threading
 from collections import OrderedDict
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import asdict, dataclass, field
-from functools import cached_property
 from pathlib import Path
 from typing import Any
 
@@ -40,6 +39,7 @@ __all__ = [
     "Spectrum",
     "SpectrumCache",
     "compute_spectrum",
+    "compute_validated",
     "content_hash",
     "hash_shape",
 ]
@@ -179,10 +179,20 @@ def compute_spectrum(
     return _compute(shape, st, content_hash(shape, st))
 
 
+def compute_validated(shape: Shape, st: SpectralSettings, key: str) -> Spectrum:
+    """:func:`compute_spectrum` for a validated shape and its content hash ``key``.
+
+    A plain module-level function, so that it can run in another process
+    (``SpectralShape(..., compute=...)`` hands it to a process pool).
+    """
+    return _compute(shape, st, key)
+
+
 def _compute(shape: Shape, st: SpectralSettings, key: str) -> Spectrum:
     w, mass, used = laplacian(shape, st.operator, n_neighbors=st.n_neighbors)
     c = normalization_factor(shape, mass, st.normalization)
-    evals, evecs = eigenbasis(w, mass * c, st.k)
+    # stored in float32: orthonormality beyond its precision would be lost anyway
+    evals, evecs = eigenbasis(w, mass * c, st.k, orthonormal_tol=1e-7)
     mass32 = (mass * c).astype(np.float32)
     evals32 = evals.astype(np.float32)
     tiny = np.finfo(np.float32).tiny
@@ -329,6 +339,10 @@ class SpectralShape:
     settings : SpectralSettings, optional
     cache : SpectrumCache, optional
         Shared cache; the spectrum is looked up by :attr:`key` first.
+    compute : callable, optional
+        ``compute(shape, settings, key) -> Spectrum``, by default
+        :func:`compute_validated` in this thread (the service passes one that
+        runs it in a worker process).
     """
 
     def __init__(
@@ -336,23 +350,37 @@ class SpectralShape:
         shape: Shape,
         settings: SpectralSettings | None = None,
         cache: SpectrumCache | None = None,
+        compute: Callable[[Shape, SpectralSettings, str], Spectrum] | None = None,
     ):
         self.settings = settings or SpectralSettings()
         self.shape = validate_shape(shape.vertices, shape.faces, k=self.settings.k)
         self.cache = cache
+        self.compute = compute or compute_validated
         self.key = content_hash(self.shape, self.settings)
         self._geovec: dict[tuple[int, float, float], NDArray[np.float32]] = {}
+        self._spectrum: Spectrum | None = None
+        self._spectrum_lock = threading.Lock()
 
-    @cached_property
+    @property
     def spectrum(self) -> Spectrum:
-        if self.cache is not None:
-            hit = self.cache.get(self.key)
-            if hit is not None:
-                return hit
-        spec = _compute(self.shape, self.settings, self.key)
-        if self.cache is not None:
-            self.cache.put(spec)
-        return spec
+        """Computed on first use (once per object; concurrent first uses wait for it).
+
+        Not a ``functools.cached_property``: before Python 3.12 that holds one
+        lock for every instance of the class, so two shapes' spectra computed
+        in two threads would run one after the other.
+        """
+        spec = self._spectrum
+        if spec is not None:
+            return spec
+        with self._spectrum_lock:
+            if self._spectrum is None:
+                hit = self.cache.get(self.key) if self.cache is not None else None
+                if hit is None:
+                    hit = self.compute(self.shape, self.settings, self.key)
+                    if self.cache is not None:
+                        self.cache.put(hit)
+                self._spectrum = hit
+            return self._spectrum
 
     @property
     def evals(self) -> NDArray[np.float32]:

@@ -148,6 +148,12 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             registry.default = st.default_model
         app.state.registry = registry
         app.state.store = ShapeStore(st.cache_entries, st.cache_dir, st.cache_disk_entries)
+        workers = None
+        if st.spectrum_processes > 0:
+            from service.workers import SpectrumWorkers
+
+            workers = SpectrumWorkers(st.spectrum_processes, st.blas_threads)
+            app.state.store.compute = workers.compute
         app.state.pool = ComputePool(
             st.workers, st.queue_size, st.request_timeout_s, adaptive_blas=st.adaptive_blas
         )
@@ -159,6 +165,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         log.info("models: %s (default %s)", registry.names(), registry.default)
         yield
         app.state.pool.shutdown()
+        if workers is not None:
+            workers.shutdown()
         if blas is not None:
             blas.restore_original_limits()
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import time
+from concurrent.futures import ThreadPoolExecutor
 from typing import Annotated, Any
 
 import numpy as np
@@ -268,8 +269,15 @@ async def correspond(
     def work() -> Response:
         from lscnn import fmap
 
-        d1 = core.describe(k1, s1, m)
-        d2 = core.describe(k2, s2, m)
+        if k1 == k2:
+            d1 = d2 = core.describe(k1, s1, m)
+        else:  # both at once: with worker processes the two eigenbases run in parallel
+            with ThreadPoolExecutor(2, thread_name_prefix="lscnn-pair") as pair:
+                f1, f2 = (
+                    pair.submit(core.describe, k1, s1, m),
+                    pair.submit(core.describe, k2, s2, m),
+                )
+                d1, d2 = f1.result(), f2.result()
         t0 = time.perf_counter()
         if method == "nn":
             p2p_12 = fmap.nn_correspondence(d1, d2)

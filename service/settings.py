@@ -43,6 +43,12 @@ class Settings(BaseSettings):
         "shapes slower (measured in benchmarks/results)",
     )
     retry_after_s: int = Field(2, ge=1, description="Retry-After on 503")
+    spectrum_processes: int = Field(
+        2,
+        ge=0,
+        description="worker processes for new spectra (0: in the request's thread); the "
+        "eigensolver holds the GIL, so only processes compute two spectra at once",
+    )
     proxy_above: int = Field(
         30_000,
         ge=200,

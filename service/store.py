@@ -26,6 +26,7 @@ import os
 import threading
 import time
 from collections import OrderedDict
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -34,7 +35,7 @@ from numpy.typing import NDArray
 from lscnn.atomic import atomic_savez
 from lscnn.proxy import Proxy, make_proxy
 from lscnn.shape import Shape
-from lscnn.spectrum import SpectralSettings, SpectralShape, SpectrumCache, hash_shape
+from lscnn.spectrum import SpectralSettings, SpectralShape, Spectrum, SpectrumCache, hash_shape
 
 log = logging.getLogger(__name__)
 
@@ -90,6 +91,8 @@ class ShapeStore:
         self._spectral: OrderedDict[tuple[str, str], SpectralShape] = OrderedDict()
         self._desc: OrderedDict[tuple[str, str, str], NDArray[np.float32]] = OrderedDict()
         self._proxies: OrderedDict[tuple[str, str, str], tuple[str, Proxy]] = OrderedDict()
+        # how a missing spectrum is computed (the service may set a worker-process pool)
+        self.compute: Callable[[Shape, SpectralSettings, str], Spectrum] | None = None
         self._lock = threading.Lock()
         self._key_locks: dict[tuple[str, str], threading.Lock] = {}
         spectra = None
@@ -206,7 +209,7 @@ class ShapeStore:
                 if hit is not None:
                     self.hits += 1
                     return hit
-            sshape = SpectralShape(shape, settings, self.spectra)
+            sshape = SpectralShape(shape, settings, self.spectra, compute=self.compute)
             _ = sshape.spectrum
             with self._lock:
                 self.misses += 1

@@ -17,6 +17,10 @@ from lscnn.shape import Shape
 
 DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data"
 
+# tests start many apps and servers: spectra in their own threads unless a test asks
+# for worker processes (tests/test_workers.py)
+os.environ.setdefault("LSCNN_SPECTRUM_PROCESSES", "0")
+
 
 def icosphere(subdivisions: int = 3) -> Shape:
     m = trimesh.creation.icosphere(subdivisions=subdivisions, radius=1.0)

@@ -1,0 +1,81 @@
+"""Spectra computed in worker processes: true parallelism for the eigensolver.
+
+The sparse solves of the eigensolver hold the GIL, so two spectra computed in
+two threads take as long as one after the other. With
+``LSCNN_SPECTRUM_PROCESSES`` > 0 the service computes every new spectrum in a
+pool of that many processes (started by a fork server that has the numerical
+stack imported, so a new worker starts in milliseconds), while its threads
+only wait. Nothing but our own arrays crosses the process boundary.
+"""
+
+from __future__ import annotations
+
+import logging
+import multiprocessing
+import os
+import threading
+import time
+from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
+
+from lscnn.shape import Shape
+from lscnn.spectrum import SpectralSettings, Spectrum, compute_validated
+
+log = logging.getLogger(__name__)
+
+
+def _watch(server_pid: int) -> None:
+    """End this worker when the server process is gone (even after a SIGKILL)."""
+    while True:
+        time.sleep(1.0)
+        try:
+            os.kill(server_pid, 0)
+        except ProcessLookupError:
+            os._exit(0)
+        except PermissionError:  # pragma: no cover - the pid was reused by another user
+            os._exit(0)
+
+
+def _init_worker(blas_threads: int | None, server_pid: int) -> None:
+    if blas_threads is not None:
+        from threadpoolctl import threadpool_limits
+
+        threadpool_limits(limits=blas_threads)
+    threading.Thread(target=_watch, args=(server_pid,), daemon=True).start()
+
+
+def _ready() -> bool:
+    return True
+
+
+class SpectrumWorkers:
+    """A process pool that computes spectra; ``compute`` fits ``SpectralShape(compute=...)``."""
+
+    def __init__(self, processes: int, blas_threads: int | None = 1):
+        ctx = multiprocessing.get_context("forkserver")
+        ctx.set_forkserver_preload(["lscnn.spectrum", "scipy.sparse.linalg", "scipy.linalg"])
+        self.processes = processes
+        self._pool = ProcessPoolExecutor(
+            max_workers=processes,
+            mp_context=ctx,
+            initializer=_init_worker,
+            initargs=(blas_threads, os.getpid()),
+        )
+        for fut in [self._pool.submit(_ready) for _ in range(processes)]:
+            fut.result(timeout=120)  # start them now, not on the first request
+
+    def compute(self, shape: Shape, settings: SpectralSettings, key: str) -> Spectrum:
+        try:
+            return self._pool.submit(compute_validated, shape, settings, key).result()
+        except BrokenProcessPool as exc:  # a worker died (out of memory, killed)
+            log.error("spectrum worker process died (%s); computing in this thread", exc)
+            return compute_validated(shape, settings, key)
+
+    def shutdown(self) -> None:
+        """Stop the workers now, a computation in progress included."""
+        procs = list((getattr(self._pool, "_processes", None) or {}).values())
+        self._pool.shutdown(wait=False, cancel_futures=True)
+        for proc in procs:
+            proc.terminate()
+        for proc in procs:
+            proc.join(timeout=5)

@@ -1,0 +1,60 @@
+"""Spectra in worker processes give the same answers as in the request's thread."""
+
+from __future__ import annotations
+
+import numpy as np
+import trimesh
+from conftest import bumpy
+from fastapi.testclient import TestClient
+
+from service.app import create_app
+from service.settings import Settings
+
+
+def _ply(shape) -> bytes:
+    return trimesh.Trimesh(shape.vertices, shape.faces, process=False).export(file_type="ply")
+
+
+def test_worker_processes_match_threads(tmp_path):
+    a, b = _ply(bumpy(3, seed=1)), _ply(bumpy(3, seed=2))
+    out = {}
+    for processes in (0, 2):
+        st = Settings(
+            model_dir=tmp_path / "no-models",
+            cache_dir=tmp_path / f"cache{processes}",
+            spectrum_processes=processes,
+        )
+        with TestClient(create_app(st)) as client:
+            r = client.post(
+                "/correspond",
+                files={"source": ("a.ply", a), "target": ("b.ply", b)},
+                data={"model": "hks", "method": "nn"},
+            )
+            assert r.status_code == 200, r.text
+            d = client.post("/descriptors", files={"file": ("a.ply", a)}, data={"model": "hks"})
+            assert d.status_code == 200, d.text
+            out[processes] = (np.asarray(r.json()["map"]), np.asarray(d.json()["descriptors"]))
+    np.testing.assert_array_equal(out[0][0], out[2][0])
+    np.testing.assert_allclose(out[0][1], out[2][1], rtol=1e-6, atol=1e-7)
+
+
+def test_a_shape_error_raised_in_a_worker_keeps_its_type():
+    """float32 overflow of an unnormalised huge shape is found in the worker process."""
+    import pytest
+    from conftest import icosphere
+
+    from lscnn.errors import DegenerateShapeError
+    from lscnn.spectrum import SpectralSettings, content_hash
+    from service.workers import SpectrumWorkers
+
+    s = icosphere(1)
+    huge = type(s)(s.vertices * 1e20, s.faces)
+    st = SpectralSettings(k=8, normalization="none")
+    workers = SpectrumWorkers(1)
+    try:
+        with pytest.raises(DegenerateShapeError, match="float32 range"):
+            workers.compute(huge, st, content_hash(huge, st))
+        ok = workers.compute(s, st, content_hash(s, st))
+        assert ok.evals.shape == (8,)
+    finally:
+        workers.shutdown()
