@@ -14,7 +14,8 @@ warm ``POST /similarity`` by id     25%
 ``POST /correspond`` fmap by ids    10%
 =================================  ======
 
-A 503 is answered by waiting its ``Retry-After`` capped at 0.2 s (to keep the
+The cold uploads (300 of them) are made before the clock starts, so building
+them is not timed. A 503 is answered by waiting its ``Retry-After`` capped at 0.2 s (to keep the
 pressure on) and counted. The report gives, per endpoint, requests/s, the
 status codes and p50/p99 latency, and for 503s how fast they came back.
 
@@ -49,7 +50,9 @@ def percentile(xs: list[float], q: float) -> float:
     return float(np.percentile(np.asarray(xs), q)) if xs else float("nan")
 
 
-def run(base: str, clients: int, seconds: float, seed: int = 0) -> dict[str, Any]:
+def run(
+    base: str, clients: int, seconds: float, seed: int = 0, n_cold: int = 300
+) -> dict[str, Any]:
     shape = load_shape(DATA / "FAUST" / "off" / "tr_reg_080.off")
     faces = shape.faces
     if faces is None:
@@ -61,10 +64,13 @@ def run(base: str, clients: int, seconds: float, seed: int = 0) -> dict[str, Any
             sid = c.post("/shapes", files={"file": (f"{name}.off", body)}).json()["shape_id"]
             c.post("/descriptors", data={"shape_id": sid}, headers=NPY).raise_for_status()
             ids.append(sid)
+    # never-seen shapes for the cold requests, made in advance so that building them
+    # (under the client's GIL) is not timed
+    bodies = [moved_ply(shape.vertices, faces, 10_000 + seed * 1000 + i) for i in range(n_cold)]
     lock = threading.Lock()
     lat: dict[tuple[str, int], list[float]] = defaultdict(list)
     errors: list[str] = []
-    counter = [seed * 100_000]
+    counter = [0]
     deadline = time.monotonic() + seconds
 
     def request(c: httpx.Client, kind: str, rng: np.random.Generator) -> httpx.Response:
@@ -73,7 +79,7 @@ def run(base: str, clients: int, seconds: float, seed: int = 0) -> dict[str, Any
             with lock:
                 counter[0] += 1
                 n = counter[0]
-            body = moved_ply(shape.vertices, faces, 10_000 + n)
+            body = bodies[n % len(bodies)]  # made before the clock started
             return c.post("/descriptors", files={"file": ("s.ply", body)}, headers=NPY)
         if kind == "warm":
             return c.post("/descriptors", data={"shape_id": ids[a]}, headers=NPY)
