@@ -321,16 +321,19 @@ def orientation_operators(
     edges /= dbl[:, None, None]
     # ∇(hat_i) = n × e_i / 2A and n × ∇(hat_i) = -e_i / 2A
     hat_grad = np.cross(normal[:, None, :], edges)  # (F, 3 corners, 3 xyz)
-    grad_phi = np.einsum("tcx,tck->txk", hat_grad, phi[f])  # (F, 3, k)
-    rot_grad_f = -np.einsum("tcx,tcq->txq", edges, d[f])  # (F, 3, Q)
-    weighted_mean_phi = (0.5 * dbl / 3.0)[:, None] * phi[f].sum(axis=1)  # (F, k)
-    q = d.shape[1]
+    phi_f = phi[f]  # (F, 3 corners, k)
+    grad_phi = np.matmul(hat_grad.transpose(0, 2, 1), phi_f)  # (F, 3 xyz, k)
+    rot_grad_f = -np.matmul(edges.transpose(0, 2, 1), d[f])  # (F, 3 xyz, Q)
+    weighted_mean_phi = (0.5 * dbl / 3.0)[:, None] * phi_f.sum(axis=1)  # (F, k)
+    n_faces, q = grad_phi.shape[0], d.shape[1]
     ops = np.empty((q, k, k))
-    chunk = max(1, int(2e7 // (grad_phi.shape[0] * k)))
+    chunk = max(1, int(2e7 // (n_faces * k)))
     for start in range(0, q, chunk):
         sl = slice(start, min(q, start + chunk))
-        inner = np.einsum("txq,txk->qtk", rot_grad_f[:, :, sl], grad_phi)  # (q, F, k)
-        ops[sl] = weighted_mean_phi.T[None] @ inner
+        # inner[t, q, b] = <n × ∇f_q, ∇φ_b> on face t; then one GEMM over the faces
+        inner = np.matmul(rot_grad_f[:, :, sl].transpose(0, 2, 1), grad_phi)  # (F, q, k)
+        red = weighted_mean_phi.T @ inner.reshape(n_faces, -1)  # (k, q * k)
+        ops[sl] = red.reshape(k, -1, k).transpose(1, 0, 2)
     return ops
 
 
