@@ -702,18 +702,21 @@ def _nearest(queries: NDArray[np.float64], points: NDArray[np.float64]) -> NDArr
     """Index of the nearest row of ``points`` for every row of ``queries``.
 
     A k-d tree for up to :data:`KDTREE_MAX_DIM` dimensions, chunked brute force
-    (BLAS) above, where the tree degenerates into a slower linear scan.
+    (BLAS, float32) above, where the tree degenerates into a slower linear scan.
     """
     if points.shape[1] <= KDTREE_MAX_DIM:
         _, idx = cKDTree(points).query(queries, k=1)
         return np.asarray(idx, dtype=np.int64)
-    sq = np.einsum("ij,ij->i", points, points)
+    # float32 products: half the memory traffic of the GEMM; spectral embeddings come
+    # from float32 storage, so the extra rounding only reorders exact near-ties
+    pts32 = np.ascontiguousarray(points, dtype=np.float32)
+    q32 = np.ascontiguousarray(queries, dtype=np.float32)
+    half = (0.5 * np.einsum("ij,ij->i", points, points)).astype(np.float32)
     out = np.empty(queries.shape[0], dtype=np.int64)
     chunk = max(1, int(2**22 // max(points.shape[0], 1)))
-    half = 0.5 * sq
     for start in range(0, queries.shape[0], chunk):
         # argmin_j |q - p_j|² = argmin_j (|p_j|²/2 - q·p_j), in place on the product
-        prod = queries[start : start + chunk] @ points.T
+        prod = q32[start : start + chunk] @ pts32.T
         np.subtract(half[None, :], prod, out=prod)
         out[start : start + chunk] = np.argmin(prod, axis=1)
     return out
