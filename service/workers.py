@@ -2,10 +2,11 @@
 
 The sparse solves of the eigensolver hold the GIL, so two spectra computed in
 two threads take as long as one after the other. With
-``LSCNN_SPECTRUM_PROCESSES`` > 0 the service computes every new spectrum in a
-pool of that many processes (started by a fork server that has the numerical
-stack imported, so a new worker starts in milliseconds), while its threads
-only wait. Nothing but our own arrays crosses the process boundary.
+``LSCNN_SPECTRUM_PROCESSES`` > 0 a spectrum that starts while another is being
+computed goes to a pool of that many processes (started by a fork server that
+has the numerical stack imported, so a new worker starts in milliseconds),
+while its thread only waits; a lone one stays in its thread, which saves the
+process hop. Nothing but our own arrays crosses the process boundary.
 """
 
 from __future__ import annotations
@@ -55,6 +56,8 @@ class SpectrumWorkers:
         ctx = multiprocessing.get_context("forkserver")
         ctx.set_forkserver_preload(["lscnn.spectrum", "scipy.sparse.linalg", "scipy.linalg"])
         self.processes = processes
+        self.active = 0  # spectra being computed right now, in threads or workers
+        self._lock = threading.Lock()
         self._pool = ProcessPoolExecutor(
             max_workers=processes,
             mp_context=ctx,
@@ -65,6 +68,20 @@ class SpectrumWorkers:
             fut.result(timeout=120)  # start them now, not on the first request
 
     def compute(self, shape: Shape, settings: SpectralSettings, key: str) -> Spectrum:
+        """The spectrum: in this thread when it is the only one being computed (no
+        pickling, no process hop), in a worker process when others are under way."""
+        with self._lock:
+            self.active += 1
+            alone = self.active == 1
+        try:
+            if alone:
+                return compute_validated(shape, settings, key)
+            return self.compute_in_worker(shape, settings, key)
+        finally:
+            with self._lock:
+                self.active -= 1
+
+    def compute_in_worker(self, shape: Shape, settings: SpectralSettings, key: str) -> Spectrum:
         try:
             return self._pool.submit(compute_validated, shape, settings, key).result()
         except BrokenProcessPool as exc:  # a worker died (out of memory, killed)

@@ -15,6 +15,36 @@ def _ply(shape) -> bytes:
     return trimesh.Trimesh(shape.vertices, shape.faces, process=False).export(file_type="ply")
 
 
+def test_a_lone_spectrum_stays_in_its_thread_and_concurrent_ones_go_to_workers():
+    from conftest import icosphere
+
+    from lscnn.spectrum import SpectralSettings, content_hash
+    from service.workers import SpectrumWorkers
+
+    st = SpectralSettings(k=8)
+    shapes = [icosphere(2), bumpy(2)]
+    workers = SpectrumWorkers(1)
+    where: list[str] = []
+    real = workers.compute_in_worker
+
+    def spy(*args):
+        where.append("worker")
+        return real(*args)
+
+    workers.compute_in_worker = spy  # type: ignore[method-assign]
+    try:
+        workers.compute(shapes[0], st, content_hash(shapes[0], st))
+        assert where == []  # alone: computed in this thread
+        workers.active += 1  # another spectrum under way
+        try:
+            workers.compute(shapes[1], st, content_hash(shapes[1], st))
+        finally:
+            workers.active -= 1
+        assert where == ["worker"]
+    finally:
+        workers.shutdown()
+
+
 def test_worker_processes_match_threads(tmp_path):
     a, b = _ply(bumpy(3, seed=1)), _ply(bumpy(3, seed=2))
     out = {}
@@ -53,8 +83,8 @@ def test_a_shape_error_raised_in_a_worker_keeps_its_type():
     workers = SpectrumWorkers(1)
     try:
         with pytest.raises(DegenerateShapeError, match="float32 range"):
-            workers.compute(huge, st, content_hash(huge, st))
-        ok = workers.compute(s, st, content_hash(s, st))
+            workers.compute_in_worker(huge, st, content_hash(huge, st))
+        ok = workers.compute_in_worker(s, st, content_hash(s, st))
         assert ok.evals.shape == (8,)
     finally:
         workers.shutdown()
