@@ -15,7 +15,6 @@ from lscnn.io import SUPPORTED_FORMATS, load_shape, sniff_format
 from lscnn.proxy import Proxy
 from lscnn.registry import Descriptor, ModelRegistry
 from lscnn.shape import Shape
-from lscnn.spectrum import SpectralShape
 from service.app import ApiError
 from service.encoding import JSON, NPY, PLY, json_bytes, npy_bytes, ply_bytes, wants
 from service.metrics import Metrics
@@ -88,21 +87,15 @@ class Core:
         self.stage("parse", t0)
         return key, shape
 
-    def basis(
-        self, key: str, shape: Shape, model: Descriptor
-    ) -> tuple[SpectralShape, Proxy | None]:
-        """The spectral precomputation a model runs on: of the shape, or of its proxy
-        when the shape has more than ``settings.proxy_above`` vertices."""
+    def on(self, key: str, shape: Shape) -> tuple[str, Shape, Proxy | None]:
+        """What a stored shape's spectrum is computed on: itself, or its simplified proxy
+        (with the proxy's own id) when it has more than ``settings.proxy_above`` vertices."""
+        if shape.n_vertices <= self.settings.proxy_above:
+            return key, shape, None
         t0 = time.perf_counter()
-        proxy = None
-        if shape.n_vertices > self.settings.proxy_above:
-            pkey, proxy = self.store.proxy(key, shape, self.settings.proxy_vertices)
-            t0 = self.stage("proxy", t0)
-            key, shape = pkey, proxy.shape
-        sshape = self.store.spectral(key, shape, model.settings)
-        _ = sshape.spectrum
-        self.stage("spectrum", t0)
-        return sshape, proxy
+        pkey, proxy = self.store.proxy(key, shape, self.settings.proxy_vertices)
+        self.stage("proxy", t0)
+        return pkey, proxy.shape, proxy
 
     def describe(self, key: str, shape: Shape, model: Descriptor) -> NDArray[np.float32]:
         cached = self.store.descriptors(key, model.name)
@@ -110,20 +103,18 @@ class Core:
             self.metrics.inc("lscnn_descriptor_cache_hits_total")
             return cached
         self.metrics.inc("lscnn_descriptor_cache_misses_total")
-        sshape, proxy = self.basis(key, shape, model)
-        t0 = time.perf_counter()
-        desc = model.describe(sshape)
-        if proxy is not None:
-            desc = proxy.transfer(desc).astype(np.float32)
-        self.stage("descriptor", t0)
+        pkey, pshape, proxy = self.on(key, shape)
+        if proxy is not None:  # the proxy's own descriptors are cached under its id
+            desc = proxy.transfer(self.describe(pkey, pshape, model)).astype(np.float32)
+        else:
+            t0 = time.perf_counter()
+            sshape = self.store.spectral(key, shape, model.settings)
+            _ = sshape.spectrum
+            t0 = self.stage("spectrum", t0)
+            desc = model.describe(sshape)
+            self.stage("descriptor", t0)
         self.store.put_descriptors(key, model.name, desc)
         return desc
-
-    def computed_on(self, key: str, shape: Shape) -> int:
-        """Vertices of what the spectrum of a stored shape is computed on."""
-        if shape.n_vertices > self.settings.proxy_above:
-            return self.store.proxy(key, shape, self.settings.proxy_vertices)[1].shape.n_vertices
-        return shape.n_vertices
 
     async def shape(
         self, file: UploadFile | None, shape_id: str | None, fmt: str | None, what: str = "file"
@@ -189,7 +180,7 @@ async def descriptors(
             "model": m.name,
             "shape_id": key,
             "n_vertices": shape.n_vertices,
-            "computed_on": core.computed_on(key, shape),
+            "computed_on": core.on(key, shape)[1].n_vertices,
             "dim": int(desc.shape[1]),
             "descriptors": desc.tolist() if not wants(accept, NPY) else [],
         }
@@ -282,13 +273,12 @@ async def correspond(
         if method == "nn":
             p2p_12 = fmap.nn_correspondence(d1, d2)
         else:
-            b1, proxy1 = core.basis(k1, s1, m)
-            b2, proxy2 = core.basis(k2, s2, m)
-            on1 = s1 if proxy1 is None else proxy1.shape
-            on2 = s2 if proxy2 is None else proxy2.shape
-            e1 = d1 if proxy1 is None else m.describe(b1)
-            e2 = d2 if proxy2 is None else m.describe(b2)
-            sp1, sp2 = b1.spectrum, b2.spectrum
+            # on a big shape's proxy: its spectrum and descriptors are already cached
+            pk1, on1, proxy1 = core.on(k1, s1)
+            pk2, on2, proxy2 = core.on(k2, s2)
+            e1, e2 = core.describe(pk1, on1, m), core.describe(pk2, on2, m)
+            sp1 = core.store.spectral(pk1, on1, m.settings).spectrum
+            sp2 = core.store.spectral(pk2, on2, m.settings).spectrum
             p2p_12 = fmap.fmap_correspondence(
                 sp1,
                 fmap.fmap_descriptors(sp1.evals, sp1.evecs, e1),
@@ -314,8 +304,8 @@ async def correspond(
             "target_id": k2,
             "n_source": s1.n_vertices,
             "n_target": s2.n_vertices,
-            "source_computed_on": core.computed_on(k1, s1),
-            "target_computed_on": core.computed_on(k2, s2),
+            "source_computed_on": core.on(k1, s1)[1].n_vertices,
+            "target_computed_on": core.on(k2, s2)[1].n_vertices,
             "map": p2p_12.tolist() if not wants(accept, NPY) else [],
             "distance": dist.astype(np.float32).tolist() if not wants(accept, NPY) else [],
         }
