@@ -37,16 +37,30 @@ def rows() -> list[tuple[str, str, str, str]]:
         if r is not None:
             ratio = r["speedup_vs_baseline"]
             err = r["eigenvalue_max_rel_diff_vs_baseline"]
+            base_ms = r["baseline_eigsh"]["median_s"] * 1e3
             out.append(
                 (
-                    "eigenbasis K = 300, 6890 vertices: >= 4x `eigsh`, eigenvalues within 1e-3",
-                    f"{r['eigenbasis']['median_s'] * 1e3:.0f} ms vs "
-                    f"{r['baseline_eigsh']['median_s'] * 1e3:.0f} ms: {ratio:.2f}x; "
-                    f"max rel. eigenvalue diff {err:.1e}",
+                    "eigenbasis K = 300, 6890 vertices: >= 4x `eigsh`, eigenvalues within 1e-3 "
+                    "(one process)",
+                    f"{r['eigenbasis']['median_s'] * 1e3:.0f} ms vs {base_ms:.0f} ms: "
+                    f"{ratio:.2f}x; max rel. eigenvalue diff {err:.1e}",
                     _ok(ratio >= 4 and err <= 1e-3),
                     spec["command"],
                 )
             )
+            if "eigenbasis_2_processes" in r:
+                ratio2 = r["speedup_vs_baseline_2_processes"]
+                err2 = r["eigenvalue_max_rel_diff_2_processes"]
+                out.append(
+                    (
+                        "the same, slices on the 2 cores (2 worker processes, as the service "
+                        "runs it)",
+                        f"{r['eigenbasis_2_processes']['median_s'] * 1e3:.0f} ms vs "
+                        f"{base_ms:.0f} ms: {ratio2:.2f}x; max rel. eigenvalue diff {err2:.1e}",
+                        _ok(ratio2 >= 4 and err2 <= 1e-3),
+                        spec["command"],
+                    )
+                )
     acc = RESULTS / "eigen_accuracy" / "sliced-eigensolver__faust.json"
     ref = RESULTS / "eval" / "faust_faust_r-trained__faust.json"
     if acc.exists() and ref.exists():

@@ -1,7 +1,9 @@
 """Per-stage timings of the spectral core, with scipy's eigsh as the baseline.
 
 Stages for one shape (default ``FAUST/off/tr_reg_080.off``, 6890 vertices), at
-each K: load, operator (cotangent + lumped mass), eigenbasis (ours), the
+each K: load, operator (cotangent + lumped mass), eigenbasis (ours, in one
+process and with its spectrum slices spread over 2 worker processes as the
+service runs it), the
 baseline ``scipy.sparse.linalg.eigsh(L, K, M, sigma=-0.01)`` on the same
 matrices in the same process (what pyFM and DiffusionNet call; ours and the
 baseline alternate run by run), our ARPACK fallback path once, HKS, WKS,
@@ -15,11 +17,13 @@ from __future__ import annotations
 
 import argparse
 import json
+import multiprocessing
 import os
 import platform
 import statistics
 import time
 from collections.abc import Callable
+from concurrent.futures import ProcessPoolExecutor
 from functools import partial
 from pathlib import Path
 from typing import Any
@@ -49,21 +53,42 @@ def timed(fn: Callable[[], Any], repeats: int) -> tuple[dict[str, Any], Any]:
     return {"median_s": statistics.median(runs), "runs_s": runs}, out
 
 
-def bench_k(w: sp.csr_matrix, m: np.ndarray, k: int, repeats: int) -> dict[str, Any]:
-    """Eigenbasis (ours and baseline), descriptors and WFT at one K."""
+def _one_blas_thread() -> None:
+    from threadpoolctl import threadpool_limits
+
+    threadpool_limits(limits=1)
+
+
+def slice_pool(processes: int = 2) -> ProcessPoolExecutor:
+    """Worker processes as the service runs them: fork server, one BLAS thread each."""
+    ctx = multiprocessing.get_context("forkserver")
+    ctx.set_forkserver_preload(["lscnn.eigen"])
+    return ProcessPoolExecutor(processes, mp_context=ctx, initializer=_one_blas_thread)
+
+
+def bench_k(
+    w: sp.csr_matrix, m: np.ndarray, k: int, repeats: int, pool: ProcessPoolExecutor
+) -> dict[str, Any]:
+    """Eigenbasis (ours in one process, ours with 2 worker processes, the baseline),
+    descriptors and WFT at one K."""
     r: dict[str, Any] = {}
     eig_reps = max(3, repeats // 2)
     msp = sp.diags(m)
-    # alternate ours and the baseline so that machine noise hits both alike
-    ours, base = [], []
+    eigenbasis(w, m, k, executor=pool)  # the workers have started and imported
+    # alternate ours and the baseline so that machine noise hits all alike
+    ours, ours_pool, base = [], [], []
     for _ in range(eig_reps):
         t0 = time.perf_counter()
         ev, phi = eigenbasis(w, m, k)
         ours.append(time.perf_counter() - t0)
         t0 = time.perf_counter()
+        pev, _ = eigenbasis(w, m, k, executor=pool)
+        ours_pool.append(time.perf_counter() - t0)
+        t0 = time.perf_counter()
         bev, bphi = spla.eigsh(w, k, msp, sigma=-0.01)
         base.append(time.perf_counter() - t0)
     r["eigenbasis"] = {"median_s": statistics.median(ours), "runs_s": ours}
+    r["eigenbasis_2_processes"] = {"median_s": statistics.median(ours_pool), "runs_s": ours_pool}
     r["baseline_eigsh"] = {"median_s": statistics.median(base), "runs_s": base}
     r["eigenbasis_arpack_path"], _ = timed(lambda: eigenbasis(w, m, k, method="arpack"), 1)
     order = np.argsort(bev)
@@ -74,6 +99,10 @@ def bench_k(w: sp.csr_matrix, m: np.ndarray, k: int, repeats: int) -> dict[str, 
     )
     r["eigenvector_min_abs_cosine_vs_baseline"] = float(dots.min())
     r["speedup_vs_baseline"] = r["baseline_eigsh"]["median_s"] / r["eigenbasis"]["median_s"]
+    r["speedup_vs_baseline_2_processes"] = (
+        r["baseline_eigsh"]["median_s"] / r["eigenbasis_2_processes"]["median_s"]
+    )
+    r["eigenvalue_max_rel_diff_2_processes"] = float(np.max(np.abs(pev[1:] - bev[1:]) / bev[1:]))
     r["hks"], _ = timed(lambda: hks(ev, phi), repeats)
     r["wks"], _ = timed(lambda: wks(ev, phi), repeats)
     r["gps"], _ = timed(lambda: gps(ev, phi), repeats)
@@ -96,7 +125,8 @@ def bench(shape_path: Path, ks: list[int], repeats: int) -> dict[str, Any]:
     res["operator"], (w, mass, used) = timed(lambda: laplacian(shape), repeats)
     c = normalization_factor(shape, mass, "area")
     m = mass * c
-    res["per_k"] = {str(k): bench_k(w, m, k, repeats) for k in ks}
+    with slice_pool() as pool:
+        res["per_k"] = {str(k): bench_k(w, m, k, repeats, pool) for k in ks}
     res["operator_used"] = used
     res["n_vertices"] = shape.n_vertices
     return res

@@ -28,6 +28,7 @@
 from __future__ import annotations
 
 import logging
+from concurrent.futures import Executor
 from typing import Any
 
 import numpy as np
@@ -195,10 +196,42 @@ def _lanczos_slice(
     raise _SliceFailed(f"slice around sigma={sigma:.6g} did not converge in {max_steps} steps")
 
 
+def _solve_slice(
+    w: sp.csr_matrix,
+    mass: NDArray[np.float64],
+    centre: float,
+    lo: float,
+    hi: float,
+    expected: float,
+    seed: int,
+) -> tuple[int, NDArray[np.float64], NDArray[np.float64]]:
+    """One slice: the eigenvalues below ``centre`` (inertia) and the eigenpairs in
+    ``[lo, hi)``. A module-level function, so that a process pool can run it."""
+    lu, n_below = _factor(w, mass, centre)
+    lam, vec = _lanczos_slice(
+        lu,
+        mass,
+        centre,
+        lo,
+        hi,
+        max_steps=int(4 * expected + 100),
+        seed=seed,
+        first_check=int(1.5 * expected),
+    )
+    return n_below, lam, vec
+
+
 def _sliced(
-    w: sp.csr_matrix, mass: NDArray[np.float64], k: int, lower: float
+    w: sp.csr_matrix,
+    mass: NDArray[np.float64],
+    k: int,
+    lower: float,
+    executor: Executor | None = None,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """The first ``k`` eigenpairs by spectrum slicing; raises ``_SliceFailed``."""
+    """The first ``k`` eigenpairs by spectrum slicing; raises ``_SliceFailed``.
+
+    ``executor`` (e.g. a process pool) solves the slices side by side.
+    """
     # Weyl's law for a surface of area |A|: λ_k ≈ 4πk / |A|; refined by inertia.
     upper = 1.15 * 4.0 * np.pi * (k + 1) / float(mass.sum())
     for _ in range(12):
@@ -216,29 +249,27 @@ def _sliced(
     n_slices = max(1, int(np.ceil(count / SLICE_SIZE)))
     bounds = np.linspace(lower, upper, n_slices + 1)
     centres = 0.5 * (bounds[:-1] + bounds[1:])
-    evals, evecs = [], []
-    below = [0]  # eigenvalues below each check point: lower, centres..., upper
-    found: list[NDArray[np.float64]] = []
-    for i, c in enumerate(centres):
-        lu, n_below = _factor(w, mass, float(c))
-        below.append(n_below)
-        expected = count / n_slices
-        lam, vec = _lanczos_slice(
-            lu,
-            mass,
-            float(c),
-            float(bounds[i]),
-            float(bounds[i + 1]),
-            max_steps=int(4 * expected + 100),
-            seed=i,
-            first_check=int(1.5 * expected),
-        )
-        evals.append(lam)
-        evecs.append(vec)
-        found.append(lam)
-    below.append(count)
+    expected = count / n_slices
+
+    tasks = [
+        (w, mass, float(centres[i]), float(bounds[i]), float(bounds[i + 1]), expected, i)
+        for i in range(n_slices)
+    ]
+    solved = None
+    if executor is not None and n_slices > 1:
+        try:
+            solved = list(executor.map(_solve_slice, *zip(*tasks, strict=True)))
+        except _SliceFailed:
+            raise
+        except Exception as exc:  # the executor itself failed (a worker died, shut down)
+            log.warning("slice executor failed (%r); solving the slices here", exc)
+    if solved is None:
+        solved = [_solve_slice(*t) for t in tasks]
+    below = [0, *(s[0] for s in solved), count]  # at lower, each centre, upper
+    evals = [s[1] for s in solved]
+    evecs = [s[2] for s in solved]
     checks = np.concatenate([[lower], centres, [upper]])
-    every = np.sort(np.concatenate(found))
+    every = np.sort(np.concatenate(evals))
     got = np.histogram(every, bins=checks)[0]
     want = np.diff(below)
     if not np.array_equal(got, want):
@@ -272,12 +303,14 @@ def _check(
     off = float(np.abs(gram - np.eye(evals.shape[0])).max())
     if off > 1e-6:
         raise _SliceFailed(f"eigenvectors not A-orthonormal (max |ΦᵀAΦ - I| = {off:.2g})")
-    resid = w @ evecs
-    scaled = mass[:, None] * evecs
-    scaled *= evals
-    resid -= scaled
+    # residuals R = WΦ - AΦΛ seen through 4 random ±1 combinations of the columns: a
+    # bad column shows in every probe at full size (it could only cancel against
+    # another bad column with exactly opposite signs in all four), rounding-level
+    # residuals add up to at most K times their size; 4 columns instead of K
+    probes = np.random.default_rng(0).choice([-1.0, 1.0], size=(evals.shape[0], 4))
+    resid = w @ (evecs @ probes) - mass[:, None] * (evecs @ (evals[:, None] * probes))
     scale = max(float(evals[-1]), 1.0) * float(np.sqrt(mass.max()))
-    worst = max(float(resid.max()), -float(resid.min())) / scale
+    worst = float(np.abs(resid).max()) / scale
     if worst > tol:
         raise _SliceFailed(f"residual {worst:.2g} over {tol:.2g}")
     return gram
@@ -306,6 +339,7 @@ def eigenbasis(
     sigma: float | None = None,
     method: str = "auto",
     orthonormal_tol: float = 1e-10,
+    executor: Executor | None = None,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """The first ``k`` eigenpairs of ``W Φ = diag(mass) Φ Λ``.
 
@@ -329,6 +363,11 @@ def eigenbasis(
     orthonormal_tol : float
         ``max |ΦᵀAΦ - I|`` guaranteed; a looser value (1e-7 for float32
         storage, which cannot hold better) can skip a final Cholesky step.
+    executor : concurrent.futures.Executor, optional
+        Solves the spectrum slices side by side (``method`` auto or sliced).
+        A process pool with one BLAS thread per process and idle cores to
+        run on is the one that helps: SuperLU's sparse solves do not get
+        faster in threads (measured). The result does not depend on it.
 
     Returns
     -------
@@ -384,7 +423,7 @@ def eigenbasis(
         result = _dense(wl, ml, k)
     elif method in ("auto", "sliced"):
         try:
-            result = _sliced(wl, ml, k, base_sigma)
+            result = _sliced(wl, ml, k, base_sigma, executor)
             gram = _check(wl, ml, *result, tol=1e-4)  # catches garbage, not rounding
         except _SliceFailed as exc:
             if method == "sliced":

@@ -17,6 +17,7 @@ import os
 import threading
 from collections import OrderedDict
 from collections.abc import Callable, Mapping
+from concurrent.futures import Executor
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
@@ -179,20 +180,26 @@ def compute_spectrum(
     return _compute(shape, st, content_hash(shape, st))
 
 
-def compute_validated(shape: Shape, st: SpectralSettings, key: str) -> Spectrum:
+def compute_validated(
+    shape: Shape, st: SpectralSettings, key: str, *, executor: Executor | None = None
+) -> Spectrum:
     """:func:`compute_spectrum` for a validated shape and its content hash ``key``.
 
     A plain module-level function, so that it can run in another process
     (``SpectralShape(..., compute=...)`` hands it to a process pool).
+    ``executor`` solves the eigensolver's slices (the result does not depend
+    on it; see :func:`lscnn.eigen.eigenbasis`).
     """
-    return _compute(shape, st, key)
+    return _compute(shape, st, key, executor)
 
 
-def _compute(shape: Shape, st: SpectralSettings, key: str) -> Spectrum:
+def _compute(
+    shape: Shape, st: SpectralSettings, key: str, executor: Executor | None = None
+) -> Spectrum:
     w, mass, used = laplacian(shape, st.operator, n_neighbors=st.n_neighbors)
     c = normalization_factor(shape, mass, st.normalization)
     # stored in float32: orthonormality beyond its precision would be lost anyway
-    evals, evecs = eigenbasis(w, mass * c, st.k, orthonormal_tol=1e-7)
+    evals, evecs = eigenbasis(w, mass * c, st.k, orthonormal_tol=1e-7, executor=executor)
     mass32 = (mass * c).astype(np.float32)
     evals32 = evals.astype(np.float32)
     tiny = np.finfo(np.float32).tiny

@@ -46,8 +46,9 @@ class Settings(BaseSettings):
     spectrum_processes: int = Field(
         2,
         ge=0,
-        description="worker processes for new spectra (0: in the request's thread); the "
-        "eigensolver holds the GIL, so only processes compute two spectra at once",
+        description="worker processes for new spectra (0: in the request's thread); sparse "
+        "solves do not scale in threads, so only processes compute two spectra at once, "
+        "and a lone spectrum hands its eigensolver's slices to them",
     )
     proxy_above: int = Field(
         30_000,

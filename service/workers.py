@@ -1,12 +1,16 @@
 """Spectra computed in worker processes: true parallelism for the eigensolver.
 
-The sparse solves of the eigensolver hold the GIL, so two spectra computed in
-two threads take as long as one after the other. With
+SuperLU's sparse solves do not get faster in threads (measured: two threads
+doing solves on two factorisations take longer than one after the other), so
+two spectra computed in two threads take as long as one after the other. With
 ``LSCNN_SPECTRUM_PROCESSES`` > 0 a spectrum that starts while another is being
 computed goes to a pool of that many processes (started by a fork server that
 has the numerical stack imported, so a new worker starts in milliseconds),
 while its thread only waits; a lone one stays in its thread, which saves the
-process hop. Nothing but our own arrays crosses the process boundary.
+process hop. A shape big enough for the sliced eigensolver stays in its
+thread too, and its spectrum slices go to the workers (with two or more of
+them), so that a lone spectrum uses every core and concurrent ones share them
+slice by slice. Nothing but our own arrays crosses the process boundary.
 """
 
 from __future__ import annotations
@@ -19,6 +23,7 @@ import time
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 
+from lscnn.eigen import DENSE_MAX_N
 from lscnn.shape import Shape
 from lscnn.spectrum import SpectralSettings, Spectrum, compute_validated
 
@@ -68,12 +73,22 @@ class SpectrumWorkers:
             fut.result(timeout=120)  # start them now, not on the first request
 
     def compute(self, shape: Shape, settings: SpectralSettings, key: str) -> Spectrum:
-        """The spectrum: in this thread when it is the only one being computed (no
-        pickling, no process hop), in a worker process when others are under way."""
+        """The spectrum, computed where it keeps the cores busy.
+
+        * A shape for the sliced eigensolver (over ``DENSE_MAX_N`` vertices, with
+          two or more workers): in this thread, its spectrum slices solved by the
+          workers, side by side with the slices of any other spectrum.
+        * Otherwise in this thread when it is the only one being computed (no
+          pickling, no process hop), in a worker process when others are under way.
+        """
         with self._lock:
             self.active += 1
             alone = self.active == 1
         try:
+            if self.processes > 1 and shape.n_vertices > DENSE_MAX_N:
+                # sliced eigensolver: its slices queue up in the pool with those of any
+                # other spectrum under way, so every core works whatever the load
+                return compute_validated(shape, settings, key, executor=self._pool)
             if alone:
                 return compute_validated(shape, settings, key)
             return self.compute_in_worker(shape, settings, key)

@@ -139,3 +139,46 @@ def test_unknown_method_is_refused():
     w, mass, _ = laplacian(shape)
     with pytest.raises(ValueError, match="expected method"):
         eigenbasis(w, mass, 5, method="lobpcg")
+
+
+def test_slices_solved_by_an_executor_give_the_same_basis():
+    """Slices handed to an executor (threads here, processes in the service) give the
+    same result: every slice is seeded (up to BLAS reduction order)."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    w, mass, _ = laplacian(bumpy(4))
+    m = mass / mass.sum()
+    ev1, phi1 = eigenbasis(w, m, 150, method="sliced")
+    with ThreadPoolExecutor(2) as pool:
+        ev2, phi2 = eigenbasis(w, m, 150, method="sliced", executor=pool)
+    np.testing.assert_allclose(ev2, ev1, rtol=1e-12, atol=1e-12 * ev1[-1])
+    np.testing.assert_allclose(phi2, phi1, atol=1e-9)
+
+
+def test_a_broken_executor_falls_back_to_solving_here():
+    from concurrent.futures import ThreadPoolExecutor
+
+    w, mass, _ = laplacian(bumpy(4))
+    m = mass / mass.sum()
+    pool = ThreadPoolExecutor(2)
+    pool.shutdown()  # submitting now raises RuntimeError
+    ev, _ = eigenbasis(w, m, 150, method="sliced", executor=pool)
+    np.testing.assert_allclose(ev, eigenbasis(w, m, 150, method="sliced")[0], rtol=1e-12)
+
+
+def test_a_wrong_eigenpair_is_caught_by_the_residual_check(monkeypatch):
+    """Fault injection: two eigenvectors of a slice swapped keep the basis
+    orthonormal and the inertia counts right; only the residual probes see it."""
+    import lscnn.eigen as eig
+
+    w, mass, _ = laplacian(bumpy(4))
+    m = mass / mass.sum()
+    real = eig._lanczos_slice
+
+    def skewed(*args, **kwargs):
+        lam, vec = real(*args, **kwargs)
+        return lam, vec[[-1, *range(1, len(lam) - 1), 0]]
+
+    monkeypatch.setattr(eig, "_lanczos_slice", skewed)
+    with pytest.raises(EigensolverError, match="residual"):
+        eigenbasis(w, m, 100, method="sliced")

@@ -45,6 +45,36 @@ def test_a_lone_spectrum_stays_in_its_thread_and_concurrent_ones_go_to_workers()
         workers.shutdown()
 
 
+def test_a_sliced_spectrum_hands_its_slices_to_the_workers():
+    """A spectrum big enough for the sliced eigensolver has its slices solved by the
+    worker processes (all cores); the basis is the one computed in a single thread."""
+    from lscnn.spectrum import SpectralSettings, compute_validated, content_hash
+    from service.workers import SpectrumWorkers
+
+    shape = bumpy(4)  # above the dense solver's limit: sliced, 3 slices at K = 150
+    st = SpectralSettings(k=150)
+    key = content_hash(shape, st)
+    workers = SpectrumWorkers(2)
+    maps: list[int] = []
+    real_map = workers._pool.map
+
+    def spy(fn, *iterables, **kwargs):
+        items = [list(it) for it in iterables]
+        maps.append(len(items[0]))
+        return real_map(fn, *items, **kwargs)
+
+    workers._pool.map = spy  # type: ignore[method-assign]
+    try:
+        got = workers.compute(shape, st, key)
+    finally:
+        workers.shutdown()
+    assert len(maps) == 1 and maps[0] >= 2  # one map over all slices
+    want = compute_validated(shape, st, key)
+    np.testing.assert_allclose(got.evals, want.evals, rtol=1e-6)
+    dots = np.abs(np.sum(got.evecs * want.mass[:, None] * want.evecs, axis=0))
+    np.testing.assert_allclose(dots, 1.0, atol=1e-4)
+
+
 def test_worker_processes_match_threads(tmp_path):
     a, b = _ply(bumpy(3, seed=1)), _ply(bumpy(3, seed=2))
     out = {}

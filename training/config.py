@@ -117,7 +117,7 @@ NAMED_CONFIGS: dict[str, TrainConfig] = {
 }
 
 
-def named_config(name: str, **overrides: Any) -> TrainConfig:
+def named_config(name: str, /, **overrides: Any) -> TrainConfig:
     """A named configuration with fields overridden."""
     if name not in NAMED_CONFIGS:
         raise ValueError(f"expected a config in {sorted(NAMED_CONFIGS)}, got {name!r}")

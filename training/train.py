@@ -17,7 +17,7 @@ import argparse
 import json
 import logging
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from pathlib import Path
 from typing import Any
 
@@ -262,6 +262,27 @@ def train(
     return summary
 
 
+def parse_overrides(specs: list[str]) -> dict[str, Any]:
+    """``["k_out=64", "n_pairs=none"]`` -> typed :class:`TrainConfig` overrides."""
+    types = {f.name: f.type for f in fields(TrainConfig)}
+    out: dict[str, Any] = {}
+    for spec in specs:
+        key, sep, raw = spec.partition("=")
+        if not sep or key not in types or key in ("spectral", "train_collections"):
+            allowed = sorted(set(types) - {"spectral", "train_collections"})
+            raise ValueError(f"expected FIELD=VALUE with FIELD in {allowed}, got {spec!r}")
+        kind = str(types[key])
+        if raw.lower() == "none" and "None" in kind:
+            out[key] = None
+        elif kind.startswith("int"):
+            out[key] = int(raw)
+        elif kind.startswith("float"):
+            out[key] = float(raw)
+        else:
+            out[key] = raw
+    return out
+
+
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(
         description=__doc__, formatter_class=argparse.RawTextHelpFormatter
@@ -276,6 +297,13 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--resume", type=Path, default=None)
     parser.add_argument("--cache", type=Path, default=CACHE_DIR)
     parser.add_argument("--threads", type=int, default=None)
+    parser.add_argument(
+        "--set",
+        nargs="+",
+        default=[],
+        metavar="FIELD=VALUE",
+        help="override TrainConfig fields, e.g. --set k_out=64 window_sigma=200",
+    )
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(message)s")
     if args.resume is not None:
@@ -294,6 +322,7 @@ def main(argv: list[str] | None = None) -> None:
             overrides["updates"] = args.updates
         if args.seed is not None:
             overrides["seed"] = args.seed
+        overrides.update(parse_overrides(args.set))
         cfg = named_config(args.config, **overrides)
         if args.out is None:
             parser.error("--out is required unless --resume is given")
