@@ -215,11 +215,11 @@ def test_concurrent_identical_uploads_compute_once(
     lock = threading.Lock()
     real = lscnn.spectrum._compute
 
-    def counting(shape: Shape, st: SpectralSettings, key: str) -> Any:
+    def counting(shape: Shape, st: SpectralSettings, key: str, *rest: Any) -> Any:
         with lock:
             calls.append(key)
         time.sleep(0.2)  # widen the window in which the others arrive
-        return real(shape, st, key)
+        return real(shape, st, key, *rest)
 
     monkeypatch.setattr(lscnn.spectrum, "_compute", counting)
     st = Settings(model_dir=tmp_path / "m", cache_dir=tmp_path / "cache", workers=4, queue_size=8)
