@@ -48,14 +48,14 @@ def rows() -> list[tuple[str, str, str, str]]:
                     spec["command"],
                 )
             )
-            if "eigenbasis_2_processes" in r:
-                ratio2 = r["speedup_vs_baseline_2_processes"]
-                err2 = r["eigenvalue_max_rel_diff_2_processes"]
+            if "eigenbasis_2_cores" in r:
+                ratio2 = r["speedup_vs_baseline_2_cores"]
+                err2 = r["eigenvalue_max_rel_diff_2_cores"]
                 out.append(
                     (
-                        "the same, slices on the 2 cores (2 worker processes, as the service "
-                        "runs it)",
-                        f"{r['eigenbasis_2_processes']['median_s'] * 1e3:.0f} ms vs "
+                        "the same on the 2 cores: the caller and one worker process solve "
+                        "slices side by side (as the service runs a lone spectrum)",
+                        f"{r['eigenbasis_2_cores']['median_s'] * 1e3:.0f} ms vs "
                         f"{base_ms:.0f} ms: {ratio2:.2f}x; max rel. eigenvalue diff {err2:.1e}",
                         _ok(ratio2 >= 4 and err2 <= 1e-3),
                         spec["command"],

@@ -2,8 +2,9 @@
 
 Stages for one shape (default ``FAUST/off/tr_reg_080.off``, 6890 vertices), at
 each K: load, operator (cotangent + lumped mass), eigenbasis (ours, in one
-process and with its spectrum slices spread over 2 worker processes as the
-service runs it), the
+process with the default BLAS threads, and on 2 cores: the calling thread and
+one worker process solving spectrum slices side by side, one BLAS thread
+each, as the service runs a lone spectrum), the
 baseline ``scipy.sparse.linalg.eigsh(L, K, M, sigma=-0.01)`` on the same
 matrices in the same process (what pyFM and DiffusionNet call; ours and the
 baseline alternate run by run), our ARPACK fallback path once, HKS, WKS,
@@ -32,6 +33,7 @@ import numpy as np
 import scipy
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
+from threadpoolctl import threadpool_limits
 
 from lscnn.descriptors import geometry_vectors, gps, hks, wks
 from lscnn.eigen import eigenbasis
@@ -54,12 +56,10 @@ def timed(fn: Callable[[], Any], repeats: int) -> tuple[dict[str, Any], Any]:
 
 
 def _one_blas_thread() -> None:
-    from threadpoolctl import threadpool_limits
-
     threadpool_limits(limits=1)
 
 
-def slice_pool(processes: int = 2) -> ProcessPoolExecutor:
+def slice_pool(processes: int = 1) -> ProcessPoolExecutor:
     """Worker processes as the service runs them: fork server, one BLAS thread each."""
     ctx = multiprocessing.get_context("forkserver")
     ctx.set_forkserver_preload(["lscnn.eigen"])
@@ -69,10 +69,10 @@ def slice_pool(processes: int = 2) -> ProcessPoolExecutor:
 def bench_k(
     w: sp.csr_matrix, m: np.ndarray, k: int, repeats: int, pool: ProcessPoolExecutor
 ) -> dict[str, Any]:
-    """Eigenbasis (ours in one process, ours with 2 worker processes, the baseline),
-    descriptors and WFT at one K."""
+    """Eigenbasis (ours in one process, ours on 2 cores, the baseline), descriptors
+    and WFT at one K."""
     r: dict[str, Any] = {}
-    eig_reps = max(3, repeats // 2)
+    eig_reps = max(3, repeats)
     msp = sp.diags(m)
     eigenbasis(w, m, k, executor=pool)  # the workers have started and imported
     # alternate ours and the baseline so that machine noise hits all alike
@@ -81,14 +81,15 @@ def bench_k(
         t0 = time.perf_counter()
         ev, phi = eigenbasis(w, m, k)
         ours.append(time.perf_counter() - t0)
-        t0 = time.perf_counter()
-        pev, _ = eigenbasis(w, m, k, executor=pool)
-        ours_pool.append(time.perf_counter() - t0)
+        with threadpool_limits(limits=1):  # as the service runs: one BLAS thread a core
+            t0 = time.perf_counter()
+            pev, _ = eigenbasis(w, m, k, executor=pool)
+            ours_pool.append(time.perf_counter() - t0)
         t0 = time.perf_counter()
         bev, bphi = spla.eigsh(w, k, msp, sigma=-0.01)
         base.append(time.perf_counter() - t0)
     r["eigenbasis"] = {"median_s": statistics.median(ours), "runs_s": ours}
-    r["eigenbasis_2_processes"] = {"median_s": statistics.median(ours_pool), "runs_s": ours_pool}
+    r["eigenbasis_2_cores"] = {"median_s": statistics.median(ours_pool), "runs_s": ours_pool}
     r["baseline_eigsh"] = {"median_s": statistics.median(base), "runs_s": base}
     r["eigenbasis_arpack_path"], _ = timed(lambda: eigenbasis(w, m, k, method="arpack"), 1)
     order = np.argsort(bev)
@@ -99,10 +100,10 @@ def bench_k(
     )
     r["eigenvector_min_abs_cosine_vs_baseline"] = float(dots.min())
     r["speedup_vs_baseline"] = r["baseline_eigsh"]["median_s"] / r["eigenbasis"]["median_s"]
-    r["speedup_vs_baseline_2_processes"] = (
-        r["baseline_eigsh"]["median_s"] / r["eigenbasis_2_processes"]["median_s"]
+    r["speedup_vs_baseline_2_cores"] = (
+        r["baseline_eigsh"]["median_s"] / r["eigenbasis_2_cores"]["median_s"]
     )
-    r["eigenvalue_max_rel_diff_2_processes"] = float(np.max(np.abs(pev[1:] - bev[1:]) / bev[1:]))
+    r["eigenvalue_max_rel_diff_2_cores"] = float(np.max(np.abs(pev[1:] - bev[1:]) / bev[1:]))
     r["hks"], _ = timed(lambda: hks(ev, phi), repeats)
     r["wks"], _ = timed(lambda: wks(ev, phi), repeats)
     r["gps"], _ = timed(lambda: gps(ev, phi), repeats)

@@ -28,6 +28,7 @@
 from __future__ import annotations
 
 import logging
+import threading
 from concurrent.futures import Executor
 from typing import Any
 
@@ -39,7 +40,7 @@ from numpy.typing import NDArray
 
 from lscnn.errors import EigensolverError, TooFewVerticesError
 
-__all__ = ["DENSE_MAX_N", "eigenbasis", "fix_signs"]
+__all__ = ["DENSE_MAX_N", "ExecutorBusy", "eigenbasis", "fix_signs"]
 
 log = logging.getLogger(__name__)
 
@@ -221,6 +222,66 @@ def _solve_slice(
     return n_below, lam, vec
 
 
+class ExecutorBusy(RuntimeError):
+    """Raised by an executor's ``submit`` to stop taking eigensolver slices: the
+    calling thread of :func:`eigenbasis` solves the rest itself."""
+
+
+def _solve_slices(tasks: list[tuple[Any, ...]], executor: Executor | None) -> list[Any]:
+    """:func:`_solve_slice` on every task, in order.
+
+    With an executor, this thread solves slices from the bottom while a helper
+    thread hands them from the top to the executor, one at a time: two cores
+    busy, and the executor's other workers stay free for other work. An
+    executor whose ``submit`` raises :class:`ExecutorBusy` hands the remaining
+    slices back to this thread; a failing one (a worker died, it was shut down)
+    leaves its slices to this thread too.
+    """
+    n = len(tasks)
+    results: list[Any] = [None] * n
+    if executor is None or n < 2:
+        return [_solve_slice(*t) for t in tasks]
+    lock = threading.Lock()
+    ends = [0, n]  # next slice from the bottom, one past the next from the top
+    failed: list[BaseException] = []
+
+    def take(bottom: bool) -> int | None:
+        with lock:
+            if ends[0] >= ends[1]:
+                return None
+            if bottom:
+                ends[0] += 1
+                return ends[0] - 1
+            ends[1] -= 1
+            return ends[1]
+
+    def helper() -> None:
+        while (i := take(bottom=False)) is not None:
+            try:
+                results[i] = executor.submit(_solve_slice, *tasks[i]).result()
+            except ExecutorBusy:
+                return  # the caller's thread solves slice i and the rest
+            except BaseException as exc:  # handed to the caller's thread below
+                failed.append(exc)
+                return
+
+    thread = threading.Thread(target=helper, name="eigen-slices", daemon=True)
+    thread.start()
+    try:
+        while (i := take(bottom=True)) is not None:
+            results[i] = _solve_slice(*tasks[i])
+    finally:
+        thread.join()
+    if failed and isinstance(failed[0], _SliceFailed):
+        raise failed[0]
+    if failed:
+        log.warning("slice executor failed (%r); solving its slices here", failed[0])
+    for i in range(n):
+        if results[i] is None:
+            results[i] = _solve_slice(*tasks[i])
+    return results
+
+
 def _sliced(
     w: sp.csr_matrix,
     mass: NDArray[np.float64],
@@ -255,16 +316,7 @@ def _sliced(
         (w, mass, float(centres[i]), float(bounds[i]), float(bounds[i + 1]), expected, i)
         for i in range(n_slices)
     ]
-    solved = None
-    if executor is not None and n_slices > 1:
-        try:
-            solved = list(executor.map(_solve_slice, *zip(*tasks, strict=True)))
-        except _SliceFailed:
-            raise
-        except Exception as exc:  # the executor itself failed (a worker died, shut down)
-            log.warning("slice executor failed (%r); solving the slices here", exc)
-    if solved is None:
-        solved = [_solve_slice(*t) for t in tasks]
+    solved = _solve_slices(tasks, executor)
     below = [0, *(s[0] for s in solved), count]  # at lower, each centre, upper
     evals = [s[1] for s in solved]
     evecs = [s[2] for s in solved]
@@ -364,10 +416,12 @@ def eigenbasis(
         ``max |ΦᵀAΦ - I|`` guaranteed; a looser value (1e-7 for float32
         storage, which cannot hold better) can skip a final Cholesky step.
     executor : concurrent.futures.Executor, optional
-        Solves the spectrum slices side by side (``method`` auto or sliced).
-        A process pool with one BLAS thread per process and idle cores to
-        run on is the one that helps: SuperLU's sparse solves do not get
-        faster in threads (measured). The result does not depend on it.
+        Solves spectrum slices (``method`` auto or sliced), one at a time,
+        side by side with the calling thread: two cores busy. A process pool
+        (one BLAS thread per process) is the one that helps: SuperLU's sparse
+        solves do not get faster in threads (measured). Its ``submit`` may
+        raise :class:`ExecutorBusy` to hand the remaining slices back. The
+        result does not depend on it.
 
     Returns
     -------

@@ -6,11 +6,11 @@ two spectra computed in two threads take as long as one after the other. With
 ``LSCNN_SPECTRUM_PROCESSES`` > 0 a spectrum that starts while another is being
 computed goes to a pool of that many processes (started by a fork server that
 has the numerical stack imported, so a new worker starts in milliseconds),
-while its thread only waits; a lone one stays in its thread, which saves the
-process hop. A shape big enough for the sliced eigensolver stays in its
-thread too, and its spectrum slices go to the workers (with two or more of
-them), so that a lone spectrum uses every core and concurrent ones share them
-slice by slice. Nothing but our own arrays crosses the process boundary.
+while its thread only waits. A lone one stays in its thread, which saves the
+process hop, and one worker at a time solves its eigensolver's spectrum
+slices alongside that thread: two cores for a lone spectrum, and another
+worker still free for a spectrum that starts meanwhile (both shapes of a
+``/correspond``). Nothing but our own arrays crosses the process boundary.
 """
 
 from __future__ import annotations
@@ -20,14 +20,17 @@ import multiprocessing
 import os
 import threading
 import time
-from concurrent.futures import ProcessPoolExecutor
+from collections.abc import Callable
+from concurrent.futures import Executor, Future, ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
+from typing import Any, TypeVar
 
-from lscnn.eigen import DENSE_MAX_N
+from lscnn.eigen import ExecutorBusy
 from lscnn.shape import Shape
 from lscnn.spectrum import SpectralSettings, Spectrum, compute_validated
 
 log = logging.getLogger(__name__)
+T = TypeVar("T")
 
 
 def _watch(server_pid: int) -> None:
@@ -54,6 +57,20 @@ def _ready() -> bool:
     return True
 
 
+class _WhileAlone(Executor):
+    """The pool, for a lone spectrum's eigensolver slices: it declines them
+    (:class:`~lscnn.eigen.ExecutorBusy`) once another spectrum is under way,
+    which then gets a worker at once instead of waiting behind those slices."""
+
+    def __init__(self, workers: SpectrumWorkers):
+        self._workers = workers
+
+    def submit(self, fn: Callable[..., T], /, *args: Any, **kwargs: Any) -> Future[T]:
+        if self._workers.active > 1:
+            raise ExecutorBusy("another spectrum is being computed")
+        return self._workers._pool.submit(fn, *args, **kwargs)
+
+
 class SpectrumWorkers:
     """A process pool that computes spectra; ``compute`` fits ``SpectralShape(compute=...)``."""
 
@@ -73,24 +90,16 @@ class SpectrumWorkers:
             fut.result(timeout=120)  # start them now, not on the first request
 
     def compute(self, shape: Shape, settings: SpectralSettings, key: str) -> Spectrum:
-        """The spectrum, computed where it keeps the cores busy.
-
-        * A shape for the sliced eigensolver (over ``DENSE_MAX_N`` vertices, with
-          two or more workers): in this thread, its spectrum slices solved by the
-          workers, side by side with the slices of any other spectrum.
-        * Otherwise in this thread when it is the only one being computed (no
-          pickling, no process hop), in a worker process when others are under way.
-        """
+        """The spectrum: in this thread when it is the only one being computed (no
+        pickling of the shape, and one worker solves eigensolver slices alongside
+        this thread), in a worker process when others are under way."""
         with self._lock:
             self.active += 1
             alone = self.active == 1
         try:
-            if self.processes > 1 and shape.n_vertices > DENSE_MAX_N:
-                # sliced eigensolver: its slices queue up in the pool with those of any
-                # other spectrum under way, so every core works whatever the load
-                return compute_validated(shape, settings, key, executor=self._pool)
             if alone:
-                return compute_validated(shape, settings, key)
+                # the eigensolver's slices: this thread and one worker at a time
+                return compute_validated(shape, settings, key, executor=_WhileAlone(self))
             return self.compute_in_worker(shape, settings, key)
         finally:
             with self._lock:

@@ -182,3 +182,20 @@ def test_a_wrong_eigenpair_is_caught_by_the_residual_check(monkeypatch):
     monkeypatch.setattr(eig, "_lanczos_slice", skewed)
     with pytest.raises(EigensolverError, match="residual"):
         eigenbasis(w, m, 100, method="sliced")
+
+
+def test_an_executor_that_declines_leaves_the_slices_to_the_caller(caplog):
+    from concurrent.futures import ThreadPoolExecutor
+
+    from lscnn.eigen import ExecutorBusy
+
+    class Declining(ThreadPoolExecutor):
+        def submit(self, fn, /, *args, **kwargs):
+            raise ExecutorBusy("busy")
+
+    w, mass, _ = laplacian(bumpy(4))
+    m = mass / mass.sum()
+    with Declining(1) as pool, caplog.at_level("WARNING", logger="lscnn.eigen"):
+        ev, _ = eigenbasis(w, m, 150, method="sliced", executor=pool)
+    assert not caplog.records  # declining is not a failure
+    np.testing.assert_allclose(ev, eigenbasis(w, m, 150, method="sliced")[0], rtol=1e-12)

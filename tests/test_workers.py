@@ -45,30 +45,37 @@ def test_a_lone_spectrum_stays_in_its_thread_and_concurrent_ones_go_to_workers()
         workers.shutdown()
 
 
-def test_a_sliced_spectrum_hands_its_slices_to_the_workers():
-    """A spectrum big enough for the sliced eigensolver has its slices solved by the
-    worker processes (all cores); the basis is the one computed in a single thread."""
+def test_a_lone_spectrum_shares_its_slices_with_one_worker():
+    """Alone, a spectrum's eigensolver slices are solved by its thread and, one at a
+    time, by a worker process (two cores); the basis is the single-thread one. Once
+    another spectrum is under way, the pool declines further slices."""
+    import pytest
+
+    from lscnn.eigen import ExecutorBusy
     from lscnn.spectrum import SpectralSettings, compute_validated, content_hash
-    from service.workers import SpectrumWorkers
+    from service.workers import SpectrumWorkers, _WhileAlone
 
     shape = bumpy(4)  # above the dense solver's limit: sliced, 3 slices at K = 150
     st = SpectralSettings(k=150)
     key = content_hash(shape, st)
     workers = SpectrumWorkers(2)
-    maps: list[int] = []
-    real_map = workers._pool.map
+    submitted: list[str] = []
+    real_submit = workers._pool.submit
 
-    def spy(fn, *iterables, **kwargs):
-        items = [list(it) for it in iterables]
-        maps.append(len(items[0]))
-        return real_map(fn, *items, **kwargs)
+    def spy(fn, *args, **kwargs):
+        submitted.append(fn.__name__)
+        return real_submit(fn, *args, **kwargs)
 
-    workers._pool.map = spy  # type: ignore[method-assign]
+    workers._pool.submit = spy  # type: ignore[method-assign]
     try:
         got = workers.compute(shape, st, key)
+        assert "_solve_slice" in submitted
+        workers.active = 2  # another spectrum under way
+        with pytest.raises(ExecutorBusy):
+            _WhileAlone(workers).submit(len, [])
+        workers.active = 0
     finally:
         workers.shutdown()
-    assert len(maps) == 1 and maps[0] >= 2  # one map over all slices
     want = compute_validated(shape, st, key)
     np.testing.assert_allclose(got.evals, want.evals, rtol=1e-6)
     dots = np.abs(np.sum(got.evecs * want.mass[:, None] * want.evecs, axis=0))
