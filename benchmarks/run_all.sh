@@ -6,7 +6,7 @@
 #   bash benchmarks/run_all.sh            (about 15 minutes on 2 cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-python benchmarks/spectral.py --k 100 300 --repeats 5
+python benchmarks/spectral.py --k 100 300 --repeats 9
 # LSCNN2's FAUST test accuracy with spectra recomputed by today's eigensolver
 rm -rf .cache/spectra-eigencheck
 python -m training.evaluate --test faust --methods lscnn2=models/lscnn2.onnx \
