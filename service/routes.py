@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import asyncio
 import time
 from concurrent.futures import ThreadPoolExecutor
 from typing import Annotated, Any
@@ -11,6 +12,7 @@ from fastapi import APIRouter, Depends, File, Form, Header, Request, UploadFile
 from fastapi.responses import JSONResponse, PlainTextResponse, Response
 from numpy.typing import NDArray
 
+from lscnn.errors import ShapeError
 from lscnn.io import SUPPORTED_FORMATS, load_shape, sniff_format
 from lscnn.proxy import Proxy
 from lscnn.registry import Descriptor, ModelRegistry
@@ -137,7 +139,13 @@ class Core:
             return shape_id, shape
         assert file is not None
         data = await file.read()
-        return await self.pool.run(self.parse, data, fmt, file.filename)
+        try:
+            return await self.pool.run(self.parse, data, fmt, file.filename)
+        except ShapeError as exc:
+            if what == "file":
+                raise
+            # two uploads (/correspond): say which one is at fault
+            raise type(exc)(f"{what}: {exc}") from exc
 
 
 def _respond(accept: str | None, payload: dict[str, Any], arr: NDArray[Any]) -> Response:
@@ -254,8 +262,16 @@ async def correspond(
     if method not in ("nn", "fmap"):
         raise ApiError(422, "bad_method", f"expected method 'nn' or 'fmap', got {method!r}")
     m = core.registry.get(model)
-    k1, s1 = await core.shape(source, source_id, source_format, "source")
-    k2, s2 = await core.shape(target, target_id, target_format, "target")
+    # both parsed at once; a bad source is reported before a bad target
+    got = await asyncio.gather(
+        core.shape(source, source_id, source_format, "source"),
+        core.shape(target, target_id, target_format, "target"),
+        return_exceptions=True,
+    )
+    for res in got:
+        if isinstance(res, BaseException):
+            raise res
+    (k1, s1), (k2, s2) = got  # type: ignore[misc]
 
     def work() -> Response:
         from lscnn import fmap

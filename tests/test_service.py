@@ -207,6 +207,20 @@ def test_correspond_nn_and_fmap_on_a_permuted_copy(client):
     assert r.status_code == 422 and r.json()["error"] == "bad_method"
 
 
+def test_correspond_parses_both_uploads_and_names_the_bad_one(client, mesh_bytes):
+    """The two uploads are parsed side by side; a bad source is reported first, a bad
+    target alone is reported as such."""
+    garbage = b"\x00\x01garbage" * 10
+    for src, tgt, bad in ((garbage, garbage, "source"), (mesh_bytes, garbage, "target")):
+        r = client.post(
+            "/correspond",
+            files={"source": ("a.bin", src), "target": ("b.bin", tgt)},
+            data={"method": "nn", "model": "hks"},
+        )
+        assert r.status_code == 422, r.text
+        assert r.json()["error"] == "bad_format" and bad in r.json()["detail"], r.text
+
+
 BAD_FILES = {
     "garbage": (b"\x00\x01garbage" * 10, "x.bin", 422, "bad_format"),
     "nan": (
