@@ -12,12 +12,12 @@ python -m training.data --workers 2          # preprocessing (cached)
 t() {  # train SET MODEL [collections...]
   local set=$1 model=$2; shift 2
   local val=faust; [ "$set" = scape_r ] && val=scape_r
-  python -m training.train --config fast --model "$model" --train "$@" --val "$val" \
+  python -m training.train --config "${CONFIG:-fast}" --model "$model" --train "$@" --val "$val" \
     --out "runs/$set/$model" --threads 1 > "logs/train_${set}_${model}.log" 2>&1
 }
 (
   t faust lscnn2 faust
-  t faust_faust_r lscnn2 faust faust_r
+  CONFIG=fast_mu0.95 t faust_faust_r lscnn2 faust faust_r  # the shipped LSCNN2
   t scape_r lscnn2 scape_r
 ) &
 (
