@@ -15,7 +15,10 @@
   manifold harmonics of Vallet & Lévy (2008). Sylvester's law of inertia on
   the same factorisations counts the eigenvalues below every centre, so a
   missed eigenvalue (an exact multiplicity, say) is detected, not guessed;
-  the result is also checked for A-orthonormality and residuals. Any failed
+  the result is also checked for A-orthonormality and residuals. The slices
+  are independent: with ``executor=`` (a process pool) one worker solves
+  slices from the top while the calling thread solves them from the bottom.
+  Any failed
   check falls back to ARPACK shift-invert around a small negative shift
   (``method="arpack"``; ``W - σA`` is then positive definite), then with a
   larger Krylov space, then a dense solver. Small problems (N <= 2000) use
@@ -238,9 +241,9 @@ def _solve_slices(tasks: list[tuple[Any, ...]], executor: Executor | None) -> li
     leaves its slices to this thread too.
     """
     n = len(tasks)
-    results: list[Any] = [None] * n
     if executor is None or n < 2:
         return [_solve_slice(*t) for t in tasks]
+    results: list[Any] = [None] * n
     lock = threading.Lock()
     ends = [0, n]  # next slice from the bottom, one past the next from the top
     failed: list[BaseException] = []
@@ -271,6 +274,8 @@ def _solve_slices(tasks: list[tuple[Any, ...]], executor: Executor | None) -> li
         while (i := take(bottom=True)) is not None:
             results[i] = _solve_slice(*tasks[i])
     finally:
+        with lock:  # a failed slice here: the helper takes no more
+            ends[0] = ends[1]
         thread.join()
     if failed and isinstance(failed[0], _SliceFailed):
         raise failed[0]
