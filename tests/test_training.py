@@ -147,3 +147,17 @@ def test_smoke_training_on_benchmark_data(tmp_path):
     summary = train(cfg, tmp_path / "run", items=(train_items, val_items), progress=False)
     assert summary["steps"] == 4
     assert 0.0 <= summary["best_val_acc_r005_euclid"] <= 1.0
+
+
+def test_cli_overrides_are_typed_and_checked():
+    from training.train import main, parse_overrides
+
+    got = parse_overrides(["k_out=64", "n_pairs=none", "mu=0.95", "name=fast_mu0.95"])
+    assert got == {"k_out": 64, "n_pairs": None, "mu": 0.95, "name": "fast_mu0.95"}
+    cfg = named_config("fast", **got)
+    assert (cfg.k_out, cfg.n_pairs, cfg.mu, cfg.name) == (64, None, 0.95, "fast_mu0.95")
+    for bad in ("k_out", "nope=1", "spectral=x", "k_out=abc"):
+        with pytest.raises(ValueError):
+            parse_overrides([bad])
+    with pytest.raises(SystemExit):  # the CLI reports it as a usage error
+        main(["--config", "tiny", "--out", "x", "--set", "nope=1"])

@@ -322,7 +322,10 @@ def main(argv: list[str] | None = None) -> None:
             overrides["updates"] = args.updates
         if args.seed is not None:
             overrides["seed"] = args.seed
-        overrides.update(parse_overrides(args.set))
+        try:
+            overrides.update(parse_overrides(args.set))
+        except ValueError as exc:
+            parser.error(str(exc))
         cfg = named_config(args.config, **overrides)
         if args.out is None:
             parser.error("--out is required unless --resume is given")
