@@ -14,10 +14,11 @@ Named configurations (``NAMED_CONFIGS``):
     vertices), 3000 updates (validation peaks after 1000–2500). LSCNN2 takes
     about 0.2 s per update on one core: about 11 minutes a run. Every
     committed number says which config made it.
-``fast_mu0.95``
-    ``fast`` with μ = 0.95: the shipped LSCNN2 (FAUST + FAUST_r). A μ sweep of
-    LSCNN2 (0.8, 0.9, 0.95, 0.98, 0.99; benchmarks/results/experiments/) put
-    0.95 first on the validation split.
+``fast_mu0.98_6k``
+    ``fast`` with μ = 0.98 and 6000 updates (about 14 minutes on one core): the
+    shipped LSCNN2 (FAUST + FAUST_r), first on the validation split among the
+    runs in benchmarks/results/experiments/ (a μ sweep from 0.8 to 0.99 at
+    3000 updates, then μ = 0.95 and 0.98 at 6000).
 ``tiny``
     CI's smoke run: a few updates on whatever data there is.
 """
@@ -117,7 +118,7 @@ class TrainConfig:
 NAMED_CONFIGS: dict[str, TrainConfig] = {
     "paper": TrainConfig(name="paper", k_out=300, n_pairs=None, updates=25000, val_every=1000),
     "fast": TrainConfig(name="fast"),
-    "fast_mu0.95": TrainConfig(name="fast_mu0.95", mu=0.95),
+    "fast_mu0.98_6k": TrainConfig(name="fast_mu0.98_6k", mu=0.98, updates=6000),
     "tiny": TrainConfig(name="tiny", k_out=8, n_pairs=256, updates=6, val_every=3, val_points=100),
 }
 
