@@ -35,29 +35,33 @@ def rows() -> list[tuple[str, str, str, str]]:
     if spec is not None:
         r = spec["results"]["per_k"].get("300")
         if r is not None:
-            ratio = r["speedup_vs_baseline"]
-            err = r["eigenvalue_max_rel_diff_vs_baseline"]
             base_ms = r["baseline_eigsh"]["median_s"] * 1e3
-            out.append(
+            variants = [  # (how, time, speed-up, eigenvalue error) keys of spectral.json
                 (
-                    "eigenbasis K = 300, 6890 vertices: >= 4x `eigsh`, eigenvalues within 1e-3 "
                     "(one process)",
-                    f"{r['eigenbasis']['median_s'] * 1e3:.0f} ms vs {base_ms:.0f} ms: "
-                    f"{ratio:.2f}x; max rel. eigenvalue diff {err:.1e}",
-                    _ok(ratio >= 4 and err <= 1e-3),
-                    spec["command"],
-                )
-            )
-            if "eigenbasis_2_cores" in r:
-                ratio2 = r["speedup_vs_baseline_2_cores"]
-                err2 = r["eigenvalue_max_rel_diff_2_cores"]
+                    "eigenbasis",
+                    "speedup_vs_baseline",
+                    "eigenvalue_max_rel_diff_vs_baseline",
+                ),
+                (
+                    "on the 2 cores: the caller and one worker process solve slices side by "
+                    "side (as the service runs a lone spectrum)",
+                    "eigenbasis_2_cores",
+                    "speedup_vs_baseline_2_cores",
+                    "eigenvalue_max_rel_diff_2_cores",
+                ),
+            ]
+            for label, key, ratio_key, err_key in variants:
+                if key not in r:
+                    continue
+                ratio, err = r[ratio_key], r[err_key]
                 out.append(
                     (
-                        "the same on the 2 cores: the caller and one worker process solve "
-                        "slices side by side (as the service runs a lone spectrum)",
-                        f"{r['eigenbasis_2_cores']['median_s'] * 1e3:.0f} ms vs "
-                        f"{base_ms:.0f} ms: {ratio2:.2f}x; max rel. eigenvalue diff {err2:.1e}",
-                        _ok(ratio2 >= 4 and err2 <= 1e-3),
+                        "eigenbasis K = 300, 6890 vertices: >= 4x `eigsh`, eigenvalues within "
+                        f"1e-3 {label}",
+                        f"{r[key]['median_s'] * 1e3:.0f} ms vs {base_ms:.0f} ms: {ratio:.2f}x; "
+                        f"max rel. eigenvalue diff {err:.1e}",
+                        _ok(ratio >= 4 and err <= 1e-3),
                         spec["command"],
                     )
                 )

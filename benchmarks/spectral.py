@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import multiprocessing
 import os
 import platform
 import statistics
@@ -41,6 +40,7 @@ from lscnn.io import load_shape
 from lscnn.laplacian import laplacian, normalization_factor
 from lscnn.spectrum import DEFAULT_BSPLINE_INTERVAL
 from lscnn.wft import wft
+from service.workers import spectrum_pool
 
 ROOT = Path(__file__).resolve().parents[1]
 DEFAULT_SHAPE = ROOT.parent / "shared" / "data" / "FAUST" / "off" / "tr_reg_080.off"
@@ -53,17 +53,6 @@ def timed(fn: Callable[[], Any], repeats: int) -> tuple[dict[str, Any], Any]:
         out = fn()
         runs.append(time.perf_counter() - t0)
     return {"median_s": statistics.median(runs), "runs_s": runs}, out
-
-
-def _one_blas_thread() -> None:
-    threadpool_limits(limits=1)
-
-
-def slice_pool(processes: int = 1) -> ProcessPoolExecutor:
-    """Worker processes as the service runs them: fork server, one BLAS thread each."""
-    ctx = multiprocessing.get_context("forkserver")
-    ctx.set_forkserver_preload(["lscnn.eigen"])
-    return ProcessPoolExecutor(processes, mp_context=ctx, initializer=_one_blas_thread)
 
 
 def bench_k(
@@ -126,7 +115,7 @@ def bench(shape_path: Path, ks: list[int], repeats: int) -> dict[str, Any]:
     res["operator"], (w, mass, used) = timed(lambda: laplacian(shape), repeats)
     c = normalization_factor(shape, mass, "area")
     m = mass * c
-    with slice_pool() as pool:
+    with spectrum_pool(1) as pool:  # the service's worker processes, one BLAS thread each
         res["per_k"] = {str(k): bench_k(w, m, k, repeats, pool) for k in ks}
     res["operator_used"] = used
     res["n_vertices"] = shape.n_vertices

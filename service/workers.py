@@ -71,23 +71,30 @@ class _WhileAlone(Executor):
         return self._workers._pool.submit(fn, *args, **kwargs)
 
 
+def spectrum_pool(processes: int, blas_threads: int | None = 1) -> ProcessPoolExecutor:
+    """The service's worker processes, started now: a fork server with the numerical
+    stack imported, ``blas_threads`` BLAS threads each, gone with this process."""
+    ctx = multiprocessing.get_context("forkserver")
+    ctx.set_forkserver_preload(["lscnn.spectrum", "scipy.sparse.linalg", "scipy.linalg"])
+    pool = ProcessPoolExecutor(
+        max_workers=processes,
+        mp_context=ctx,
+        initializer=_init_worker,
+        initargs=(blas_threads, os.getpid()),
+    )
+    for fut in [pool.submit(_ready) for _ in range(processes)]:
+        fut.result(timeout=120)  # start them now, not on the first request
+    return pool
+
+
 class SpectrumWorkers:
     """A process pool that computes spectra; ``compute`` fits ``SpectralShape(compute=...)``."""
 
     def __init__(self, processes: int, blas_threads: int | None = 1):
-        ctx = multiprocessing.get_context("forkserver")
-        ctx.set_forkserver_preload(["lscnn.spectrum", "scipy.sparse.linalg", "scipy.linalg"])
         self.processes = processes
         self.active = 0  # spectra being computed right now, in threads or workers
         self._lock = threading.Lock()
-        self._pool = ProcessPoolExecutor(
-            max_workers=processes,
-            mp_context=ctx,
-            initializer=_init_worker,
-            initargs=(blas_threads, os.getpid()),
-        )
-        for fut in [self._pool.submit(_ready) for _ in range(processes)]:
-            fut.result(timeout=120)  # start them now, not on the first request
+        self._pool = spectrum_pool(processes, blas_threads)
 
     def compute(self, shape: Shape, settings: SpectralSettings, key: str) -> Spectrum:
         """The spectrum: in this thread when it is the only one being computed (no
