@@ -3,6 +3,7 @@ with checkpoint/resume on synthetic shapes (no benchmark data needed)."""
 
 from __future__ import annotations
 
+import json
 from dataclasses import replace
 from pathlib import Path
 
@@ -105,16 +106,35 @@ def test_smoke_training_improves_and_resumes_identically(tmp_path):
     ck = torch.load(tmp_path / "full" / "last.pt", weights_only=False)
     assert TrainConfig.from_dict(ck["config"]) == cfg and ck["step"] == 6
     assert (tmp_path / "full" / "best.pt").exists()
-    # stop at 3, resume to 6: the same weights as the straight run
-    half = replace(cfg, updates=3)
+    # stop at 3, extend to 6 in a new directory: the same weights as the straight run
+    half = replace(cfg, updates=3, name="tiny_half")
     train(half, tmp_path / "half", items=data, progress=False)
-    part = torch.load(tmp_path / "half" / "last.pt", weights_only=False)
-    part["config"] = cfg.to_dict()
-    torch.save(part, tmp_path / "half" / "last.pt")
-    train(cfg, tmp_path / "half", items=data, progress=False, resume=tmp_path / "half" / "last.pt")
-    resumed = torch.load(tmp_path / "half" / "last.pt", weights_only=False)
+    with pytest.raises(ValueError, match="another config"):
+        train(
+            replace(cfg, mu=0.5),
+            tmp_path / "x",
+            items=data,
+            progress=False,
+            resume=tmp_path / "half" / "last.pt",
+        )
+    extended = train(
+        cfg, tmp_path / "ext", items=data, progress=False, resume=tmp_path / "half" / "last.pt"
+    )
+    resumed = torch.load(tmp_path / "ext" / "last.pt", weights_only=False)
     for key, value in ck["state_dict"].items():
         torch.testing.assert_close(resumed["state_dict"][key], value, rtol=0, atol=1e-6)
+    assert TrainConfig.from_dict(resumed["config"]) == cfg
+    assert [h["step"] for h in extended["history"]] == [3, 6]
+    log_steps = [json.loads(x)["step"] for x in (tmp_path / "ext" / "train_log.jsonl").open()]
+    assert log_steps == [3, 6] and (tmp_path / "ext" / "best.pt").exists()
+    with pytest.raises(ValueError, match="beyond updates"):
+        train(
+            replace(cfg, updates=2),
+            tmp_path / "y",
+            items=data,
+            progress=False,
+            resume=tmp_path / "full" / "last.pt",
+        )
     with pytest.raises(ValueError, match="another config"):
         train(
             replace(cfg, mu=0.5),
@@ -161,3 +181,13 @@ def test_cli_overrides_are_typed_and_checked():
             parse_overrides([bad])
     with pytest.raises(SystemExit):  # the CLI reports it as a usage error
         main(["--config", "tiny", "--out", "x", "--set", "nope=1"])
+
+
+def test_cli_resume_may_only_extend(tmp_path):
+    from training.train import main
+
+    ck = tmp_path / "last.pt"
+    torch.save({"config": named_config("tiny").to_dict()}, ck)
+    for extra in (["--set", "mu=0.5"], ["--set", "updates=9", "k_out=4"], ["--seed", "3"]):
+        with pytest.raises(SystemExit):
+            main(["--resume", str(ck), *extra])

@@ -2,6 +2,12 @@
 
     python -m training.train --config fast --model lscnn2 --out runs/faust_lscnn2
     python -m training.train --resume runs/faust_lscnn2/last.pt
+    python -m training.train --resume runs/faust_lscnn2/last.pt --updates 24000 \
+        --set name=fast_24k --out runs/faust_lscnn2_24k
+
+A resumed run may change only the fields in ``EXTENDABLE`` (the number of
+updates and the config's name): the extended run is then step for step the
+run that would have been trained with the larger ``updates`` from the start.
 
 Each update samples two training shapes; the positives are their
 corresponding points (a random subset of ``n_pairs`` of them, or all), the
@@ -16,8 +22,9 @@ from __future__ import annotations
 import argparse
 import json
 import logging
+import shutil
 import time
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, fields, replace
 from pathlib import Path
 from typing import Any
 
@@ -123,6 +130,14 @@ def _save(path: Path, state: dict[str, Any]) -> None:
     tmp.replace(path)
 
 
+EXTENDABLE = ("updates", "name")
+"""Config fields a resumed run may change without changing its trajectory."""
+
+
+def _extendable(cfg: TrainConfig) -> dict[str, Any]:
+    return {k: getattr(cfg, k) for k in EXTENDABLE}
+
+
 def train(
     cfg: TrainConfig,
     out: Path,
@@ -172,14 +187,26 @@ def train(
     step, best, history, elapsed = 0, -1.0, [], 0.0
     if resume is not None:
         ck = torch.load(resume, weights_only=False)
-        if TrainConfig.from_dict(ck["config"]) != cfg:
-            raise ValueError(f"checkpoint {resume} was trained with another config")
+        if replace(TrainConfig.from_dict(ck["config"]), **_extendable(cfg)) != cfg:
+            raise ValueError(
+                f"checkpoint {resume} was trained with another config; a resumed run "
+                f"may change only {list(EXTENDABLE)}"
+            )
+        if ck["step"] > cfg.updates:
+            raise ValueError(
+                f"checkpoint {resume} is at step {ck['step']}, beyond updates={cfg.updates}"
+            )
         model.load_state_dict(ck["state_dict"])
         opt.load_state_dict(ck["optimizer"])
         step, best, history, elapsed = ck["step"], ck["best"], ck["history"], ck["elapsed_s"]
         rng.bit_generator.state = ck["numpy_rng"]
         torch.set_rng_state(ck["torch_rng"])
         log.info("resumed %s at step %d", resume, step)
+        if out.resolve() != resume.parent.resolve():
+            # a new run directory continues the old one's log and best checkpoint
+            for f in ("train_log.jsonl", "best.pt"):
+                if (resume.parent / f).exists() and not (out / f).exists():
+                    shutil.copy2(resume.parent / f, out / f)
 
     def state() -> dict[str, Any]:
         return {
@@ -309,6 +336,19 @@ def main(argv: list[str] | None = None) -> None:
     if args.resume is not None:
         ck = torch.load(args.resume, weights_only=False)
         cfg = TrainConfig.from_dict(ck["config"])
+        try:
+            extend = parse_overrides(args.set)
+        except ValueError as exc:
+            parser.error(str(exc))
+        if args.updates:
+            extend["updates"] = args.updates
+        bad = sorted(set(extend) - set(EXTENDABLE))
+        if bad or args.model or args.train or args.val or args.seed is not None:
+            parser.error(
+                f"--resume may change only {list(EXTENDABLE)} (--updates, --set name=...); "
+                f"got {bad or 'a model, data or seed option'}"
+            )
+        cfg = replace(cfg, **extend)
         out = args.out or args.resume.parent
     else:
         overrides: dict[str, Any] = {}
