@@ -191,3 +191,21 @@ def test_cli_resume_may_only_extend(tmp_path):
     for extra in (["--set", "mu=0.5"], ["--set", "updates=9", "k_out=4"], ["--seed", "3"]):
         with pytest.raises(SystemExit):
             main(["--resume", str(ck), *extra])
+
+
+def test_results_table_names_each_rows_config():
+    from training.plots import table
+
+    row = {"acc_r005": 0.4, "acc_r0025": 0.2, "mean_geodesic_error": 0.25, "cmc1": 0.05}
+    row |= {"cmc10": 0.3, "eer": 0.03, "flip_share": 0.2}
+    rep = {
+        "test": "faust",
+        "tag": "faust_faust_r-trained",
+        "methods": {"hks": {"k": 100, "q": 16}, "lscnn2": {"config": "fast_mu0.98_6k"}},
+        "results": {"hks": row, "lscnn2": row},
+    }
+    lines = table([rep]).splitlines()
+    assert lines[0].split("|")[4].strip() == "config"
+    assert "| - | faust | hks | K = 100 | 0.400 |" in lines[2]
+    assert "| faust_faust_r | faust | lscnn2 | fast_mu0.98_6k | 0.400 |" in lines[3]
+    assert lines[3].rstrip().endswith("| 0.600 |")  # mirror allowed = acc + flips
