@@ -15,10 +15,14 @@ Named configurations (``NAMED_CONFIGS``):
     about 0.2 s per update on one core: about 11 minutes a run. Every
     committed number says which config made it.
 ``fast_mu0.98_6k``
-    ``fast`` with μ = 0.98 and 6000 updates (about 14 minutes on one core): the
-    shipped LSCNN2 (FAUST + FAUST_r), first on the validation split among the
-    runs in benchmarks/results/experiments/ (a μ sweep from 0.8 to 0.99 at
-    3000 updates, then μ = 0.95 and 0.98 at 6000).
+    ``fast`` with μ = 0.98 and 6000 updates (about 14 minutes on one core), the
+    best of a μ sweep from 0.8 to 0.99 at 3000 updates and of μ = 0.95 and 0.98
+    at 6000 (validation scores, benchmarks/results/experiments/).
+``fast_mu0.98_24k``
+    The same trained for 24000 updates: 51 minutes on one core (the other core
+    running a second such run), inside the 60-minute budget. The shipped LSCNN2
+    (FAUST + FAUST_r): best validation score of all runs, 0.591 at update 22750
+    (μ = 0.99 for 24000 updates: 0.585).
 ``tiny``
     CI's smoke run: a few updates on whatever data there is.
 """
@@ -119,6 +123,7 @@ NAMED_CONFIGS: dict[str, TrainConfig] = {
     "paper": TrainConfig(name="paper", k_out=300, n_pairs=None, updates=25000, val_every=1000),
     "fast": TrainConfig(name="fast"),
     "fast_mu0.98_6k": TrainConfig(name="fast_mu0.98_6k", mu=0.98, updates=6000),
+    "fast_mu0.98_24k": TrainConfig(name="fast_mu0.98_24k", mu=0.98, updates=24000),
     "tiny": TrainConfig(name="tiny", k_out=8, n_pairs=256, updates=6, val_every=3, val_points=100),
 }
 

@@ -17,7 +17,7 @@ t() {  # train SET MODEL [collections...]
 }
 (
   t faust lscnn2 faust
-  CONFIG=fast_mu0.98_6k t faust_faust_r lscnn2 faust faust_r  # the shipped LSCNN2
+  CONFIG=fast_mu0.98_24k t faust_faust_r lscnn2 faust faust_r  # the shipped LSCNN2 (51 min)
   t scape_r lscnn2 scape_r
 ) &
 (
