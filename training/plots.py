@@ -1,5 +1,7 @@
 """Plots (CMC, ROC, Princeton; the paper's Figures 6–9) and the Markdown table
-of every evaluation JSON in ``benchmarks/results/eval/``.
+of every evaluation JSON in ``benchmarks/results/eval/``, and the validation
+curves of the training logs in ``benchmarks/results/experiments/``
+(``validation_curves.png``).
 
     python -m training.plots
 """
@@ -49,6 +51,41 @@ def plot(report: dict, path: Path) -> None:
     plt.close(fig)
 
 
+def plot_validation_curves(logs: list[Path], path: Path) -> None:
+    """Validation score (acc@0.05 by Euclidean distance) against update, one line per
+    ``train_log_<run>.jsonl``."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(10, 5.5))
+    colors = plt.get_cmap("tab20")
+    for i, log_path in enumerate(logs):
+        rows = [json.loads(line) for line in log_path.read_text().splitlines() if line.strip()]
+        if not rows:
+            continue
+        run = log_path.stem.removeprefix("train_log_")
+        other_model = run.split("_")[0] in ("osd", "nn1", "lscnn1")
+        ax.plot(
+            [r["step"] for r in rows],
+            [r["val_acc_r005_euclid"] for r in rows],
+            label=run if other_model else f"lscnn2 {run}",
+            color=colors(i % 20),
+            linestyle="--" if other_model else "-",
+        )
+    ax.set(
+        xlabel="update",
+        ylabel="validation acc r<=0.05 (Euclidean)",
+        title="Validation score (FAUST subject 8) during training on FAUST + FAUST_r",
+    )
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7, ncol=2, loc="lower right")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def table(reports: list[dict]) -> str:
     lines = [
         "| trained on | tested on | method | config | acc r<=0.05 | acc r<=0.025 | mean geo err "
@@ -88,6 +125,10 @@ def main() -> None:
         + table(reports)
         + "\n"
     )
+    experiments = RESULTS.parent / "experiments"
+    logs = sorted(experiments.glob("train_log_*.jsonl"))
+    if logs:
+        plot_validation_curves(logs, experiments / "validation_curves.png")
 
 
 if __name__ == "__main__":
