@@ -20,9 +20,11 @@ Named configurations (``NAMED_CONFIGS``):
     at 6000 (validation scores, benchmarks/results/experiments/).
 ``fast_mu0.98_24k``
     The same trained for 24000 updates: 51 minutes on one core (the other core
-    running a second such run), inside the 60-minute budget. The shipped LSCNN2
-    (FAUST + FAUST_r): best validation score of all runs, 0.591 at update 22750
-    (μ = 0.99 for 24000 updates: 0.585).
+    running a second such run), inside the 60-minute budget. The config of all
+    four shipped FAUST + FAUST_r models: LSCNN2 has the best validation score
+    of all its runs, 0.591 at update 22750 (μ = 0.99: 0.585, Adadelta lr = 2:
+    0.590); LSCNN1 (55 min), NN1 and OSD each beat their ``fast`` runs on
+    validation.
 ``tiny``
     CI's smoke run: a few updates on whatever data there is.
 """

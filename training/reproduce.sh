@@ -22,8 +22,9 @@ t() {  # train SET MODEL [collections...]
 ) &
 (
   t faust lscnn1 faust; t faust osd faust; t faust nn1 faust
-  t faust_faust_r lscnn1 faust faust_r; t faust_faust_r osd faust faust_r
-  t faust_faust_r nn1 faust faust_r
+  CONFIG=fast_mu0.98_24k t faust_faust_r lscnn1 faust faust_r  # 55 min
+  CONFIG=fast_mu0.98_24k t faust_faust_r osd faust faust_r
+  CONFIG=fast_mu0.98_24k t faust_faust_r nn1 faust faust_r
   t scape_r lscnn1 scape_r; t scape_r osd scape_r; t scape_r nn1 scape_r
 ) &
 wait
