@@ -109,14 +109,6 @@ def test_smoke_training_improves_and_resumes_identically(tmp_path):
     # stop at 3, extend to 6 in a new directory: the same weights as the straight run
     half = replace(cfg, updates=3, name="tiny_half")
     train(half, tmp_path / "half", items=data, progress=False)
-    with pytest.raises(ValueError, match="another config"):
-        train(
-            replace(cfg, mu=0.5),
-            tmp_path / "x",
-            items=data,
-            progress=False,
-            resume=tmp_path / "half" / "last.pt",
-        )
     extended = train(
         cfg, tmp_path / "ext", items=data, progress=False, resume=tmp_path / "half" / "last.pt"
     )
@@ -127,22 +119,15 @@ def test_smoke_training_improves_and_resumes_identically(tmp_path):
     assert [h["step"] for h in extended["history"]] == [3, 6]
     log_steps = [json.loads(x)["step"] for x in (tmp_path / "ext" / "train_log.jsonl").open()]
     assert log_steps == [3, 6] and (tmp_path / "ext" / "best.pt").exists()
-    with pytest.raises(ValueError, match="beyond updates"):
-        train(
-            replace(cfg, updates=2),
-            tmp_path / "y",
-            items=data,
-            progress=False,
-            resume=tmp_path / "full" / "last.pt",
-        )
-    with pytest.raises(ValueError, match="another config"):
-        train(
-            replace(cfg, mu=0.5),
-            tmp_path / "x",
-            items=data,
-            progress=False,
-            resume=tmp_path / "full" / "last.pt",
-        )
+    refused = [
+        (replace(cfg, mu=0.5), "half", "another config"),
+        (replace(cfg, mu=0.5), "full", "another config"),
+        (replace(cfg, updates=2), "full", "beyond updates"),
+    ]
+    for bad, run, message in refused:
+        ck_path = tmp_path / run / "last.pt"
+        with pytest.raises(ValueError, match=message):
+            train(bad, tmp_path / "x", items=data, progress=False, resume=ck_path)
 
 
 def test_smoke_training_on_benchmark_data(tmp_path):
