@@ -1,0 +1,93 @@
+"""HKS calibration against the issue's reference (about 24% within r = 0.05, mean error 0.33).
+
+Runs the evaluation protocol (``training.evaluate``: 1000 fixed template points, all 190 FAUST
+test pairs, heat-method geodesics) for our HKS (K = 100, Q = 16, Sun et al.'s times) and for
+variants an implementation might use instead, to see which, if any, lands near the reference.
+Writes ``benchmarks/results/hks_calibration.json``.
+
+    python benchmarks/hks_calibration.py
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import NDArray
+
+from lscnn.descriptors import LN10x4, hks, hks_times
+
+ROOT = Path(__file__).resolve().parents[1]
+
+Variant = Callable[[NDArray[np.float64], NDArray[np.float64]], NDArray[np.float64]]
+
+
+def heat_trace_scaled(evals: NDArray[np.float64], evecs: NDArray[np.float64]) -> NDArray:
+    """Each scale divided by the heat trace ``Σ_k exp(-t λ_k)`` (the "scaled" HKS)."""
+    t = hks_times(evals, 16)
+    return hks(evals, evecs, t) / np.exp(-np.outer(evals, t)).sum(axis=0)
+
+
+def log_hks(evals: NDArray[np.float64], evecs: NDArray[np.float64]) -> NDArray:
+    return np.log(hks(evals, evecs))
+
+
+def linear_times(evals: NDArray[np.float64], evecs: NDArray[np.float64]) -> NDArray:
+    """The same time range, linearly instead of logarithmically spaced."""
+    t = hks_times(evals, 16)
+    return hks(evals, evecs, np.linspace(t[0], t[-1], 16))
+
+
+def tmax_from_zero_eigenvalue(evals: NDArray[np.float64], evecs: NDArray[np.float64]) -> NDArray:
+    """``t_max = 4 ln10 / λ_0`` with λ_0 a numerical zero (1e-8) instead of the first nonzero."""
+    return hks(evals, evecs, np.geomspace(LN10x4 / evals[-1], LN10x4 / 1e-8, 16))
+
+
+VARIANTS: dict[str, Variant] = {
+    "hks (ours)": hks,
+    "heat-trace scaled": heat_trace_scaled,
+    "log hks": log_hks,
+    "linear times": linear_times,
+    "t_max from a zero eigenvalue": tmax_from_zero_eigenvalue,
+}
+
+
+def main() -> None:
+    from lscnn.spectrum import SpectralSettings
+    from training.data import CACHE_DIR, Item, load_items, split
+    from training.evaluate import evaluate
+
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--k", type=int, default=100)
+    parser.add_argument("--out", type=Path, default=ROOT / "benchmarks/results/hks_calibration.json")
+    args = parser.parse_args()
+
+    def describe(fn: Variant) -> Callable[[Item], NDArray[np.float32]]:
+        def run(item: Item) -> NDArray[np.float32]:
+            s = item.spectrum
+            ev = s.evals[: args.k].astype(np.float64)
+            return fn(ev, s.evecs[:, : args.k].astype(np.float64)).astype(np.float32)
+
+        return run
+
+    items = load_items(split("faust", "test"), SpectralSettings(), CACHE_DIR)
+    res = evaluate(items, {name: describe(fn) for name, fn in VARIANTS.items()}, progress=False)
+    out = {
+        "command": "python benchmarks/hks_calibration.py",
+        "reference": {"acc_r005": 0.24, "mean_geodesic_error": 0.33},
+        "k": args.k,
+        "results": {
+            name: {key: r[key] for key in ("acc_r005", "mean_geodesic_error", "flip_share")}
+            for name, r in res.items()
+        },
+    }
+    args.out.write_text(json.dumps(out, indent=1) + "\n")
+    for name, r in out["results"].items():
+        print(f"{name}: acc@0.05 {r['acc_r005']:.3f}, mean error {r['mean_geodesic_error']:.3f}")
+
+
+if __name__ == "__main__":
+    main()
