@@ -62,7 +62,8 @@ def main() -> None:
 
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--k", type=int, default=100)
-    parser.add_argument("--out", type=Path, default=ROOT / "benchmarks/results/hks_calibration.json")
+    default_out = ROOT / "benchmarks/results/hks_calibration.json"
+    parser.add_argument("--out", type=Path, default=default_out)
     args = parser.parse_args()
 
     def describe(fn: Variant) -> Callable[[Item], NDArray[np.float32]]:
