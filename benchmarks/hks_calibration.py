@@ -3,7 +3,8 @@
 Runs the evaluation protocol (``training.evaluate``: 1000 fixed template points, all 190 FAUST
 test pairs, heat-method geodesics) for our HKS (K = 100, Q = 16, Sun et al.'s times) and for
 variants an implementation might use instead, to see which, if any, lands near the reference.
-Writes ``benchmarks/results/hks_calibration.json``.
+The reference is for FAUST; FAUST_r and SCAPE_r test show what each variant does to the
+baselines of the transfer targets. Writes ``benchmarks/results/hks_calibration.json``.
 
     python benchmarks/hks_calibration.py
 """
@@ -62,6 +63,7 @@ def main() -> None:
 
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--k", type=int, default=100)
+    parser.add_argument("--tests", nargs="+", default=["faust", "faust_r", "scape_r"])
     default_out = ROOT / "benchmarks/results/hks_calibration.json"
     parser.add_argument("--out", type=Path, default=default_out)
     args = parser.parse_args()
@@ -74,20 +76,25 @@ def main() -> None:
 
         return run
 
-    items = load_items(split("faust", "test"), SpectralSettings(), CACHE_DIR)
-    res = evaluate(items, {name: describe(fn) for name, fn in VARIANTS.items()}, progress=False)
-    out = {
-        "command": "python benchmarks/hks_calibration.py",
-        "reference": {"acc_r005": 0.24, "mean_geodesic_error": 0.33},
-        "k": args.k,
-        "results": {
+    results: dict[str, dict[str, dict[str, float]]] = {}
+    for test in args.tests:
+        items = load_items(split(test, "test"), SpectralSettings(), CACHE_DIR)
+        methods = {name: describe(fn) for name, fn in VARIANTS.items()}
+        res = evaluate(items, methods, progress=False)
+        results[test] = {
             name: {key: r[key] for key in ("acc_r005", "mean_geodesic_error", "flip_share")}
             for name, r in res.items()
-        },
+        }
+        for name, r in results[test].items():
+            acc, err = r["acc_r005"], r["mean_geodesic_error"]
+            print(f"{test} {name}: acc@0.05 {acc:.3f}, mean error {err:.3f}")
+    out = {
+        "command": "python benchmarks/hks_calibration.py --tests " + " ".join(args.tests),
+        "reference_faust": {"acc_r005": 0.24, "mean_geodesic_error": 0.33},
+        "k": args.k,
+        "results": results,
     }
     args.out.write_text(json.dumps(out, indent=1) + "\n")
-    for name, r in out["results"].items():
-        print(f"{name}: acc@0.05 {r['acc_r005']:.3f}, mean error {r['mean_geodesic_error']:.3f}")
 
 
 if __name__ == "__main__":
