@@ -58,8 +58,8 @@ VARIANTS: dict[str, Variant] = {
 
 def main() -> None:
     from lscnn.spectrum import SpectralSettings
-    from training.data import CACHE_DIR, Item, load_items, split
-    from training.evaluate import evaluate
+    from training.data import CACHE_DIR, load_items, split
+    from training.evaluate import evaluate, spectral
 
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--k", type=int, default=100)
@@ -68,18 +68,10 @@ def main() -> None:
     parser.add_argument("--out", type=Path, default=default_out)
     args = parser.parse_args()
 
-    def describe(fn: Variant) -> Callable[[Item], NDArray[np.float32]]:
-        def run(item: Item) -> NDArray[np.float32]:
-            s = item.spectrum
-            ev = s.evals[: args.k].astype(np.float64)
-            return fn(ev, s.evecs[:, : args.k].astype(np.float64)).astype(np.float32)
-
-        return run
-
     results: dict[str, dict[str, dict[str, float]]] = {}
     for test in args.tests:
         items = load_items(split(test, "test"), SpectralSettings(), CACHE_DIR)
-        methods = {name: describe(fn) for name, fn in VARIANTS.items()}
+        methods = {name: spectral(fn, args.k) for name, fn in VARIANTS.items()}
         res = evaluate(items, methods, progress=False)
         results[test] = {
             name: {key: r[key] for key in ("acc_r005", "mean_geodesic_error", "flip_share")}

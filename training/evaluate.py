@@ -44,15 +44,19 @@ RESULTS = ROOT / "benchmarks" / "results" / "eval"
 Describe = Callable[[Item], NDArray[np.float32]]
 
 
-def classic(name: str, k: int) -> Describe:
-    table: dict[str, Callable[..., NDArray[np.float64]]] = {"hks": hks, "wks": wks, "gps": gps}
-    fn = table[name]
+def spectral(fn: Callable[..., NDArray[np.float64]], k: int) -> Describe:
+    """A descriptor ``fn(evals, evecs)`` of the first ``k`` eigenpairs."""
 
     def describe(item: Item) -> NDArray[np.float32]:
         s = item.spectrum
         return fn(s.evals[:k], s.evecs[:, :k]).astype(np.float32)
 
     return describe
+
+
+def classic(name: str, k: int) -> Describe:
+    table: dict[str, Callable[..., NDArray[np.float64]]] = {"hks": hks, "wks": wks, "gps": gps}
+    return spectral(table[name], k)
 
 
 def learned(checkpoint: Path) -> tuple[Describe, dict[str, Any]]:

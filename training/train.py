@@ -333,13 +333,14 @@ def main(argv: list[str] | None = None) -> None:
     )
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(message)s")
+    try:
+        set_fields = parse_overrides(args.set)
+    except ValueError as exc:
+        parser.error(str(exc))
     if args.resume is not None:
         ck = torch.load(args.resume, weights_only=False)
         cfg = TrainConfig.from_dict(ck["config"])
-        try:
-            extend = parse_overrides(args.set)
-        except ValueError as exc:
-            parser.error(str(exc))
+        extend = dict(set_fields)
         if args.updates:
             extend["updates"] = args.updates
         bad = sorted(set(extend) - set(EXTENDABLE))
@@ -362,10 +363,7 @@ def main(argv: list[str] | None = None) -> None:
             overrides["updates"] = args.updates
         if args.seed is not None:
             overrides["seed"] = args.seed
-        try:
-            overrides.update(parse_overrides(args.set))
-        except ValueError as exc:
-            parser.error(str(exc))
+        overrides.update(set_fields)
         cfg = named_config(args.config, **overrides)
         if args.out is None:
             parser.error("--out is required unless --resume is given")
