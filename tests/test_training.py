@@ -3,6 +3,7 @@ with checkpoint/resume on synthetic shapes (no benchmark data needed)."""
 
 from __future__ import annotations
 
+import itertools
 import json
 from dataclasses import replace
 from pathlib import Path
@@ -128,6 +129,41 @@ def test_smoke_training_improves_and_resumes_identically(tmp_path):
         ck_path = tmp_path / run / "last.pt"
         with pytest.raises(ValueError, match=message):
             train(bad, tmp_path / "x", items=data, progress=False, resume=ck_path)
+
+
+def test_lr_annealing_extends_a_run_exactly_and_only_forward(tmp_path):
+    cfg = named_config(
+        "tiny", model="lscnn2", spectral=SpectralSettings(k=40), updates=6, val_every=3
+    )
+    annealed = replace(cfg, lr_anneal_start=3, lr_anneal_to=0.1, name="tiny_anneal")
+    lrs = [annealed.lr_at(s) for s in range(8)]
+    assert lrs[:4] == [cfg.lr] * 4 and lrs[6] == pytest.approx(0.1 * cfg.lr) == lrs[7]
+    assert lrs[4] == pytest.approx(cfg.lr * (0.1 + 0.9 * 0.5 * (1 + np.cos(np.pi / 3))))
+    assert all(a > b for a, b in itertools.pairwise(lrs[3:7]))
+    assert [cfg.lr_at(s) for s in range(8)] == [cfg.lr] * 8
+    items = _synthetic_items(4, 40)
+    data = (items[:3], items[3:] + items[:1])
+    straight = train(annealed, tmp_path / "straight", items=data, progress=False)
+    train(replace(cfg, updates=3), tmp_path / "half", items=data, progress=False)
+    ext = train(
+        annealed, tmp_path / "ext", items=data, progress=False, resume=tmp_path / "half/last.pt"
+    )
+    a = torch.load(tmp_path / "straight" / "last.pt", weights_only=False)["state_dict"]
+    b = torch.load(tmp_path / "ext" / "last.pt", weights_only=False)["state_dict"]
+    for key, value in a.items():
+        torch.testing.assert_close(b[key], value, rtol=0, atol=1e-6)
+    assert (
+        ext["history"][-1]["val_acc_r005_euclid"] == straight["history"][-1]["val_acc_r005_euclid"]
+    )
+    # the annealed run differs from the constant one, and no earlier update may change
+    const = torch.load(tmp_path / "half" / "last.pt", weights_only=False)
+    assert const["step"] == 3
+    train(cfg, tmp_path / "const", items=data, progress=False, resume=tmp_path / "half/last.pt")
+    c = torch.load(tmp_path / "const" / "last.pt", weights_only=False)["state_dict"]
+    assert any(not torch.equal(c[k], a[k]) for k in a)
+    early = replace(annealed, lr_anneal_start=1)  # changes update 2
+    with pytest.raises(ValueError, match="learning rate of the 3 updates"):
+        train(early, tmp_path / "x", items=data, progress=False, resume=tmp_path / "half/last.pt")
 
 
 def test_smoke_training_on_benchmark_data(tmp_path):

@@ -31,6 +31,7 @@ Named configurations (``NAMED_CONFIGS``):
 
 from __future__ import annotations
 
+import math
 from dataclasses import asdict, dataclass, field, replace
 from typing import Any
 
@@ -73,6 +74,12 @@ class TrainConfig:
         Total optimiser steps (paper: 250 epochs × 100).
     lr, rho, eps : float
         Adadelta.
+    lr_anneal_start : int or None
+        Update from which the learning rate falls along a half cosine, from
+        ``lr`` at this update to ``lr * lr_anneal_to`` at update ``updates``;
+        None keeps it constant (the paper's Adadelta).
+    lr_anneal_to : float
+        Final learning rate as a fraction of ``lr``.
     train_collections : tuple of str
         Collections whose training split is sampled (pairs come from one
         collection, or FAUST with FAUST_r through the shared template).
@@ -96,6 +103,8 @@ class TrainConfig:
     lr: float = 1.0
     rho: float = 0.95
     eps: float = 1e-6
+    lr_anneal_start: int | None = None
+    lr_anneal_to: float = 0.0
     train_collections: tuple[str, ...] = ("faust",)
     val_collection: str = "faust"
     val_every: int = 250
@@ -106,6 +115,15 @@ class TrainConfig:
     @property
     def m(self) -> int:
         return self.spectral.bspline_m
+
+    def lr_at(self, step: int) -> float:
+        """Learning rate of update ``step`` (0-based)."""
+        start = self.lr_anneal_start
+        if start is None or step < start or self.updates <= start:
+            return self.lr
+        t = min(1.0, (step - start) / (self.updates - start))
+        low = self.lr * self.lr_anneal_to
+        return low + 0.5 * (self.lr - low) * (1.0 + math.cos(math.pi * t))
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)

@@ -6,8 +6,9 @@
         --set name=fast_24k --out runs/faust_lscnn2_24k
 
 A resumed run may change only the fields in ``EXTENDABLE`` (the number of
-updates and the config's name): the extended run is then step for step the
-run that would have been trained with the larger ``updates`` from the start.
+updates, the config's name and a learning-rate annealing that starts no
+earlier than the checkpoint): the extended run is then step for step the run
+that would have been trained with the new config from the start.
 
 Each update samples two training shapes; the positives are their
 corresponding points (a random subset of ``n_pairs`` of them, or all), the
@@ -130,8 +131,16 @@ def _save(path: Path, state: dict[str, Any]) -> None:
     tmp.replace(path)
 
 
-EXTENDABLE = ("updates", "name")
-"""Config fields a resumed run may change without changing its trajectory."""
+EXTENDABLE = ("updates", "name", "lr_anneal_start", "lr_anneal_to")
+"""Config fields a resumed run may change, as long as the learning rate of
+every update already made stays what it was (:func:`same_past`)."""
+
+
+def same_past(old: TrainConfig, new: TrainConfig, steps: int) -> bool:
+    """Whether ``new`` trains the first ``steps`` updates exactly as ``old`` did."""
+    if replace(old, **_extendable(new)) != new:
+        return False
+    return all(old.lr_at(s) == new.lr_at(s) for s in range(steps))
 
 
 def _extendable(cfg: TrainConfig) -> dict[str, Any]:
@@ -187,10 +196,11 @@ def train(
     step, best, history, elapsed = 0, -1.0, [], 0.0
     if resume is not None:
         ck = torch.load(resume, weights_only=False)
-        if replace(TrainConfig.from_dict(ck["config"]), **_extendable(cfg)) != cfg:
+        if not same_past(TrainConfig.from_dict(ck["config"]), cfg, ck["step"]):
             raise ValueError(
                 f"checkpoint {resume} was trained with another config; a resumed run "
-                f"may change only {list(EXTENDABLE)}"
+                f"may change only {list(EXTENDABLE)}, and not the learning rate of the "
+                f"{ck['step']} updates it has made"
             )
         if ck["step"] > cfg.updates:
             raise ValueError(
@@ -251,6 +261,8 @@ def train(
         loss, pos, negl = siamese_loss(fa, fb[:n], fb[n:], cfg.mu, cfg.margin)
         opt.zero_grad()
         loss.backward()
+        for group in opt.param_groups:
+            group["lr"] = cfg.lr_at(step)
         opt.step()
         step += 1
         running.append(float(loss.detach()))
@@ -346,7 +358,7 @@ def main(argv: list[str] | None = None) -> None:
         bad = sorted(set(extend) - set(EXTENDABLE))
         if bad or args.model or args.train or args.val or args.seed is not None:
             parser.error(
-                f"--resume may change only {list(EXTENDABLE)} (--updates, --set name=...); "
+                f"--resume may change only {list(EXTENDABLE)} (--updates, --set ...); "
                 f"got {bad or 'a model, data or seed option'}"
             )
         cfg = replace(cfg, **extend)
