@@ -15,6 +15,7 @@ import argparse
 import json
 import logging
 from pathlib import Path
+from typing import Any
 
 import torch
 
@@ -38,6 +39,16 @@ def evaluations(train_set: str, model: str) -> dict[str, dict[str, float]]:
     return out
 
 
+def _schedule(cfg: dict[str, Any]) -> str:
+    start = cfg.get("lr_anneal_start")
+    if start is None:
+        return f" (lr = {cfg['lr']})"
+    return (
+        f" (lr = {cfg['lr']} to update {start}, then a half cosine down to "
+        f"{cfg['lr'] * cfg.get('lr_anneal_to', 0.0):g} at update {cfg['updates']})"
+    )
+
+
 def card(name: str, train_set: str, m: OnnxDescriptor) -> str:
     meta = m.metadata
     cfg = meta["config"]
@@ -52,9 +63,9 @@ def card(name: str, train_set: str, m: OnnxDescriptor) -> str:
         f"(validation score {val.get('val_acc_r005_euclid', float('nan')):.3f}).",
         f"* Config `{cfg['name']}`: K = {cfg['spectral']['k']}, M = {cfg['spectral']['bspline_m']}"
         f" on {cfg['spectral']['bspline_interval']}, P = {cfg['p']}, K_out = {cfg['k_out']}, "
-        f"μ = {cfg['mu']}, margin = {cfg['margin']}, Adadelta; the selected checkpoint was "
-        f"reached after {(meta['training'].get('wall_clock_s') or 0) / 60:.1f} min of "
-        "training on one CPU core (full-run times: benchmarks/results/training/).",
+        f"μ = {cfg['mu']}, margin = {cfg['margin']}, Adadelta{_schedule(cfg)}; the selected "
+        f"checkpoint was reached after {(meta['training'].get('wall_clock_s') or 0) / 60:.1f} "
+        "min of training (threads and full-run times: benchmarks/results/training/).",
         f"* Terms: {meta['training_data']['terms']}. The weights derive from these data: "
         "research use only.",
         f"* Weights SHA-256 `{meta['weights_sha256'][:16]}…`, lscnn {meta['lscnn_version']}.",

@@ -20,11 +20,18 @@ Named configurations (``NAMED_CONFIGS``):
     at 6000 (validation scores, benchmarks/results/experiments/).
 ``fast_mu0.98_24k``
     The same trained for 24000 updates: 51 minutes on one core (the other core
-    running a second such run), inside the 60-minute budget. The config of all
-    four shipped FAUST + FAUST_r models: LSCNN2 has the best validation score
-    of all its runs, 0.591 at update 22750 (μ = 0.99: 0.585, Adadelta lr = 2:
-    0.590); LSCNN1 (55 min), NN1 and OSD each beat their ``fast`` runs on
-    validation.
+    running a second such run). LSCNN2 validation 0.591 at update 22750 (μ =
+    0.99: 0.585, Adadelta lr = 2: 0.590). The config of the shipped OSD,
+    whose annealed run below did not beat it on validation (0.508 vs 0.511).
+``fast_mu0.98_36k_anneal24k``
+    ``fast_mu0.98_24k`` trained on to 36000 updates, the Adadelta learning
+    rate falling along a half cosine from 1 at update 24000 to 0 at 36000.
+    On 2 threads alone an LSCNN2 update (with validation) takes 0.071 s: 43
+    minutes a run (75 minutes on one core beside another run). The config of
+    the shipped LSCNN2, LSCNN1 and NN1, each picked on validation: LSCNN2
+    0.606 at update 30000 (constant lr to 36000: 0.602; annealing from
+    36000 to 44000 instead: 0.602, from before the annealing), LSCNN1 0.573
+    (24000 updates: 0.570), NN1 0.562 (0.558).
 ``tiny``
     CI's smoke run: a few updates on whatever data there is.
 """
@@ -144,6 +151,9 @@ NAMED_CONFIGS: dict[str, TrainConfig] = {
     "fast": TrainConfig(name="fast"),
     "fast_mu0.98_6k": TrainConfig(name="fast_mu0.98_6k", mu=0.98, updates=6000),
     "fast_mu0.98_24k": TrainConfig(name="fast_mu0.98_24k", mu=0.98, updates=24000),
+    "fast_mu0.98_36k_anneal24k": TrainConfig(
+        name="fast_mu0.98_36k_anneal24k", mu=0.98, updates=36000, lr_anneal_start=24000
+    ),
     "tiny": TrainConfig(name="tiny", k_out=8, n_pairs=256, updates=6, val_every=3, val_points=100),
 }
 

@@ -17,14 +17,16 @@ t() {  # train SET MODEL [collections...]
 }
 (
   t faust lscnn2 faust
-  CONFIG=fast_mu0.98_24k t faust_faust_r lscnn2 faust faust_r  # the shipped LSCNN2 (51 min)
+  # the shipped LSCNN2: 75 min beside the other lane (43 min alone with --threads 2)
+  CONFIG=fast_mu0.98_36k_anneal24k t faust_faust_r lscnn2 faust faust_r
   t scape_r lscnn2 scape_r
 ) &
 (
   t faust lscnn1 faust; t faust osd faust; t faust nn1 faust
-  CONFIG=fast_mu0.98_24k t faust_faust_r lscnn1 faust faust_r  # 55 min
+  # each shipped model's config is the one with its best validation score
+  CONFIG=fast_mu0.98_36k_anneal24k t faust_faust_r lscnn1 faust faust_r  # 81 min
   CONFIG=fast_mu0.98_24k t faust_faust_r osd faust faust_r
-  CONFIG=fast_mu0.98_24k t faust_faust_r nn1 faust faust_r
+  CONFIG=fast_mu0.98_36k_anneal24k t faust_faust_r nn1 faust faust_r
   t scape_r lscnn1 scape_r; t scape_r osd scape_r; t scape_r nn1 scape_r
 ) &
 wait

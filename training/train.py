@@ -33,7 +33,7 @@ import numpy as np
 import torch
 from scipy.spatial import cKDTree
 
-from training.config import TrainConfig, named_config
+from training.config import NAMED_CONFIGS, TrainConfig, named_config
 from training.data import CACHE_DIR, Item, correspondence, load_items, split
 from training.models import build_model
 
@@ -326,7 +326,7 @@ def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(
         description=__doc__, formatter_class=argparse.RawTextHelpFormatter
     )
-    parser.add_argument("--config", default="fast", help="paper | fast | tiny")
+    parser.add_argument("--config", default="fast", help=" | ".join(NAMED_CONFIGS))
     parser.add_argument("--model", default=None, help="osd | nn1 | lscnn1 | lscnn2")
     parser.add_argument("--train", nargs="+", default=None, help="collections, e.g. faust faust_r")
     parser.add_argument("--val", default=None, help="validation collection (default faust)")
