@@ -19,7 +19,7 @@ t() {  # train SET MODEL [collections...]
   t faust lscnn2 faust
   # the shipped LSCNN2: 75 min beside the other lane (43 min alone with --threads 2)
   CONFIG=fast_mu0.98_36k_anneal24k t faust_faust_r lscnn2 faust faust_r
-  t scape_r lscnn2 scape_r
+  CONFIG=fast_mu0.98_24k t scape_r lscnn2 scape_r  # 43 min
 ) &
 (
   t faust lscnn1 faust; t faust osd faust; t faust nn1 faust
