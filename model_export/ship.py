@@ -21,6 +21,7 @@ import torch
 
 from lscnn.registry import OnnxDescriptor
 from model_export.export import ROOT, export
+from training.config import TrainConfig
 
 MODELS = ("osd", "nn1", "lscnn1", "lscnn2")
 EVAL = ROOT / "benchmarks" / "results" / "eval"
@@ -40,12 +41,12 @@ def evaluations(train_set: str, model: str) -> dict[str, dict[str, float]]:
 
 
 def _schedule(cfg: dict[str, Any]) -> str:
-    start = cfg.get("lr_anneal_start")
-    if start is None:
-        return f" (lr = {cfg['lr']})"
+    c = TrainConfig.from_dict(cfg)
+    if c.lr_anneal_start is None:
+        return f" (lr = {c.lr})"
     return (
-        f" (lr = {cfg['lr']} to update {start}, then a half cosine down to "
-        f"{cfg['lr'] * cfg.get('lr_anneal_to', 0.0):g} at update {cfg['updates']})"
+        f" (lr = {c.lr} to update {c.lr_anneal_start}, then a half cosine down to "
+        f"{c.lr_at(c.updates):g} at update {c.updates})"
     )
 
 
