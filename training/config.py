@@ -154,6 +154,13 @@ NAMED_CONFIGS: dict[str, TrainConfig] = {
     "fast_mu0.98_36k_anneal24k": TrainConfig(
         name="fast_mu0.98_36k_anneal24k", mu=0.98, updates=36000, lr_anneal_start=24000
     ),
+    "fast_p32_mu0.98_24k_anneal16k": TrainConfig(
+        name="fast_p32_mu0.98_24k_anneal16k",
+        p=32,
+        mu=0.98,
+        updates=24000,
+        lr_anneal_start=16000,
+    ),
     "tiny": TrainConfig(name="tiny", k_out=8, n_pairs=256, updates=6, val_every=3, val_points=100),
 }
 

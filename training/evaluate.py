@@ -99,6 +99,32 @@ def onnx_model(path: Path) -> tuple[Describe, dict[str, Any]]:
     return describe, {"onnx": str(path), "model": model.kind, "name": model.name}
 
 
+def protocol_geodesics(
+    items: list[Item], rng: np.random.Generator, n_points: int = 1000, progress: bool = True
+) -> tuple[NDArray[np.int64], list[NDArray[np.float32]], list[NDArray[np.float32]]]:
+    """The protocol's template points and their geodesics on every item.
+
+    Returns
+    -------
+    pts : (S,) int
+        Sorted template points, drawn from ``rng``.
+    geo, geo_sym : list of (S, N_i) float32
+        Distances on item i from the ground-truth vertex of each point, and
+        from its mirrored ground truth, in units of sqrt(area).
+    """
+    from tqdm import tqdm
+
+    t_size = items[0].t2v.shape[0]
+    pts = np.sort(rng.choice(t_size, size=n_points, replace=False))
+    geo, geo_sym = [], []
+    for it in tqdm(items, desc="geodesics", disable=not progress):
+        if it.t2v_sym is None:
+            raise ValueError(f"{it.ref.name}: expected a mirrored ground truth, got none")
+        geo.append(geodesics_from(it, it.t2v[pts]))
+        geo_sym.append(geodesics_from(it, it.t2v_sym[pts]))
+    return pts, geo, geo_sym
+
+
 def evaluate(
     items: list[Item],
     methods: dict[str, Describe],
@@ -110,13 +136,7 @@ def evaluate(
     from tqdm import tqdm
 
     rng = np.random.default_rng(seed)
-    t_size = items[0].t2v.shape[0]
-    pts = np.sort(rng.choice(t_size, size=n_points, replace=False))
-    geo, geo_sym = [], []
-    for it in tqdm(items, desc="geodesics", disable=not progress):
-        assert it.t2v_sym is not None
-        geo.append(geodesics_from(it, it.t2v[pts]))
-        geo_sym.append(geodesics_from(it, it.t2v_sym[pts]))
+    pts, geo, geo_sym = protocol_geodesics(items, rng, n_points, progress)
     pairs = [(i, j) for i in range(len(items)) for j in range(i + 1, len(items))]
     out: dict[str, dict[str, Any]] = {}
     for name, describe in methods.items():
