@@ -230,3 +230,60 @@ def test_results_table_names_each_rows_config():
     assert "| - | faust | hks | K = 100 | 0.400 |" in lines[2]
     assert "| faust_faust_r | faust | lscnn2 | fast_mu0.98_6k | 0.400 |" in lines[3]
     assert lines[3].rstrip().endswith("| 0.600 |")  # mirror allowed = acc + flips
+
+
+def _mirrored_items(n: int, k: int) -> list[Item]:
+    """Deformed copies of a mirror-symmetric mesh, with its reflection as ``t2v_sym``."""
+    from test_fmap import mirror_symmetric, reflection_permutation
+
+    from lscnn.shape import Shape
+
+    base = mirror_symmetric(3)
+    sigma = reflection_permutation(base)
+    items = []
+    for i in range(n):
+        rng = np.random.default_rng(200 + i)
+        v = base.vertices * (1.0 + 0.05 * np.sin(base.vertices @ rng.normal(size=(3, 1))))
+        sh = SpectralShape(Shape(v, base.faces), SpectralSettings(k=k))
+        ref = ShapeRef("faust_r", f"tr_reg_{i:03d}", Path("synthetic"))
+        idx = np.arange(base.n_vertices)
+        items.append(Item(ref, sh.shape, sh.spectrum, sh.geometry_vectors, idx, sigma))
+    return items
+
+
+def test_mirror_negatives_push_mirrored_points_apart(tmp_path):
+    from training.train import Tensors, lateral_points
+
+    cfg = named_config(
+        "tiny", model="nn1", spectral=SpectralSettings(k=40), updates=200, val_every=200, mu=0.5
+    )
+    items = _mirrored_items(4, 40)
+    data = (items[:3], items[3:] + items[:1])
+    with pytest.raises(ValueError, match="mirror negatives need a mirrored ground truth"):
+        plain = _synthetic_items(3, 40)
+        train(replace(cfg, mirror_weight=1.0), tmp_path / "x", items=(plain, plain), progress=False)
+
+    def right_side(run: str, weight: float) -> float:
+        """Share of lateral points closer in descriptor space to their match than to its mirror."""
+        summary = train(
+            replace(cfg, mirror_weight=weight), tmp_path / run, items=data, progress=False
+        )
+        assert ("mirror" in summary["history"][-1]) == (weight > 0)
+        model = build_model(replace(cfg, mirror_weight=weight))
+        model.load_state_dict(torch.load(tmp_path / run / "last.pt")["state_dict"])
+        model.eval()
+        with torch.no_grad():
+            f = [model(*Tensors.of(it).args()).numpy() for it in items[:3]]
+        lat = lateral_points(items[0], cfg.mirror_min_dist)
+        assert 0 < len(lat) < items[0].n_vertices  # points near the plane are left out
+        sigma = items[0].t2v_sym
+        assert sigma is not None
+        hits = []
+        for a, b in [(0, 1), (1, 2), (0, 2)]:
+            same = np.linalg.norm(f[a][lat] - f[b][lat], axis=1)
+            mirrored = np.linalg.norm(f[a][lat] - f[b][sigma[lat]], axis=1)
+            hits.append(np.mean(same < mirrored))
+        return float(np.mean(hits))
+
+    plain, mirror = right_side("plain", 0.0), right_side("mirror", 5.0)
+    assert mirror > plain + 0.01, (plain, mirror)  # measured: 0.887 -> 0.907

@@ -87,6 +87,15 @@ class TrainConfig:
         None keeps it constant (the paper's Adadelta).
     lr_anneal_to : float
         Final learning rate as a fraction of ``lr``.
+    mirror_weight : float
+        Not in the paper (0 = the paper's loss). Weight, relative to μ, of an
+        extra triplet hinge on *mirror negatives* (``training.train.mirror_loss``):
+        each update also takes ``n_pairs`` template points of the first shape
+        and asks each to be closer, by the margin, to its match on the second
+        shape than to the mirrored match (``.sym.vts``; only points more than
+        ``mirror_min_dist`` from their own mirror, Euclidean, unit area), so
+        that the descriptor is pushed to tell left from right.
+    mirror_min_dist : float
     train_collections : tuple of str
         Collections whose training split is sampled (pairs come from one
         collection, or FAUST with FAUST_r through the shared template).
@@ -112,6 +121,8 @@ class TrainConfig:
     eps: float = 1e-6
     lr_anneal_start: int | None = None
     lr_anneal_to: float = 0.0
+    mirror_weight: float = 0.0
+    mirror_min_dist: float = 0.1
     train_collections: tuple[str, ...] = ("faust",)
     val_collection: str = "faust"
     val_every: int = 250
@@ -160,6 +171,9 @@ NAMED_CONFIGS: dict[str, TrainConfig] = {
         mu=0.98,
         updates=24000,
         lr_anneal_start=16000,
+    ),
+    "fast_mu0.98_24k_mirror1": TrainConfig(
+        name="fast_mu0.98_24k_mirror1", mu=0.98, updates=24000, mirror_weight=1.0
     ),
     "tiny": TrainConfig(name="tiny", k_out=8, n_pairs=256, updates=6, val_every=3, val_points=100),
 }
