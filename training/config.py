@@ -32,6 +32,12 @@ Named configurations (``NAMED_CONFIGS``):
     0.606 at update 30000 (constant lr to 36000: 0.602; annealing from
     36000 to 44000 instead: 0.602, from before the annealing), LSCNN1 0.573
     (24000 updates: 0.570), NN1 0.562 (0.558).
+``fast_p32_mu0.98_24k_anneal16k``
+    P = 32 channels (twice the WFT work: 0.12 s per update on 2 threads, 53
+    minutes a run), μ = 0.98, 24000 updates, the learning rate annealed from
+    update 16000. Validation 0.594 against the shipped LSCNN2's 0.606; on the
+    full validation protocol the two are within half a point. Not shipped
+    (benchmarks/results/experiments/).
 ``tiny``
     CI's smoke run: a few updates on whatever data there is.
 """
@@ -171,9 +177,6 @@ NAMED_CONFIGS: dict[str, TrainConfig] = {
         mu=0.98,
         updates=24000,
         lr_anneal_start=16000,
-    ),
-    "fast_mu0.98_24k_mirror1": TrainConfig(
-        name="fast_mu0.98_24k_mirror1", mu=0.98, updates=24000, mirror_weight=1.0
     ),
     "tiny": TrainConfig(name="tiny", k_out=8, n_pairs=256, updates=6, val_every=3, val_points=100),
 }

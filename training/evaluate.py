@@ -36,7 +36,7 @@ from lscnn.metrics import (
     roc_curve,
 )
 from training.data import CACHE_DIR, ROOT, Item, load_items, split
-from training.geodesics import geodesics_from
+from training.geodesics import GEO_CACHE, geodesics_from
 
 log = logging.getLogger(__name__)
 
@@ -100,7 +100,11 @@ def onnx_model(path: Path) -> tuple[Describe, dict[str, Any]]:
 
 
 def protocol_geodesics(
-    items: list[Item], rng: np.random.Generator, n_points: int = 1000, progress: bool = True
+    items: list[Item],
+    rng: np.random.Generator,
+    n_points: int = 1000,
+    progress: bool = True,
+    geo_cache: Path = GEO_CACHE,
 ) -> tuple[NDArray[np.int64], list[NDArray[np.float32]], list[NDArray[np.float32]]]:
     """The protocol's template points and their geodesics on every item.
 
@@ -120,8 +124,8 @@ def protocol_geodesics(
     for it in tqdm(items, desc="geodesics", disable=not progress):
         if it.t2v_sym is None:
             raise ValueError(f"{it.ref.name}: expected a mirrored ground truth, got none")
-        geo.append(geodesics_from(it, it.t2v[pts]))
-        geo_sym.append(geodesics_from(it, it.t2v_sym[pts]))
+        geo.append(geodesics_from(it, it.t2v[pts], geo_cache))
+        geo_sym.append(geodesics_from(it, it.t2v_sym[pts], geo_cache))
     return pts, geo, geo_sym
 
 
@@ -131,12 +135,13 @@ def evaluate(
     n_points: int = 1000,
     seed: int = 0,
     progress: bool = True,
+    geo_cache: Path = GEO_CACHE,
 ) -> dict[str, dict[str, Any]]:
     """Run the protocol on all pairs of ``items`` for every method."""
     from tqdm import tqdm
 
     rng = np.random.default_rng(seed)
-    pts, geo, geo_sym = protocol_geodesics(items, rng, n_points, progress)
+    pts, geo, geo_sym = protocol_geodesics(items, rng, n_points, progress, geo_cache)
     pairs = [(i, j) for i in range(len(items)) for j in range(i + 1, len(items))]
     out: dict[str, dict[str, Any]] = {}
     for name, describe in methods.items():
@@ -201,6 +206,13 @@ def main(argv: list[str] | None = None) -> None:
         help="hks wks gps, or NAME=CHECKPOINT.pt or NAME=MODEL.onnx for learned models",
     )
     parser.add_argument("--tag", required=True, help="e.g. faust-trained")
+    parser.add_argument(
+        "--split",
+        default="test",
+        choices=("test", "val"),
+        help="val: the validation split (FAUST subject 8), for model selection; "
+        "the file name gets a _val suffix",
+    )
     parser.add_argument("--k-classic", type=int, default=100)
     parser.add_argument("--points", type=int, default=1000)
     parser.add_argument("--cache", type=Path, default=CACHE_DIR)
@@ -219,10 +231,11 @@ def main(argv: list[str] | None = None) -> None:
         else:
             methods[spec] = classic(spec, args.k_classic)
             info[spec] = {"k": args.k_classic, "q": 16}
-    items = load_items(split(args.test, "test"), SpectralSettings(), args.cache)
+    items = load_items(split(args.test, args.split), SpectralSettings(), args.cache)
     res = evaluate(items, methods, n_points=args.points)
     report = {
         "test": args.test,
+        "split": args.split,
         "tag": args.tag,
         "command": "python -m training.evaluate " + " ".join(argv or __import__("sys").argv[1:]),
         "protocol": "NN matching of 1000 fixed template points over all test pairs; "
@@ -231,7 +244,8 @@ def main(argv: list[str] | None = None) -> None:
         "results": res,
     }
     args.out.mkdir(parents=True, exist_ok=True)
-    path = args.out / f"{args.tag}__{args.test}.json"
+    suffix = "" if args.split == "test" else f"_{args.split}"
+    path = args.out / f"{args.tag}__{args.test}{suffix}.json"
     path.write_text(json.dumps(report, indent=1))
     log.info("wrote %s", path)
 

@@ -39,6 +39,7 @@ from numpy.typing import NDArray
 from lscnn.metrics import nearest_neighbors
 from training.data import CACHE_DIR, Item, load_items, split
 from training.evaluate import RESULTS, Describe, classic, learned, protocol_geodesics
+from training.geodesics import GEO_CACHE
 
 log = logging.getLogger(__name__)
 
@@ -115,11 +116,15 @@ def binned(
 
 
 def analyse(
-    items: list[Item], methods: dict[str, Describe], n_points: int = 1000, seed: int = 0
+    items: list[Item],
+    methods: dict[str, Describe],
+    n_points: int = 1000,
+    seed: int = 0,
+    geo_cache: Path = GEO_CACHE,
 ) -> dict[str, Any]:
     """Run the symmetry analysis on all pairs of ``items`` for every method."""
     rng = np.random.default_rng(seed)
-    pts, geo, geo_sym = protocol_geodesics(items, rng, n_points, progress=False)
+    pts, geo, geo_sym = protocol_geodesics(items, rng, n_points, False, geo_cache)
     d_mirror = mirror_distances(pts, items, geo)
     pairs = [(i, j) for i in range(len(items)) for j in range(i + 1, len(items))]
     d_all = np.concatenate([d_mirror[j] for _, j in pairs])
