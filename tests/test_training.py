@@ -287,3 +287,25 @@ def test_mirror_negatives_push_mirrored_points_apart(tmp_path):
 
     plain, mirror = right_side("plain", 0.0), right_side("mirror", 5.0)
     assert mirror > plain + 0.01, (plain, mirror)  # measured: 0.887 -> 0.907
+
+
+def test_init_from_starts_from_the_checkpoints_weights(tmp_path):
+    cfg = named_config(
+        "tiny", model="lscnn2", spectral=SpectralSettings(k=40), updates=3, val_every=3
+    )
+    items = _synthetic_items(3, 40)
+    data = (items[:2], items[1:])
+    train(cfg, tmp_path / "a", items=data, progress=False)
+    src = torch.load(tmp_path / "a" / "last.pt", weights_only=False)["state_dict"]
+    frozen = replace(cfg, lr=0.0, init_from=str(tmp_path / "a" / "last.pt"))
+    train(frozen, tmp_path / "b", items=data, progress=False)
+    ck = torch.load(tmp_path / "b" / "last.pt", weights_only=False)
+    assert TrainConfig.from_dict(ck["config"]).init_from == str(tmp_path / "a" / "last.pt")
+    for key, value in src.items():
+        torch.testing.assert_close(ck["state_dict"][key], value, rtol=0, atol=0)
+    fresh = train(replace(cfg, lr=0.0), tmp_path / "c", items=data, progress=False)
+    assert fresh["steps"] == 3
+    c = torch.load(tmp_path / "c" / "last.pt", weights_only=False)["state_dict"]
+    assert any(not torch.equal(c[k], src[k]) for k in src)
+    with pytest.raises(ValueError, match="expected the same"):
+        train(replace(frozen, p=8), tmp_path / "d", items=data, progress=False)

@@ -109,6 +109,9 @@ class TrainConfig:
         Validation (FAUST subject 8) every this many updates, on this many
         fixed random points per pair.
     seed : int
+    init_from : str or None
+        Checkpoint whose weights start the run (a fine-tune; same model
+        fields); None starts from the seed's random weights.
     """
 
     model: str = "lscnn2"
@@ -134,6 +137,7 @@ class TrainConfig:
     val_every: int = 250
     val_points: int = 1000
     seed: int = 0
+    init_from: str | None = None
     name: str = "fast"
 
     @property

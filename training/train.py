@@ -234,6 +234,17 @@ def train(
     validator = Validator(val_items, cfg.val_points, cfg.seed + 1)
 
     step, best, history, elapsed = 0, -1.0, [], 0.0
+    if cfg.init_from is not None and resume is None:
+        init = torch.load(cfg.init_from, weights_only=False)
+        init_cfg = TrainConfig.from_dict(init["config"])
+        arch = ("model", "spectral", "q", "p", "k_out", "window_m", "window_sigma")
+        if any(getattr(init_cfg, f) != getattr(cfg, f) for f in arch):
+            raise ValueError(
+                f"init_from {cfg.init_from}: expected the same {arch} as the config, got "
+                + ", ".join(f"{f}={getattr(init_cfg, f)!r}" for f in arch)
+            )
+        model.load_state_dict(init["state_dict"])
+        log.info("initialised from %s (step %d)", cfg.init_from, init["step"])
     if resume is not None:
         ck = torch.load(resume, weights_only=False)
         if not same_past(TrainConfig.from_dict(ck["config"]), cfg, ck["step"]):
