@@ -110,6 +110,8 @@ def table(reports: list[dict]) -> str:
 def main() -> None:
     reports = []
     for path in sorted(RESULTS.glob("*.json")):
+        if path.name.startswith("symmetry__"):  # training.symmetry draws its own
+            continue
         rep = json.loads(path.read_text())
         plot(rep, path.with_suffix(".png"))
         reports.append(rep)
