@@ -40,6 +40,11 @@ Named configurations (``NAMED_CONFIGS``):
     (benchmarks/results/experiments/).
 ``tiny``
     CI's smoke run: a few updates on whatever data there is.
+
+``mirror_weight`` > 0 (a loss term not in the paper) was tried with ``--set``
+on ``fast_mu0.98_24k`` and in fine-tunes of the shipped LSCNN2
+(``init_from``); none beat the shipped model on validation
+(benchmarks/results/experiments/), so no named config uses it.
 """
 
 from __future__ import annotations
