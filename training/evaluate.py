@@ -99,6 +99,34 @@ def onnx_model(path: Path) -> tuple[Describe, dict[str, Any]]:
     return describe, {"onnx": str(path), "model": model.kind, "name": model.name}
 
 
+def parse_methods(specs: list[str], k_classic: int) -> tuple[dict[str, Describe], dict[str, Any]]:
+    """``["hks", "lscnn2=run/best.pt", "x=model.onnx"]`` -> descriptors and their info."""
+    methods: dict[str, Describe] = {}
+    info: dict[str, Any] = {}
+    for spec in specs:
+        if "=" in spec:
+            name, path = spec.split("=", 1)
+            loader = onnx_model if path.endswith(".onnx") else learned
+            methods[name], info[name] = loader(Path(path))
+        else:
+            methods[spec] = classic(spec, k_classic)
+            info[spec] = {"k": k_classic, "q": 16}
+    return methods, info
+
+
+def match_errors(
+    q: NDArray[np.float32],
+    target: NDArray[np.float32],
+    geo: NDArray[np.float32],
+    geo_sym: NDArray[np.float32],
+) -> tuple[NDArray[np.int64], NDArray[np.float32], NDArray[np.float32]]:
+    """Nearest-neighbour matches of ``q`` (S, Q) among ``target`` (N, Q) descriptors and their
+    geodesic errors (S,) against the ground truth and its mirror (rows of ``geo``, ``geo_sym``)."""
+    p2p, _ = nearest_neighbors(q, target)
+    rows = np.arange(len(q))
+    return p2p, geo[rows, p2p], geo_sym[rows, p2p]
+
+
 def protocol_geodesics(
     items: list[Item],
     rng: np.random.Generator,
@@ -153,9 +181,7 @@ def evaluate(
             src = items[i].t2v[pts]
             gt = items[j].t2v[pts]
             q = desc[i][src]
-            p2p, _ = nearest_neighbors(q, desc[j])
-            e = geo[j][np.arange(n_points), p2p]
-            es = geo_sym[j][np.arange(n_points), p2p]
+            _, e, es = match_errors(q, desc[j], geo[j], geo_sym[j])
             errs.append(e)
             flips.append((e > 0.05) & (es <= 0.05))
             ranks.append(match_ranks(q, desc[j], gt))
@@ -221,16 +247,7 @@ def main(argv: list[str] | None = None) -> None:
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(message)s")
     from lscnn.spectrum import SpectralSettings
 
-    methods: dict[str, Describe] = {}
-    info: dict[str, Any] = {}
-    for spec in args.methods:
-        if "=" in spec:
-            name, path = spec.split("=", 1)
-            loader = onnx_model if path.endswith(".onnx") else learned
-            methods[name], info[name] = loader(Path(path))
-        else:
-            methods[spec] = classic(spec, args.k_classic)
-            info[spec] = {"k": args.k_classic, "q": 16}
+    methods, info = parse_methods(args.methods, args.k_classic)
     items = load_items(split(args.test, args.split), SpectralSettings(), args.cache)
     res = evaluate(items, methods, n_points=args.points)
     report = {

@@ -36,9 +36,14 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from lscnn.metrics import nearest_neighbors
 from training.data import CACHE_DIR, Item, load_items, split
-from training.evaluate import RESULTS, Describe, classic, learned, protocol_geodesics
+from training.evaluate import (
+    RESULTS,
+    Describe,
+    match_errors,
+    parse_methods,
+    protocol_geodesics,
+)
 from training.geodesics import GEO_CACHE
 
 log = logging.getLogger(__name__)
@@ -136,14 +141,13 @@ def analyse(
         "share_lateral": float(np.mean(d_all > 2 * RADIUS)),
         "methods": {},
     }
-    rows = np.arange(n_points)
     for name, describe in methods.items():
         desc = [describe(it) for it in items]
         e, es = [], []
         for i, j in pairs:
-            p2p, _ = nearest_neighbors(desc[i][items[i].t2v[pts]], desc[j])
-            e.append(geo[j][rows, p2p])
-            es.append(geo_sym[j][rows, p2p])
+            _, e_ij, es_ij = match_errors(desc[i][items[i].t2v[pts]], desc[j], geo[j], geo_sym[j])
+            e.append(e_ij)
+            es.append(es_ij)
         res = binned(
             np.concatenate(e).astype(np.float64), np.concatenate(es).astype(np.float64), d_all
         )
@@ -211,7 +215,9 @@ def main(argv: list[str] | None = None) -> None:
         description=__doc__, formatter_class=argparse.RawTextHelpFormatter
     )
     parser.add_argument("--test", required=True, choices=("faust", "faust_r", "scape_r"))
-    parser.add_argument("--methods", nargs="+", required=True, help="hks wks, or NAME=CKPT.pt")
+    parser.add_argument(
+        "--methods", nargs="+", required=True, help="hks wks, or NAME=CKPT.pt or NAME=MODEL.onnx"
+    )
     parser.add_argument("--k-classic", type=int, default=100)
     parser.add_argument("--points", type=int, default=1000)
     parser.add_argument("--cache", type=Path, default=CACHE_DIR)
@@ -220,15 +226,7 @@ def main(argv: list[str] | None = None) -> None:
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(message)s")
     from lscnn.spectrum import SpectralSettings
 
-    methods: dict[str, Describe] = {}
-    info: dict[str, Any] = {}
-    for spec in args.methods:
-        if "=" in spec:
-            name, path = spec.split("=", 1)
-            methods[name], info[name] = learned(Path(path))
-        else:
-            methods[spec] = classic(spec, args.k_classic)
-            info[spec] = {"k": args.k_classic, "q": 16}
+    methods, info = parse_methods(args.methods, args.k_classic)
     items = load_items(split(args.test, "test"), SpectralSettings(), args.cache)
     report = {
         "test": args.test,
