@@ -220,10 +220,8 @@ def evaluate(
     return out
 
 
-def main(argv: list[str] | None = None) -> None:
-    parser = argparse.ArgumentParser(
-        description=__doc__, formatter_class=argparse.RawTextHelpFormatter
-    )
+def add_protocol_arguments(parser: argparse.ArgumentParser) -> None:
+    """The options every protocol CLI shares (this one and ``training.symmetry``)."""
     parser.add_argument("--test", required=True, choices=("faust", "faust_r", "scape_r"))
     parser.add_argument(
         "--methods",
@@ -231,6 +229,17 @@ def main(argv: list[str] | None = None) -> None:
         required=True,
         help="hks wks gps, or NAME=CHECKPOINT.pt or NAME=MODEL.onnx for learned models",
     )
+    parser.add_argument("--k-classic", type=int, default=100)
+    parser.add_argument("--points", type=int, default=1000)
+    parser.add_argument("--cache", type=Path, default=CACHE_DIR)
+    parser.add_argument("--out", type=Path, default=RESULTS)
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawTextHelpFormatter
+    )
+    add_protocol_arguments(parser)
     parser.add_argument("--tag", required=True, help="e.g. faust-trained")
     parser.add_argument(
         "--split",
@@ -239,10 +248,6 @@ def main(argv: list[str] | None = None) -> None:
         help="val: the validation split (FAUST subject 8), for model selection; "
         "the file name gets a _val suffix",
     )
-    parser.add_argument("--k-classic", type=int, default=100)
-    parser.add_argument("--points", type=int, default=1000)
-    parser.add_argument("--cache", type=Path, default=CACHE_DIR)
-    parser.add_argument("--out", type=Path, default=RESULTS)
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(message)s")
     from lscnn.spectrum import SpectralSettings

@@ -36,10 +36,10 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from training.data import CACHE_DIR, Item, load_items, split
+from training.data import Item, load_items, split
 from training.evaluate import (
-    RESULTS,
     Describe,
+    add_protocol_arguments,
     match_errors,
     parse_methods,
     protocol_geodesics,
@@ -214,14 +214,7 @@ def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(
         description=__doc__, formatter_class=argparse.RawTextHelpFormatter
     )
-    parser.add_argument("--test", required=True, choices=("faust", "faust_r", "scape_r"))
-    parser.add_argument(
-        "--methods", nargs="+", required=True, help="hks wks, or NAME=CKPT.pt or NAME=MODEL.onnx"
-    )
-    parser.add_argument("--k-classic", type=int, default=100)
-    parser.add_argument("--points", type=int, default=1000)
-    parser.add_argument("--cache", type=Path, default=CACHE_DIR)
-    parser.add_argument("--out", type=Path, default=RESULTS)
+    add_protocol_arguments(parser)
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(message)s")
     from lscnn.spectrum import SpectralSettings
