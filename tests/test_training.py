@@ -80,20 +80,27 @@ def test_named_configs_roundtrip():
         assert TrainConfig.from_dict(cfg.to_dict()) == cfg
 
 
-def _synthetic_items(n: int, k: int) -> list[Item]:
-    """Bumpy spheres in different random 'poses' (smooth random deformations)
-    sharing one mesh, so vertex i corresponds to vertex i."""
-    base = bumpy(3, seed=0)
+def _deformed_items(
+    base, n: int, k: int, seed: int, collection: str, t2v_sym: np.ndarray | None = None
+) -> list[Item]:
+    """``n`` smooth random deformations of ``base``, sharing its mesh, so vertex i
+    corresponds to vertex i."""
+    from lscnn.shape import Shape
+
     items = []
     for i in range(n):
-        rng = np.random.default_rng(100 + i)
+        rng = np.random.default_rng(seed + i)
         v = base.vertices * (1.0 + 0.05 * np.sin(base.vertices @ rng.normal(size=(3, 1))))
-        from lscnn.shape import Shape
-
         sh = SpectralShape(Shape(v, base.faces), SpectralSettings(k=k))
-        ref = ShapeRef("faust", f"tr_reg_{i:03d}", Path("synthetic"))
-        items.append(Item(ref, sh.shape, sh.spectrum, sh.geometry_vectors, np.arange(642)))
+        ref = ShapeRef(collection, f"tr_reg_{i:03d}", Path("synthetic"))
+        idx = np.arange(base.n_vertices)
+        items.append(Item(ref, sh.shape, sh.spectrum, sh.geometry_vectors, idx, t2v_sym))
     return items
+
+
+def _synthetic_items(n: int, k: int) -> list[Item]:
+    """Bumpy spheres in different random 'poses' sharing one mesh."""
+    return _deformed_items(bumpy(3, seed=0), n, k, 100, "faust")
 
 
 def test_smoke_training_improves_and_resumes_identically(tmp_path):
@@ -236,19 +243,8 @@ def _mirrored_items(n: int, k: int) -> list[Item]:
     """Deformed copies of a mirror-symmetric mesh, with its reflection as ``t2v_sym``."""
     from test_fmap import mirror_symmetric, reflection_permutation
 
-    from lscnn.shape import Shape
-
     base = mirror_symmetric(3)
-    sigma = reflection_permutation(base)
-    items = []
-    for i in range(n):
-        rng = np.random.default_rng(200 + i)
-        v = base.vertices * (1.0 + 0.05 * np.sin(base.vertices @ rng.normal(size=(3, 1))))
-        sh = SpectralShape(Shape(v, base.faces), SpectralSettings(k=k))
-        ref = ShapeRef("faust_r", f"tr_reg_{i:03d}", Path("synthetic"))
-        idx = np.arange(base.n_vertices)
-        items.append(Item(ref, sh.shape, sh.spectrum, sh.geometry_vectors, idx, sigma))
-    return items
+    return _deformed_items(base, n, k, 200, "faust_r", reflection_permutation(base))
 
 
 def test_mirror_negatives_push_mirrored_points_apart(tmp_path):
