@@ -38,6 +38,15 @@ Named configurations (``NAMED_CONFIGS``):
     update 16000. Validation 0.594 against the shipped LSCNN2's 0.606; on the
     full validation protocol the two are within half a point. Not shipped
     (benchmarks/results/experiments/).
+``fast_s1600_mu0.98_24k_anneal16k``
+    ``fast_mu0.98_24k`` with a four times wider spectral window, σ = 1600
+    (LSCNN1's fixed window, LSCNN2's initial one), and the learning rate
+    annealed from update 16000. On FAUST the σ = 400 atom puts half its
+    energy within 0.055 of its centre (√area units), σ = 1600 within 0.029,
+    near the K = 300 limit of 0.026 (Euclidean, benchmarks/window_extent.py):
+    the window is then smaller than the r = 0.05 of the target. LSCNN1 pilots at 6000 updates: validation 0.519
+    (σ = 400), 0.567 (800), 0.568 (1600); validation CMC@1 0.043, 0.074,
+    0.087.
 ``tiny``
     CI's smoke run: a few updates on whatever data there is.
 
@@ -183,6 +192,13 @@ NAMED_CONFIGS: dict[str, TrainConfig] = {
     "fast_p32_mu0.98_24k_anneal16k": TrainConfig(
         name="fast_p32_mu0.98_24k_anneal16k",
         p=32,
+        mu=0.98,
+        updates=24000,
+        lr_anneal_start=16000,
+    ),
+    "fast_s1600_mu0.98_24k_anneal16k": TrainConfig(
+        name="fast_s1600_mu0.98_24k_anneal16k",
+        window_sigma=1600.0,
         mu=0.98,
         updates=24000,
         lr_anneal_start=16000,
