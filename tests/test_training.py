@@ -75,6 +75,18 @@ def test_lscnn2_initial_windows_are_lscnn1_gaussian():
     assert torch.abs(g2 - g1).max() < 0.02
 
 
+def test_lscnn2_multiscale_initial_windows_are_log_spaced_gaussians():
+    cfg = named_config("fast", model="lscnn2", window_sigma=200.0, window_sigma_max=1600.0)
+    ev = torch.linspace(0, 4400, 300)
+    g = build_model(cfg).windows(ev).detach()
+    sigmas = np.geomspace(200.0, 1600.0, cfg.p)
+    assert sigmas[0] == 200.0 and sigmas[-1] == pytest.approx(1600.0)
+    want = torch.exp(-(ev[None, :] ** 2) / (2.0 * torch.tensor(sigmas)[:, None] ** 2))
+    assert torch.abs(g - want.float()).max() < 0.02
+    # one σ per channel: the channels differ, each one fits its own scale only
+    assert torch.abs(g[0] - g[-1]).max() > 0.5
+
+
 def test_named_configs_roundtrip():
     for cfg in NAMED_CONFIGS.values():
         assert TrainConfig.from_dict(cfg.to_dict()) == cfg

@@ -44,9 +44,22 @@ Named configurations (``NAMED_CONFIGS``):
     annealed from update 16000. On FAUST the σ = 400 atom puts half its
     energy within 0.055 of its centre (√area units), σ = 1600 within 0.029,
     near the K = 300 limit of 0.026 (Euclidean, benchmarks/window_extent.py):
-    the window is then smaller than the r = 0.05 of the target. LSCNN1 pilots at 6000 updates: validation 0.519
-    (σ = 400), 0.567 (800), 0.568 (1600); validation CMC@1 0.043, 0.074,
-    0.087.
+    the window is then smaller than the r = 0.05 of the target. LSCNN1
+    pilots at 6000 updates: validation 0.519 (σ = 400), 0.557 (800), 0.556
+    (1600); validation CMC@1 0.043, 0.073, 0.087. At 24000 updates the
+    narrower window buys CMC@1 (FAUST test: LSCNN1 0.100 against the
+    shipped 0.064, LSCNN2 0.115 against 0.097) and costs robustness to
+    remeshing (LSCNN2 FAUST_r test 0.511 against 0.535 for σ = 400 at
+    24000 updates); on validation neither beats the
+    shipped σ = 400 models (LSCNN1 0.572 vs 0.573, LSCNN2 0.584 vs 0.606),
+    so neither is shipped (benchmarks/results/experiments/).
+``fast_ms400-1600_mu0.98_24k_anneal16k``
+    LSCNN2 with multi-scale initial windows (``window_sigma_max``): channel
+    p starts as a Gaussian of σ log-spaced from 400 to 1600; otherwise
+    ``fast_s1600_mu0.98_24k_anneal16k``. 28 minutes on 2 threads.
+    Validation 0.593 (σ = 400 at 24000 updates: 0.591, shipped 0.606); on
+    FAUST test CMC@1 0.105 against 0.097, acc@0.05 0.537 against 0.551.
+    Not shipped.
 ``tiny``
     CI's smoke run: a few updates on whatever data there is.
 
@@ -90,6 +103,10 @@ class TrainConfig:
         The paper's σ = 1e-5 refers to its own eigenvalue scaling; on unit-area
         shapes it would make the window a delta at λ = 0 (Case I), with no
         localisation at all.
+    window_sigma_max : float or None
+        LSCNN2 only (not in the paper): initialise the P learned windows as
+        Gaussians with σ log-spaced from ``window_sigma`` to this value, one
+        scale per channel, instead of P copies of one. None = P copies.
     mu, margin : float
         Loss trade-off μ and margin M of eq. 24–25. The paper gives neither;
         μ = 0.9 was chosen on the validation split (NN1, 1500 updates: val
@@ -135,6 +152,7 @@ class TrainConfig:
     k_out: int = 32
     window_m: int = 32
     window_sigma: float = 400.0
+    window_sigma_max: float | None = None
     mu: float = 0.9
     margin: float = 1.0
     n_pairs: int | None = 2048
@@ -199,6 +217,14 @@ NAMED_CONFIGS: dict[str, TrainConfig] = {
     "fast_s1600_mu0.98_24k_anneal16k": TrainConfig(
         name="fast_s1600_mu0.98_24k_anneal16k",
         window_sigma=1600.0,
+        mu=0.98,
+        updates=24000,
+        lr_anneal_start=16000,
+    ),
+    "fast_ms400-1600_mu0.98_24k_anneal16k": TrainConfig(
+        name="fast_ms400-1600_mu0.98_24k_anneal16k",
+        window_sigma=400.0,
+        window_sigma_max=1600.0,
         mu=0.98,
         updates=24000,
         lr_anneal_start=16000,

@@ -178,7 +178,8 @@ class LSCNN(_Base):
 
     ``learn_windows=False`` is LSCNN1: every channel uses the fixed Gaussian
     window ``exp(-λ² / 2σ²)``. ``learn_windows=True`` is LSCNN2: channel p uses
-    ``γ_p(λ) = Σ_m b_pm β_m(λ)`` (eq. 21), initialised to that Gaussian.
+    ``γ_p(λ) = Σ_m b_pm β_m(λ)`` (eq. 21), initialised to that Gaussian (or, with
+    ``window_sigma_max``, to Gaussians of log-spaced σ, one per channel).
     """
 
     def __init__(self, cfg: TrainConfig, learn_windows: bool):
@@ -190,9 +191,12 @@ class LSCNN(_Base):
         if learn_windows:
             grid = np.linspace(*cfg.spectral.bspline_interval, 2000)
             beta = bspline_basis(grid, cfg.window_m, cfg.spectral.bspline_interval)
-            target = np.exp(-(grid**2) / (2 * cfg.window_sigma**2))
-            coef = np.linalg.lstsq(beta, target, rcond=None)[0]
-            init = torch.tensor(np.tile(coef, (cfg.p, 1)), dtype=torch.float32)
+            sigmas = np.full(cfg.p, cfg.window_sigma)
+            if cfg.window_sigma_max is not None:
+                sigmas = np.geomspace(cfg.window_sigma, cfg.window_sigma_max, cfg.p)
+            target = np.exp(-(grid[:, None] ** 2) / (2 * sigmas[None, :] ** 2))
+            coef = np.linalg.lstsq(beta, target, rcond=None)[0]  # (window_m, P)
+            init = torch.tensor(coef.T, dtype=torch.float32)
             self.window_coef = nn.Parameter(init)
         else:
             self.register_buffer("window_coef", torch.zeros(cfg.p, cfg.window_m))

@@ -237,7 +237,16 @@ def train(
     if cfg.init_from is not None and resume is None:
         init = torch.load(cfg.init_from, weights_only=False)
         init_cfg = TrainConfig.from_dict(init["config"])
-        arch = ("model", "spectral", "q", "p", "k_out", "window_m", "window_sigma")
+        arch = (
+            "model",
+            "spectral",
+            "q",
+            "p",
+            "k_out",
+            "window_m",
+            "window_sigma",
+            "window_sigma_max",
+        )
         if any(getattr(init_cfg, f) != getattr(cfg, f) for f in arch):
             raise ValueError(
                 f"init_from {cfg.init_from}: expected the same {arch} as the config, got "
