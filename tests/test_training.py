@@ -87,6 +87,22 @@ def test_lscnn2_multiscale_initial_windows_are_log_spaced_gaussians():
     assert torch.abs(g[0] - g[-1]).max() > 0.5
 
 
+def test_lscnn2_single_sigma_init_is_the_one_window_fit_tiled():
+    """Bit for bit: runs made before ``window_sigma_max`` existed start from these weights."""
+    cfg = named_config("fast", model="lscnn2")
+    grid = np.linspace(*cfg.spectral.bspline_interval, 2000)
+    beta = bspline_basis(grid, cfg.window_m, cfg.spectral.bspline_interval)
+    coef = np.linalg.lstsq(beta, np.exp(-(grid**2) / (2 * cfg.window_sigma**2)), rcond=None)[0]
+    want = torch.tensor(np.tile(coef, (cfg.p, 1)), dtype=torch.float32)
+    assert torch.equal(build_model(cfg).window_coef.data, want)
+
+
+@pytest.mark.parametrize(("model", "sigma_max"), [("lscnn1", 1600.0), ("lscnn2", 0.0)])
+def test_window_sigma_max_is_validated(model, sigma_max):
+    with pytest.raises(ValueError, match="window_sigma_max"):
+        build_model(named_config("fast", model=model, window_sigma_max=sigma_max))
+
+
 def test_named_configs_roundtrip():
     for cfg in NAMED_CONFIGS.values():
         assert TrainConfig.from_dict(cfg.to_dict()) == cfg

@@ -188,15 +188,26 @@ class LSCNN(_Base):
         self.fc = nn.Linear(cfg.m, cfg.p)
         self.filters = nn.Linear(cfg.p * cfg.k_out, cfg.q, bias=False)
         self.basis = BSplineBasis(cfg.window_m, cfg.spectral.bspline_interval)
+        if cfg.window_sigma_max is not None and not (learn_windows and cfg.window_sigma_max > 0):
+            raise ValueError(
+                "expected window_sigma_max > 0 on lscnn2 (learned windows) or None, got "
+                f"{cfg.window_sigma_max!r} on {cfg.model}"
+            )
         if learn_windows:
             grid = np.linspace(*cfg.spectral.bspline_interval, 2000)
             beta = bspline_basis(grid, cfg.window_m, cfg.spectral.bspline_interval)
             sigmas = np.full(cfg.p, cfg.window_sigma)
             if cfg.window_sigma_max is not None:
                 sigmas = np.geomspace(cfg.window_sigma, cfg.window_sigma_max, cfg.p)
-            target = np.exp(-(grid[:, None] ** 2) / (2 * sigmas[None, :] ** 2))
-            coef = np.linalg.lstsq(beta, target, rcond=None)[0]  # (window_m, P)
-            init = torch.tensor(coef.T, dtype=torch.float32)
+            # one least-squares fit per channel: with a single σ the initial
+            # weights are bit for bit those of the runs made before window_sigma_max
+            coef = np.stack(
+                [
+                    np.linalg.lstsq(beta, np.exp(-(grid**2) / (2 * s**2)), rcond=None)[0]
+                    for s in sigmas
+                ]
+            )
+            init = torch.tensor(coef, dtype=torch.float32)
             self.window_coef = nn.Parameter(init)
         else:
             self.register_buffer("window_coef", torch.zeros(cfg.p, cfg.window_m))
