@@ -103,6 +103,26 @@ def test_window_sigma_max_is_validated(model, sigma_max):
         build_model(named_config("fast", model=model, window_sigma_max=sigma_max))
 
 
+def test_pointwise_path_feeds_the_vertex_features_to_the_filter_bank():
+    cfg = named_config("tiny", model="lscnn2", pointwise=True, spectral=SpectralSettings(k=20))
+    m = build_model(cfg)
+    rng = np.random.default_rng(0)
+    n = 50
+    evecs = torch.tensor(rng.normal(size=(n, 20)), dtype=torch.float32)
+    evals = torch.linspace(0, 400, 20)
+    mass = torch.full((n,), 1.0 / n)
+    geovec = torch.tensor(rng.normal(size=(n, cfg.m)), dtype=torch.float32)
+    points = torch.tensor([3, 7, 11])
+    with torch.no_grad():
+        m.filters.weight[:, : cfg.p * cfg.k_out] = 0.0  # keep the pointwise columns only
+        out = m(geovec, evecs, evals, mass, points)
+        h = torch.relu(m.fc(m.standardise(geovec)))[points]
+        want = h @ m.filters.weight[:, cfg.p * cfg.k_out :].T
+    torch.testing.assert_close(out, want)
+    with pytest.raises(ValueError, match="pointwise"):
+        build_model(named_config("tiny", model="nn1", pointwise=True))
+
+
 def test_named_configs_roundtrip():
     for cfg in NAMED_CONFIGS.values():
         assert TrainConfig.from_dict(cfg.to_dict()) == cfg
@@ -232,7 +252,9 @@ def test_cli_overrides_are_typed_and_checked():
     assert got == {"k_out": 64, "n_pairs": None, "mu": 0.95, "name": "fast_mu0.95"}
     cfg = named_config("fast", **got)
     assert (cfg.k_out, cfg.n_pairs, cfg.mu, cfg.name) == (64, None, 0.95, "fast_mu0.95")
-    for bad in ("k_out", "nope=1", "spectral=x", "k_out=abc"):
+    assert parse_overrides(["pointwise=true"]) == {"pointwise": True}
+    assert parse_overrides(["pointwise=False"]) == {"pointwise": False}
+    for bad in ("k_out", "nope=1", "spectral=x", "k_out=abc", "pointwise=1"):
         with pytest.raises(ValueError):
             parse_overrides([bad])
     with pytest.raises(SystemExit):  # the CLI reports it as a usage error

@@ -107,6 +107,11 @@ class TrainConfig:
         LSCNN2 only (not in the paper): initialise the P learned windows as
         Gaussians with σ log-spaced from ``window_sigma`` to this value, one
         scale per channel, instead of P copies of one. None = P copies.
+    pointwise : bool
+        LSCNN only (not in the paper): the filter bank also reads the P
+        fully connected features of the vertex itself, beside its P × K_out
+        WFT magnitudes, so that exact-vertex detail that the window averages
+        away can reach the descriptor. False = the paper's LSCNN.
     mu, margin : float
         Loss trade-off μ and margin M of eq. 24–25. The paper gives neither;
         μ = 0.9 was chosen on the validation split (NN1, 1500 updates: val
@@ -153,6 +158,7 @@ class TrainConfig:
     window_m: int = 32
     window_sigma: float = 400.0
     window_sigma_max: float | None = None
+    pointwise: bool = False
     mu: float = 0.9
     margin: float = 1.0
     n_pairs: int | None = 2048

@@ -186,7 +186,7 @@ class LSCNN(_Base):
         super().__init__(cfg)
         self.learn_windows = learn_windows
         self.fc = nn.Linear(cfg.m, cfg.p)
-        self.filters = nn.Linear(cfg.p * cfg.k_out, cfg.q, bias=False)
+        self.filters = nn.Linear(cfg.p * (cfg.k_out + int(cfg.pointwise)), cfg.q, bias=False)
         self.basis = BSplineBasis(cfg.window_m, cfg.spectral.bspline_interval)
         if cfg.window_sigma_max is not None and not (learn_windows and cfg.window_sigma_max > 0):
             raise ValueError(
@@ -229,11 +229,16 @@ class LSCNN(_Base):
     ) -> Tensor:
         h = torch.relu(self.fc(self.standardise(geovec)))  # all N: the WFT integrates over X
         s = wft_torch(h, evecs, mass, self.windows(evals), self.cfg.k_out, points)
-        return self.filters(s.reshape(s.shape[0], -1))
+        feats = s.reshape(s.shape[0], -1)
+        if self.cfg.pointwise:
+            feats = torch.cat([feats, h if points is None else h[points]], dim=1)
+        return self.filters(feats)
 
 
 def build_model(cfg: TrainConfig) -> nn.Module:
     """The model named by ``cfg.model``."""
+    if cfg.pointwise and cfg.model not in ("lscnn1", "lscnn2"):
+        raise ValueError(f"expected pointwise=False on {cfg.model} (no WFT), got True")
     if cfg.model == "osd":
         return OSD(cfg)
     if cfg.model == "nn1":

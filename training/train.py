@@ -246,6 +246,7 @@ def train(
             "window_m",
             "window_sigma",
             "window_sigma_max",
+            "pointwise",
         )
         if any(getattr(init_cfg, f) != getattr(cfg, f) for f in arch):
             raise ValueError(
@@ -387,6 +388,10 @@ def parse_overrides(specs: list[str]) -> dict[str, Any]:
         kind = str(types[key])
         if raw.lower() == "none" and "None" in kind:
             out[key] = None
+        elif kind == "bool":
+            if raw.lower() not in ("true", "false"):
+                raise ValueError(f"expected {key}=true or {key}=false, got {spec!r}")
+            out[key] = raw.lower() == "true"
         elif kind.startswith("int"):
             out[key] = int(raw)
         elif kind.startswith("float"):
