@@ -60,6 +60,12 @@ Named configurations (``NAMED_CONFIGS``):
     Validation 0.593 (σ = 400 at 24000 updates: 0.591, shipped 0.606); on
     FAUST test CMC@1 0.105 against 0.097, acc@0.05 0.537 against 0.551.
     Not shipped.
+``fast_pw_mu0.98_24k_anneal16k``
+    LSCNN with ``pointwise`` (not in the paper): the filter bank also reads
+    the vertex's own P features. LSCNN2, 28 minutes on 2 threads:
+    validation 0.605 (shipped 0.606); FAUST test CMC@1 0.131 at the last
+    update, above NN1's 0.121, and acc@0.05 0.557; FAUST_r 0.533, SCAPE_r
+    0.379. Not shipped (benchmarks/results/experiments/).
 ``tiny``
     CI's smoke run: a few updates on whatever data there is.
 
@@ -231,6 +237,13 @@ NAMED_CONFIGS: dict[str, TrainConfig] = {
         name="fast_ms400-1600_mu0.98_24k_anneal16k",
         window_sigma=400.0,
         window_sigma_max=1600.0,
+        mu=0.98,
+        updates=24000,
+        lr_anneal_start=16000,
+    ),
+    "fast_pw_mu0.98_24k_anneal16k": TrainConfig(
+        name="fast_pw_mu0.98_24k_anneal16k",
+        pointwise=True,
         mu=0.98,
         updates=24000,
         lr_anneal_start=16000,
