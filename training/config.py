@@ -211,6 +211,12 @@ class TrainConfig:
         return cls(**kw)
 
 
+def _anneal16k(name: str, **change: Any) -> TrainConfig:
+    """μ = 0.98, 24000 updates, the learning rate annealed from update 16000,
+    with one ``change``: the schedule every 24000-update variant shares."""
+    return TrainConfig(name=name, mu=0.98, updates=24000, lr_anneal_start=16000, **change)
+
+
 NAMED_CONFIGS: dict[str, TrainConfig] = {
     "paper": TrainConfig(name="paper", k_out=300, n_pairs=None, updates=25000, val_every=1000),
     "fast": TrainConfig(name="fast"),
@@ -219,35 +225,14 @@ NAMED_CONFIGS: dict[str, TrainConfig] = {
     "fast_mu0.98_36k_anneal24k": TrainConfig(
         name="fast_mu0.98_36k_anneal24k", mu=0.98, updates=36000, lr_anneal_start=24000
     ),
-    "fast_p32_mu0.98_24k_anneal16k": TrainConfig(
-        name="fast_p32_mu0.98_24k_anneal16k",
-        p=32,
-        mu=0.98,
-        updates=24000,
-        lr_anneal_start=16000,
+    "fast_p32_mu0.98_24k_anneal16k": _anneal16k("fast_p32_mu0.98_24k_anneal16k", p=32),
+    "fast_s1600_mu0.98_24k_anneal16k": _anneal16k(
+        "fast_s1600_mu0.98_24k_anneal16k", window_sigma=1600.0
     ),
-    "fast_s1600_mu0.98_24k_anneal16k": TrainConfig(
-        name="fast_s1600_mu0.98_24k_anneal16k",
-        window_sigma=1600.0,
-        mu=0.98,
-        updates=24000,
-        lr_anneal_start=16000,
+    "fast_ms400-1600_mu0.98_24k_anneal16k": _anneal16k(
+        "fast_ms400-1600_mu0.98_24k_anneal16k", window_sigma=400.0, window_sigma_max=1600.0
     ),
-    "fast_ms400-1600_mu0.98_24k_anneal16k": TrainConfig(
-        name="fast_ms400-1600_mu0.98_24k_anneal16k",
-        window_sigma=400.0,
-        window_sigma_max=1600.0,
-        mu=0.98,
-        updates=24000,
-        lr_anneal_start=16000,
-    ),
-    "fast_pw_mu0.98_24k_anneal16k": TrainConfig(
-        name="fast_pw_mu0.98_24k_anneal16k",
-        pointwise=True,
-        mu=0.98,
-        updates=24000,
-        lr_anneal_start=16000,
-    ),
+    "fast_pw_mu0.98_24k_anneal16k": _anneal16k("fast_pw_mu0.98_24k_anneal16k", pointwise=True),
     "tiny": TrainConfig(name="tiny", k_out=8, n_pairs=256, updates=6, val_every=3, val_points=100),
 }
 
