@@ -246,7 +246,7 @@ def test_smoke_training_on_benchmark_data(tmp_path):
 
 
 def test_cli_overrides_are_typed_and_checked():
-    from training.train import main, parse_overrides
+    from training.train import main, make_parser, parse_overrides
 
     got = parse_overrides(["k_out=64", "n_pairs=none", "mu=0.95", "name=fast_mu0.95"])
     assert got == {"k_out": 64, "n_pairs": None, "mu": 0.95, "name": "fast_mu0.95"}
@@ -259,6 +259,10 @@ def test_cli_overrides_are_typed_and_checked():
             parse_overrides([bad])
     with pytest.raises(SystemExit):  # the CLI reports it as a usage error
         main(["--config", "tiny", "--out", "x", "--set", "nope=1"])
+    with pytest.raises(SystemExit):  # so is a config the dataclass refuses
+        main(["--config", "tiny", "--out", "x", "--set", "stretch=0.1"])
+    args = make_parser().parse_args(["--set", "stretch=0.1", "--set", "stretch_copies=2", "mu=1"])
+    assert args.set == ["stretch=0.1", "stretch_copies=2", "mu=1"]
 
 
 def test_cli_resume_may_only_extend(tmp_path):
@@ -355,3 +359,69 @@ def test_init_from_starts_from_the_checkpoints_weights(tmp_path):
     assert any(not torch.equal(c[k], src[k]) for k in src)
     with pytest.raises(ValueError, match="expected the same"):
         train(replace(frozen, p=8), tmp_path / "d", items=data, progress=False)
+
+
+def test_stretch_is_a_bounded_anisotropic_scaling_about_the_centroid():
+    from training.data import stretch_vertices
+
+    v = np.random.default_rng(1).normal(size=(200, 3))
+    for seed in range(20):
+        w = stretch_vertices(v, 0.2, np.random.default_rng(seed))
+        assert np.allclose(w.mean(axis=0), v.mean(axis=0))
+        lin, *_ = np.linalg.lstsq(v - v.mean(axis=0), w - w.mean(axis=0), rcond=None)
+        sv = np.linalg.svd(lin, compute_uv=False)
+        assert np.all(sv <= 1.2 + 1e-9) and np.all(sv >= 1 / 1.2 - 1e-9)
+        assert np.allclose(lin, lin.T)  # a pure stretch: no rotation
+        assert sv.max() / sv.min() > 1.001
+    assert np.array_equal(
+        stretch_vertices(v, 0.2, np.random.default_rng(3)),
+        stretch_vertices(v, 0.2, np.random.default_rng(3)),
+    )
+    with pytest.raises(ValueError, match="stretch amount > 0"):
+        stretch_vertices(v, 0.0, np.random.default_rng(0))
+
+
+@pytest.mark.parametrize("stretch, copies", [(0.1, 0), (0.0, 2), (-0.1, 1), (0.1, -1)])
+def test_stretch_config_is_validated(stretch, copies):
+    with pytest.raises(ValueError, match="stretch > 0 with stretch_copies >= 1"):
+        TrainConfig(stretch=stretch, stretch_copies=copies)
+
+
+def test_stretched_copies_keep_the_ground_truth_and_are_cached(tmp_path):
+    from training.data import stretched_items
+
+    items = _synthetic_items(2, 20)
+    settings = SpectralSettings(k=20)
+    cache = tmp_path / "cache"
+    copies = stretched_items(items, 2, 0.15, settings, cache_dir=cache, progress=False)
+    assert [c.ref.name for c in copies] == [
+        "tr_reg_000~s0", "tr_reg_000~s1", "tr_reg_001~s0", "tr_reg_001~s1"
+    ]  # fmt: skip
+    for c, src in zip(copies, [it for it in items for _ in range(2)], strict=True):
+        assert np.array_equal(c.t2v, src.t2v) and np.array_equal(c.shape.faces, src.shape.faces)
+        assert np.abs(c.shape.vertices - src.shape.vertices).max() > 1e-3
+        assert not np.array_equal(c.spectrum.evals, src.spectrum.evals)
+    files = sorted(cache.rglob("*"))
+    again = stretched_items(items, 2, 0.15, settings, cache_dir=cache, progress=False)
+    assert sorted(cache.rglob("*")) == files
+    for a, b in zip(copies, again, strict=True):
+        assert np.array_equal(a.spectrum.evecs, b.spectrum.evecs)
+
+
+def test_training_with_stretched_copies_samples_them(tmp_path):
+    cfg = named_config(
+        "tiny",
+        model="nn1",
+        spectral=SpectralSettings(k=20),
+        updates=4,
+        val_every=2,
+        stretch=0.15,
+        stretch_copies=1,
+    )
+    items = _synthetic_items(4, 20)
+    train(cfg, tmp_path / "run", items=(items[:2], items[2:]), progress=False, cache_dir=tmp_path)
+    ck = torch.load(tmp_path / "run" / "last.pt", weights_only=False)
+    assert ck["train_shapes"] == [
+        "faust/tr_reg_000", "faust/tr_reg_001", "faust/tr_reg_000~s0", "faust/tr_reg_001~s0"
+    ]  # fmt: skip
+    assert TrainConfig.from_dict(ck["config"]) == cfg

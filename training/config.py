@@ -144,6 +144,14 @@ class TrainConfig:
         ``mirror_min_dist`` from their own mirror, Euclidean, unit area), so
         that the descriptor is pushed to tell left from right.
     mirror_min_dist : float
+    stretch, stretch_copies : float, int
+        Not in the paper (0 = none, every earlier run). Augment the training
+        split with ``stretch_copies`` copies of each shape stretched along
+        three random orthogonal axes by factors in
+        [1 / (1 + stretch), 1 + stretch] (``training.data.stretch_vertices``),
+        with the source's ground truth: non-isometric variation of body
+        shape, meant for transfer to other subjects (SCAPE_r). The copies'
+        spectra are computed once and cached like the benchmark's.
     train_collections : tuple of str
         Collections whose training split is sampled (pairs come from one
         collection, or FAUST with FAUST_r through the shared template).
@@ -176,6 +184,8 @@ class TrainConfig:
     lr_anneal_to: float = 0.0
     mirror_weight: float = 0.0
     mirror_min_dist: float = 0.1
+    stretch: float = 0.0
+    stretch_copies: int = 0
     train_collections: tuple[str, ...] = ("faust",)
     val_collection: str = "faust"
     val_every: int = 250
@@ -183,6 +193,17 @@ class TrainConfig:
     seed: int = 0
     init_from: str | None = None
     name: str = "fast"
+
+    def __post_init__(self) -> None:
+        if (
+            self.stretch < 0
+            or self.stretch_copies < 0
+            or (self.stretch > 0) != (self.stretch_copies > 0)
+        ):
+            raise ValueError(
+                "expected stretch > 0 with stretch_copies >= 1, or both 0, got "
+                f"stretch={self.stretch}, stretch_copies={self.stretch_copies}"
+            )
 
     @property
     def m(self) -> int:

@@ -20,11 +20,13 @@ from __future__ import annotations
 
 import logging
 import os
-from collections.abc import Iterable, Sequence
+import zlib
+from collections.abc import Callable, Iterable, Sequence
 from concurrent.futures import ProcessPoolExecutor
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import cached_property
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -57,7 +59,7 @@ class ShapeRef:
     def subject(self) -> int | None:
         """FAUST subject index (0-based) or None."""
         if self.collection in ("faust", "faust_r"):
-            return int(self.name[-3:]) // 10
+            return int(self.name.split("~")[0][-3:]) // 10
         return None
 
 
@@ -144,8 +146,6 @@ def preprocess(
     progress: bool = True,
 ) -> None:
     """Fill the spectrum cache for every shape (skipping those already cached)."""
-    from tqdm import tqdm
-
     cache = SpectrumCache(4, cache_dir)
     todo = []
     for ref in refs:
@@ -154,14 +154,23 @@ def preprocess(
             todo.append(ref)
     log.info("%d of %d shapes need preprocessing", len(todo), len(refs))
     jobs = [(r, settings, str(cache_dir)) for r in todo]
-    bar = tqdm(total=len(jobs), desc="preprocess", unit="shape", disable=not progress)
+    _run_jobs(_preprocess_one, jobs, "preprocess", workers, progress)
+
+
+def _run_jobs(
+    fn: Callable[[Any], object], jobs: Sequence[Any], desc: str, workers: int, progress: bool
+) -> None:
+    """``fn`` over ``jobs`` in this process or a pool, with a progress bar."""
+    from tqdm import tqdm
+
+    bar = tqdm(total=len(jobs), desc=desc, unit="shape", disable=not progress)
     if workers <= 1:
         for job in jobs:
-            _preprocess_one(job)
+            fn(job)
             bar.update()
     else:
         with ProcessPoolExecutor(workers) as pool:
-            for _ in pool.map(_preprocess_one, jobs):
+            for _ in pool.map(fn, jobs):
                 bar.update()
     bar.close()
 
@@ -200,6 +209,88 @@ def load_items(
     return items
 
 
+def stretch_vertices(
+    vertices: NDArray[np.float64], amount: float, rng: np.random.Generator
+) -> NDArray[np.float64]:
+    """Stretch a shape along three random orthogonal axes (a non-isometric
+    deformation, for augmentation).
+
+    Parameters
+    ----------
+    vertices : (N, 3) float
+    amount : float
+        The factor along each axis is ``(1 + amount) ** u`` with ``u``
+        uniform in [-1, 1], so ``amount = 0.15`` stretches or squeezes each
+        axis by up to 15%.
+    rng : numpy Generator
+
+    Returns
+    -------
+    (N, 3) float64, about the centroid, which stays put.
+    """
+    if not amount > 0:
+        raise ValueError(f"expected a stretch amount > 0, got {amount}")
+    q, r = np.linalg.qr(rng.standard_normal((3, 3)))
+    axes = q * np.sign(np.diag(r))
+    factors = (1.0 + amount) ** rng.uniform(-1.0, 1.0, 3)
+    c = vertices.mean(axis=0)
+    return np.asarray((vertices - c) @ axes @ np.diag(factors) @ axes.T + c, dtype=np.float64)
+
+
+def _stretched_shape(item: Item, copy: int, amount: float, seed: int) -> Shape:
+    tag = zlib.crc32(f"{item.ref.collection}/{item.ref.name}".encode())
+    rng = np.random.default_rng([seed, copy, tag])
+    return Shape(stretch_vertices(item.shape.vertices, amount, rng), item.shape.faces)
+
+
+def _spectrum_one(args: tuple[Shape, SpectralSettings, str]) -> None:
+    shape, settings, cache_dir = args
+    _ = SpectralShape(shape, settings, SpectrumCache(2, cache_dir)).spectrum
+
+
+def stretched_items(
+    items: Sequence[Item],
+    copies: int,
+    amount: float,
+    settings: SpectralSettings,
+    *,
+    seed: int = 0,
+    cache_dir: Path = CACHE_DIR,
+    workers: int = 1,
+    progress: bool = True,
+) -> list[Item]:
+    """``copies`` stretched copies of each shape (:func:`stretch_vertices`),
+    with the source's ground truth, their spectra cached like the benchmark's.
+
+    A copy is named ``<name>~s<copy>``; its deformation depends only on the
+    source's name, the copy index and ``seed``, so a rerun hits the cache.
+    """
+    if copies < 1:
+        raise ValueError(f"expected copies >= 1, got {copies}")
+    cache = SpectrumCache(4, cache_dir)
+    copied = [(it, c, _stretched_shape(it, c, amount, seed)) for it in items for c in range(copies)]
+    todo = [
+        (shape, settings, str(cache_dir))
+        for _, _, shape in copied
+        if SpectralShape(shape, settings).key not in cache
+    ]
+    _run_jobs(_spectrum_one, todo, "stretch", workers, progress)
+    out = []
+    for src, c, shape in copied:
+        sshape = SpectralShape(shape, settings, cache)
+        out.append(
+            Item(
+                ref=replace(src.ref, name=f"{src.ref.name}~s{c}"),
+                shape=sshape.shape,
+                spectrum=sshape.spectrum,
+                geovec=sshape.geometry_vectors,
+                t2v=src.t2v,
+                t2v_sym=src.t2v_sym,
+            )
+        )
+    return out
+
+
 def correspondence(a: Item, b: Item) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
     """Positive pairs ``(vertices of a, vertices of b)`` between two shapes.
 
@@ -230,10 +321,6 @@ def main() -> None:
     preprocess(refs, SpectralSettings(k=args.k), args.cache, workers=args.workers)
 
 
-if __name__ == "__main__":
-    main()
-
-
 def faust_template_mirror(data_dir: Path = DATA_DIR) -> NDArray[np.int64]:
     """Mirrored ground truth on the FAUST registrations, per template point.
 
@@ -258,3 +345,7 @@ def faust_template_mirror(data_dir: Path = DATA_DIR) -> NDArray[np.int64]:
     scale = s.sum() / np.sum((x - mx) ** 2)
     mapped = (rem[sym] - mx) @ rot * scale + my
     return cKDTree(reg).query(mapped)[1].astype(np.int64)
+
+
+if __name__ == "__main__":
+    main()

@@ -35,7 +35,7 @@ import torch
 from scipy.spatial import cKDTree
 
 from training.config import NAMED_CONFIGS, TrainConfig, named_config
-from training.data import CACHE_DIR, Item, correspondence, load_items, split
+from training.data import CACHE_DIR, Item, correspondence, load_items, split, stretched_items
 from training.models import build_model
 
 log = logging.getLogger(__name__)
@@ -214,6 +214,18 @@ def train(
     else:
         train_items, val_items = items
         train_refs, val_refs = [it.ref for it in train_items], [it.ref for it in val_items]
+    if cfg.stretch_copies:
+        train_items = train_items + stretched_items(
+            train_items,
+            cfg.stretch_copies,
+            cfg.stretch,
+            cfg.spectral,
+            seed=cfg.seed,
+            cache_dir=cache_dir,
+            workers=threads or 1,
+            progress=progress,
+        )
+        train_refs = [it.ref for it in train_items]
     log.info(
         "loaded %d train and %d val shapes in %.1fs",
         len(train_items),
@@ -401,7 +413,8 @@ def parse_overrides(specs: list[str]) -> dict[str, Any]:
     return out
 
 
-def main(argv: list[str] | None = None) -> None:
+def make_parser() -> argparse.ArgumentParser:
+    """The training CLI's arguments (``--set`` may be repeated)."""
     parser = argparse.ArgumentParser(
         description=__doc__, formatter_class=argparse.RawTextHelpFormatter
     )
@@ -418,10 +431,16 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument(
         "--set",
         nargs="+",
+        action="extend",
         default=[],
         metavar="FIELD=VALUE",
         help="override TrainConfig fields, e.g. --set k_out=64 window_sigma=200",
     )
+    return parser
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = make_parser()
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(message)s")
     try:
@@ -455,7 +474,10 @@ def main(argv: list[str] | None = None) -> None:
         if args.seed is not None:
             overrides["seed"] = args.seed
         overrides.update(set_fields)
-        cfg = named_config(args.config, **overrides)
+        try:
+            cfg = named_config(args.config, **overrides)
+        except ValueError as exc:
+            parser.error(str(exc))
         if args.out is None:
             parser.error("--out is required unless --resume is given")
         out = args.out
