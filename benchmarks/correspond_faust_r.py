@@ -1,12 +1,13 @@
-"""``/correspond`` quality on FAUST_r test pairs: ``nn`` against ``fmap``.
+"""``/correspond`` quality on FAUST_r (or SCAPE_r) test pairs: ``nn`` against ``fmap``.
 
 Runs the code path of the route (registry model -> descriptors -> ``lscnn.fmap``)
-on all 190 pairs of the 20 FAUST_r test shapes, 1000 fixed template points per
-pair, heat-method geodesic errors on the unit-area target (units of
+on all 190 pairs of the 20 FAUST_r (``--test scape_r``: SCAPE_r) test shapes, 1000
+fixed template points per pair, heat-method geodesic errors on the unit-area target (units of
 sqrt(area)), and the share of left/right flips (error > 0.05 but within 0.05
-of the mirrored ground truth). Writes ``benchmarks/results/correspond_faust_r.json``.
+of the mirrored ground truth). Writes ``benchmarks/results/correspond_<test>.json``.
+The models come from the registry (``LSCNN_MODEL_DIR`` picks another folder).
 
-    python benchmarks/correspond_faust_r.py [--models lscnn2 wks] [--pairs 190]
+    python benchmarks/correspond_faust_r.py [--models lscnn2 wks] [--pairs 190] [--test scape_r]
 """
 
 from __future__ import annotations
@@ -34,12 +35,12 @@ def main() -> None:
     parser.add_argument("--models", nargs="+", default=["lscnn2", "wks"])
     parser.add_argument("--pairs", type=int, default=190)
     parser.add_argument("--points", type=int, default=1000)
-    parser.add_argument(
-        "--out", type=Path, default=ROOT / "benchmarks/results/correspond_faust_r.json"
-    )
+    parser.add_argument("--test", choices=["faust_r", "scape_r"], default="faust_r")
+    parser.add_argument("--out", type=Path, default=None, help="default: correspond_<test>.json")
     args = parser.parse_args()
+    out = args.out or ROOT / f"benchmarks/results/correspond_{args.test}.json"
     registry = ModelRegistry.discover()
-    items = load_items(split("faust_r", "test"), registry.get(args.models[0]).settings)
+    items = load_items(split(args.test, "test"), registry.get(args.models[0]).settings)
     rng = np.random.default_rng(0)
     pts = np.sort(rng.choice(items[0].t2v.shape[0], size=args.points, replace=False))
     geo = [geodesics_from(it, it.t2v[pts]) for it in items]
@@ -89,12 +90,22 @@ def main() -> None:
             print(name, method, {k: round(v, 4) for k, v in results[f"{name}/{method}"].items()})
     report = {
         "command": "python benchmarks/correspond_faust_r.py "
-        + " ".join(["--models", *args.models, "--pairs", str(args.pairs)]),
-        "protocol": "FAUST_r test, all pairs (i<j) of shapes 080-099, 1000 fixed template "
-        "points, heat-method geodesics on unit-area targets",
+        + " ".join(["--models", *args.models, "--pairs", str(args.pairs)])
+        + ("" if args.test == "faust_r" else f" --test {args.test}")
+        + ("" if args.out is None else f" --out {args.out}"),
+        "protocol": f"{args.test} test, all pairs (i<j) of the 20 test shapes, 1000 fixed "
+        "template points, heat-method geodesics on unit-area targets",
+        "models": {
+            name: {
+                k: v
+                for k, v in registry.get(name).info()["metadata"].items()
+                if k in ("weights_sha256", "config", "k_used")
+            }
+            for name in args.models
+        },
         "results": results,
     }
-    args.out.write_text(json.dumps(report, indent=2))
+    out.write_text(json.dumps(report, indent=2))
 
 
 if __name__ == "__main__":

@@ -66,7 +66,7 @@ def rows() -> list[tuple[str, str, str, str]]:
                     )
                 )
     acc = RESULTS / "eigen_accuracy" / "sliced-eigensolver__faust.json"
-    ref = RESULTS / "eval" / "faust_faust_r-trained__faust.json"
+    ref = RESULTS / "eigen_accuracy" / "arpack__faust.json"
     if acc.exists() and ref.exists():
         a = json.loads(acc.read_text())["results"]["lscnn2"]["acc_r005"]
         b = json.loads(ref.read_text())["results"]["lscnn2"]["acc_r005"]
@@ -75,7 +75,13 @@ def rows() -> list[tuple[str, str, str, str]]:
                 "LSCNN2 FAUST test acc@0.05 unchanged within 1 point",
                 f"{a:.4f} with the new solver vs {b:.4f} (ARPACK)",
                 _ok(abs(a - b) <= 0.01),
-                json.loads(acc.read_text())["command"],
+                "; ".join(
+                    [
+                        "python -m training.data --collections faust --split test "
+                        "--cache .cache/spectra-arpack --eigensolver arpack",
+                        *(json.loads(f.read_text())["command"] for f in (ref, acc)),
+                    ]
+                ),
             )
         )
     lat = _load("service_latency")

@@ -181,25 +181,37 @@ def compute_spectrum(
 
 
 def compute_validated(
-    shape: Shape, st: SpectralSettings, key: str, *, executor: Executor | None = None
+    shape: Shape,
+    st: SpectralSettings,
+    key: str,
+    *,
+    executor: Executor | None = None,
+    method: str = "auto",
 ) -> Spectrum:
     """:func:`compute_spectrum` for a validated shape and its content hash ``key``.
 
     A plain module-level function, so that it can run in another process
     (``SpectralShape(..., compute=...)`` hands it to a process pool).
     ``executor`` solves the eigensolver's slices (the result does not depend
-    on it; see :func:`lscnn.eigen.eigenbasis`).
+    on it; see :func:`lscnn.eigen.eigenbasis`). ``method`` picks the
+    eigensolver (:func:`lscnn.eigen.eigenbasis`; "arpack" for reference runs).
     """
-    return _compute(shape, st, key, executor)
+    return _compute(shape, st, key, executor, method)
 
 
 def _compute(
-    shape: Shape, st: SpectralSettings, key: str, executor: Executor | None = None
+    shape: Shape,
+    st: SpectralSettings,
+    key: str,
+    executor: Executor | None = None,
+    method: str = "auto",
 ) -> Spectrum:
     w, mass, used = laplacian(shape, st.operator, n_neighbors=st.n_neighbors)
     c = normalization_factor(shape, mass, st.normalization)
     # stored in float32: orthonormality beyond its precision would be lost anyway
-    evals, evecs = eigenbasis(w, mass * c, st.k, orthonormal_tol=1e-7, executor=executor)
+    evals, evecs = eigenbasis(
+        w, mass * c, st.k, orthonormal_tol=1e-7, executor=executor, method=method
+    )
     mass32 = (mass * c).astype(np.float32)
     evals32 = evals.astype(np.float32)
     tiny = np.finfo(np.float32).tiny

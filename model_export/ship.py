@@ -54,11 +54,19 @@ def card(name: str, train_set: str, m: OnnxDescriptor) -> str:
     meta = m.metadata
     cfg = meta["config"]
     val = meta.get("validation", {})
+    train_shapes = meta["training_data"]["train_shapes"]
+    sources = [s for s in train_shapes if "~" not in s]
+    augmented = (
+        f" and {len(train_shapes) - len(sources)} copies of them stretched by up to "
+        f"{100 * cfg['stretch']:g}% along random axes, an augmentation not in the paper"
+        if cfg.get("stretch_copies")
+        else ""
+    )
     lines = [
         f"## `{name}` ({m.kind}, Q = {m.dim})",
         "",
         f"* Trained on: {', '.join(cfg['train_collections'])} training split "
-        f"({len(meta['training_data']['train_shapes'])} shapes), validation split of "
+        f"({len(sources)} shapes{augmented}), validation split of "
         f"{cfg['val_collection']} ({len(meta['training_data']['val_shapes'])} shapes), "
         f"checkpoint selected at update {val.get('step')} of {cfg['updates']} "
         f"(validation score {val.get('val_acc_r005_euclid', float('nan')):.3f}).",

@@ -28,10 +28,21 @@ Named configurations (``NAMED_CONFIGS``):
     rate falling along a half cosine from 1 at update 24000 to 0 at 36000.
     On 2 threads alone an LSCNN2 update (with validation) takes 0.071 s: 43
     minutes a run (75 minutes on one core beside another run). The config of
-    the shipped LSCNN2, LSCNN1 and NN1, each picked on validation: LSCNN2
+    the shipped LSCNN1 and NN1 and of the LSCNN2 shipped before
+    ``fast_stretch0.15x2_mu0.98_36k_anneal24k``, each picked on validation: LSCNN2
     0.606 at update 30000 (constant lr to 36000: 0.602; annealing from
     36000 to 44000 instead: 0.602, from before the annealing), LSCNN1 0.573
     (24000 updates: 0.570), NN1 0.562 (0.558).
+``fast_stretch0.15x2_mu0.98_36k_anneal24k``
+    ``fast_mu0.98_36k_anneal24k`` on an augmented training split (not in
+    the paper; the model is the paper's): two copies of every training shape
+    stretched along three random orthogonal axes by up to 15%
+    (``stretch``), 210 + 210 shapes from 70 + 70, with the sources' ground
+    truth; the 280 extra spectra take 7 minutes once. LSCNN2, 46 minutes on
+    2 threads: training-time validation 0.600 (0.606 without), but on the
+    full protocol of all three validation splits it is ahead (FAUST val
+    0.555 vs 0.540, FAUST_r val 0.531 vs 0.512, SCAPE_r val 0.424 vs 0.404),
+    and runs are compared on those (benchmarks/results/experiments/).
 ``fast_p32_mu0.98_24k_anneal16k``
     P = 32 channels (twice the WFT work: 0.12 s per update on 2 threads, 53
     minutes a run), μ = 0.98, 24000 updates, the learning rate annealed from
@@ -245,6 +256,14 @@ NAMED_CONFIGS: dict[str, TrainConfig] = {
     "fast_mu0.98_24k": TrainConfig(name="fast_mu0.98_24k", mu=0.98, updates=24000),
     "fast_mu0.98_36k_anneal24k": TrainConfig(
         name="fast_mu0.98_36k_anneal24k", mu=0.98, updates=36000, lr_anneal_start=24000
+    ),
+    "fast_stretch0.15x2_mu0.98_36k_anneal24k": TrainConfig(
+        name="fast_stretch0.15x2_mu0.98_36k_anneal24k",
+        mu=0.98,
+        updates=36000,
+        lr_anneal_start=24000,
+        stretch=0.15,
+        stretch_copies=2,
     ),
     "fast_p32_mu0.98_24k_anneal16k": _anneal16k("fast_p32_mu0.98_24k_anneal16k", p=32),
     "fast_s1600_mu0.98_24k_anneal16k": _anneal16k(

@@ -24,7 +24,7 @@ import zlib
 from collections.abc import Callable, Iterable, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, replace
-from functools import cached_property
+from functools import cached_property, partial
 from pathlib import Path
 from typing import Any
 
@@ -34,7 +34,13 @@ from numpy.typing import NDArray
 from lscnn.groundtruth import read_vts
 from lscnn.io import load_shape
 from lscnn.shape import Shape
-from lscnn.spectrum import SpectralSettings, SpectralShape, Spectrum, SpectrumCache
+from lscnn.spectrum import (
+    SpectralSettings,
+    SpectralShape,
+    Spectrum,
+    SpectrumCache,
+    compute_validated,
+)
 
 log = logging.getLogger(__name__)
 
@@ -131,9 +137,10 @@ class Item:
         return self.shape.vertices * self.spectrum.scale
 
 
-def _preprocess_one(args: tuple[ShapeRef, SpectralSettings, str]) -> str:
-    ref, settings, cache_dir = args
-    sshape = SpectralShape(load_shape(ref.path), settings, SpectrumCache(2, cache_dir))
+def _preprocess_one(args: tuple[ShapeRef, SpectralSettings, str, str]) -> str:
+    ref, settings, cache_dir, method = args
+    compute = partial(compute_validated, method=method)
+    sshape = SpectralShape(load_shape(ref.path), settings, SpectrumCache(2, cache_dir), compute)
     _ = sshape.spectrum
     return sshape.key
 
@@ -144,8 +151,12 @@ def preprocess(
     cache_dir: Path = CACHE_DIR,
     workers: int = 1,
     progress: bool = True,
+    eigensolver: str = "auto",
 ) -> None:
-    """Fill the spectrum cache for every shape (skipping those already cached)."""
+    """Fill the spectrum cache for every shape (skipping those already cached).
+
+    ``eigensolver`` = "arpack" fills a reference cache (the key does not
+    depend on the solver, so give it its own ``cache_dir``)."""
     cache = SpectrumCache(4, cache_dir)
     todo = []
     for ref in refs:
@@ -153,7 +164,7 @@ def preprocess(
         if key not in cache:
             todo.append(ref)
     log.info("%d of %d shapes need preprocessing", len(todo), len(refs))
-    jobs = [(r, settings, str(cache_dir)) for r in todo]
+    jobs = [(r, settings, str(cache_dir), eigensolver) for r in todo]
     _run_jobs(_preprocess_one, jobs, "preprocess", workers, progress)
 
 
@@ -315,10 +326,27 @@ def main() -> None:
     parser.add_argument("--k", type=int, default=300)
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--cache", type=Path, default=CACHE_DIR)
+    parser.add_argument("--split", default=None, help="train, val or test (default: all)")
+    parser.add_argument(
+        "--eigensolver",
+        default="auto",
+        choices=["auto", "arpack"],
+        help="arpack: a reference cache for the eigensolver check (use its own --cache)",
+    )
     args = parser.parse_args()
     logging.basicConfig(level=logging.INFO)
-    refs = [r for c in args.collections for r in collection_refs(c)]
-    preprocess(refs, SpectralSettings(k=args.k), args.cache, workers=args.workers)
+    refs = [
+        r
+        for c in args.collections
+        for r in (collection_refs(c) if args.split is None else split(c, args.split))
+    ]
+    preprocess(
+        refs,
+        SpectralSettings(k=args.k),
+        args.cache,
+        workers=args.workers,
+        eigensolver=args.eigensolver,
+    )
 
 
 def faust_template_mirror(data_dir: Path = DATA_DIR) -> NDArray[np.int64]:

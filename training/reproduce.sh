@@ -17,8 +17,9 @@ t() {  # train SET MODEL [collections...]
 }
 (
   t faust lscnn2 faust
-  # the shipped LSCNN2: 75 min beside the other lane (43 min alone with --threads 2)
-  CONFIG=fast_mu0.98_36k_anneal24k t faust_faust_r lscnn2 faust faust_r
+  # the shipped LSCNN2, on stretched copies too: 46 min alone with --threads 2, plus
+  # 7 min for the copies' spectra (the unaugmented fast_mu0.98_36k_anneal24k: 43 min)
+  CONFIG=fast_stretch0.15x2_mu0.98_36k_anneal24k t faust_faust_r lscnn2 faust faust_r
   CONFIG=fast_mu0.98_24k t scape_r lscnn2 scape_r  # 43 min
 ) &
 (
