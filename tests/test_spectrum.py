@@ -112,3 +112,20 @@ def test_out_of_range_scales_are_refused(scale, error):
     s = bumpy(1)
     with pytest.raises(ShapeError, match=error):
         SpectralShape(Shape(s.vertices * scale, s.faces), ST)
+
+
+def test_compute_validated_takes_the_eigensolver_the_caller_names():
+    """The reference (ARPACK) path of ``training.data --eigensolver arpack`` gives the same
+    spectrum as the default solver, and a bad name is refused."""
+    from lscnn.shape import validate_shape
+    from lscnn.spectrum import compute_validated, content_hash
+
+    st = SpectralSettings(k=30)
+    sh = bumpy(3)
+    shape = validate_shape(sh.vertices, sh.faces, k=st.k)
+    key = content_hash(shape, st)
+    auto = compute_validated(shape, st, key)
+    ref = compute_validated(shape, st, key, method="arpack")
+    np.testing.assert_allclose(ref.evals, auto.evals, rtol=1e-5, atol=1e-4)
+    with pytest.raises(ValueError, match="expected method in"):
+        compute_validated(shape, st, key, method="lapack")
