@@ -137,12 +137,11 @@ class Item:
         return self.shape.vertices * self.spectrum.scale
 
 
-def _preprocess_one(args: tuple[ShapeRef, SpectralSettings, str, str]) -> str:
-    ref, settings, cache_dir, method = args
+def _spectrum_one(args: tuple[Shape, SpectralSettings, str, str]) -> None:
+    """Compute one shape's spectrum into the cache at ``cache_dir`` (a pool job)."""
+    shape, settings, cache_dir, method = args
     compute = partial(compute_validated, method=method)
-    sshape = SpectralShape(load_shape(ref.path), settings, SpectrumCache(2, cache_dir), compute)
-    _ = sshape.spectrum
-    return sshape.key
+    _ = SpectralShape(shape, settings, SpectrumCache(2, cache_dir), compute).spectrum
 
 
 def preprocess(
@@ -158,14 +157,14 @@ def preprocess(
     ``eigensolver`` = "arpack" fills a reference cache (the key does not
     depend on the solver, so give it its own ``cache_dir``)."""
     cache = SpectrumCache(4, cache_dir)
-    todo = []
-    for ref in refs:
-        key = SpectralShape(load_shape(ref.path), settings).key
-        if key not in cache:
-            todo.append(ref)
-    log.info("%d of %d shapes need preprocessing", len(todo), len(refs))
-    jobs = [(r, settings, str(cache_dir), eigensolver) for r in todo]
-    _run_jobs(_preprocess_one, jobs, "preprocess", workers, progress)
+    shapes = (load_shape(ref.path) for ref in refs)
+    jobs = [
+        (shape, settings, str(cache_dir), eigensolver)
+        for shape in shapes
+        if SpectralShape(shape, settings).key not in cache
+    ]
+    log.info("%d of %d shapes need preprocessing", len(jobs), len(refs))
+    _run_jobs(_spectrum_one, jobs, "preprocess", workers, progress)
 
 
 def _run_jobs(
@@ -254,11 +253,6 @@ def _stretched_shape(item: Item, copy: int, amount: float, seed: int) -> Shape:
     return Shape(stretch_vertices(item.shape.vertices, amount, rng), item.shape.faces)
 
 
-def _spectrum_one(args: tuple[Shape, SpectralSettings, str]) -> None:
-    shape, settings, cache_dir = args
-    _ = SpectralShape(shape, settings, SpectrumCache(2, cache_dir)).spectrum
-
-
 def stretched_items(
     items: Sequence[Item],
     copies: int,
@@ -281,7 +275,7 @@ def stretched_items(
     cache = SpectrumCache(4, cache_dir)
     copied = [(it, c, _stretched_shape(it, c, amount, seed)) for it in items for c in range(copies)]
     todo = [
-        (shape, settings, str(cache_dir))
+        (shape, settings, str(cache_dir), "auto")
         for _, _, shape in copied
         if SpectralShape(shape, settings).key not in cache
     ]
@@ -326,7 +320,9 @@ def main() -> None:
     parser.add_argument("--k", type=int, default=300)
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--cache", type=Path, default=CACHE_DIR)
-    parser.add_argument("--split", default=None, help="train, val or test (default: all)")
+    parser.add_argument(
+        "--split", default=None, choices=["train", "val", "test"], help="default: all shapes"
+    )
     parser.add_argument(
         "--eigensolver",
         default="auto",
