@@ -28,7 +28,7 @@ Named configurations (``NAMED_CONFIGS``):
     rate falling along a half cosine from 1 at update 24000 to 0 at 36000.
     On 2 threads alone an LSCNN2 update (with validation) takes 0.071 s: 43
     minutes a run (75 minutes on one core beside another run). The config of
-    the shipped NN1 and of the LSCNN2 and LSCNN1 shipped before
+    the LSCNN2, LSCNN1 and NN1 shipped before
     ``fast_stretch0.15x2_mu0.98_36k_anneal24k``, each picked on validation: LSCNN2
     0.606 at update 30000 (constant lr to 36000: 0.602; annealing from
     36000 to 44000 instead: 0.602, from before the annealing), LSCNN1 0.573
@@ -44,8 +44,10 @@ Named configurations (``NAMED_CONFIGS``):
     0.555 vs 0.540, FAUST_r val 0.531 vs 0.512, SCAPE_r val 0.424 vs 0.404),
     and runs are compared on those. LSCNN1, 58 min on 2 threads (partly
     beside other work): 0.592 (0.573 without), and ahead on all three
-    splits (0.523 vs 0.500, 0.492 vs 0.472, 0.395 vs 0.366). The config of
-    the shipped LSCNN2 and LSCNN1 (benchmarks/results/experiments/).
+    splits (0.523 vs 0.500, 0.492 vs 0.472, 0.395 vs 0.366). NN1: 0.570
+    (0.562 without), ahead on all three (on SCAPE_r val by 0.001). The
+    config of the shipped LSCNN2, LSCNN1 and NN1; OSD with it lost (0.501
+    against 0.511) (benchmarks/results/experiments/).
 ``fast_p32_mu0.98_24k_anneal16k``
     P = 32 channels (twice the WFT work: 0.12 s per update on 2 threads, 53
     minutes a run), μ = 0.98, 24000 updates, the learning rate annealed from

@@ -27,7 +27,7 @@ t() {  # train SET MODEL [collections...]
   # each shipped model's config is the one with its best validation score
   CONFIG=fast_stretch0.15x2_mu0.98_36k_anneal24k t faust_faust_r lscnn1 faust faust_r  # 58 min on 2 threads
   CONFIG=fast_mu0.98_24k t faust_faust_r osd faust faust_r
-  CONFIG=fast_mu0.98_36k_anneal24k t faust_faust_r nn1 faust faust_r
+  CONFIG=fast_stretch0.15x2_mu0.98_36k_anneal24k t faust_faust_r nn1 faust faust_r
   t scape_r lscnn1 scape_r; t scape_r osd scape_r; t scape_r nn1 scape_r
 ) &
 wait
