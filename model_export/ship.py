@@ -54,19 +54,20 @@ def card(name: str, train_set: str, m: OnnxDescriptor) -> str:
     meta = m.metadata
     cfg = meta["config"]
     val = meta.get("validation", {})
-    train_shapes = meta["training_data"]["train_shapes"]
-    sources = [s for s in train_shapes if "~" not in s]
+    n_train = len(meta["training_data"]["train_shapes"])
+    copies = cfg.get("stretch_copies", 0)  # train_shapes: the sources, then `copies` per source
+    sources = n_train // (1 + copies)
     augmented = (
-        f" and {len(train_shapes) - len(sources)} copies of them stretched by up to "
+        f" and {n_train - sources} copies of them stretched by up to "
         f"{100 * cfg['stretch']:g}% along random axes, an augmentation not in the paper"
-        if cfg.get("stretch_copies")
+        if copies
         else ""
     )
     lines = [
         f"## `{name}` ({m.kind}, Q = {m.dim})",
         "",
         f"* Trained on: {', '.join(cfg['train_collections'])} training split "
-        f"({len(sources)} shapes{augmented}), validation split of "
+        f"({sources} shapes{augmented}), validation split of "
         f"{cfg['val_collection']} ({len(meta['training_data']['val_shapes'])} shapes), "
         f"checkpoint selected at update {val.get('step')} of {cfg['updates']} "
         f"(validation score {val.get('val_acc_r005_euclid', float('nan')):.3f}).",

@@ -273,16 +273,19 @@ def stretched_items(
     if copies < 1:
         raise ValueError(f"expected copies >= 1, got {copies}")
     cache = SpectrumCache(4, cache_dir)
-    copied = [(it, c, _stretched_shape(it, c, amount, seed)) for it in items for c in range(copies)]
+    copied = [
+        (it, c, SpectralShape(_stretched_shape(it, c, amount, seed), settings, cache))
+        for it in items
+        for c in range(copies)
+    ]
     todo = [
-        (shape, settings, str(cache_dir), "auto")
-        for _, _, shape in copied
-        if SpectralShape(shape, settings).key not in cache
+        (sshape.shape, settings, str(cache_dir), "auto")
+        for _, _, sshape in copied
+        if sshape.key not in cache
     ]
     _run_jobs(_spectrum_one, todo, "stretch", workers, progress)
     out = []
-    for src, c, shape in copied:
-        sshape = SpectralShape(shape, settings, cache)
+    for src, c, sshape in copied:
         out.append(
             Item(
                 ref=replace(src.ref, name=f"{src.ref.name}~s{c}"),
