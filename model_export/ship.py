@@ -63,6 +63,11 @@ def card(name: str, train_set: str, m: OnnxDescriptor) -> str:
         if copies
         else ""
     )
+    sigma = f"\u03c3 = {cfg['window_sigma']:g}"  # the window width of TrainConfig
+    window = {
+        "lscnn1": f", fixed Gaussian window {sigma}",
+        "lscnn2": f", learned windows starting as Gaussians of {sigma}",
+    }.get(m.kind, "")
     lines = [
         f"## `{name}` ({m.kind}, Q = {m.dim})",
         "",
@@ -72,10 +77,11 @@ def card(name: str, train_set: str, m: OnnxDescriptor) -> str:
         f"checkpoint selected at update {val.get('step')} of {cfg['updates']} "
         f"(validation score {val.get('val_acc_r005_euclid', float('nan')):.3f}).",
         f"* Config `{cfg['name']}`: K = {cfg['spectral']['k']}, M = {cfg['spectral']['bspline_m']}"
-        f" on {cfg['spectral']['bspline_interval']}, P = {cfg['p']}, K_out = {cfg['k_out']}, "
-        f"μ = {cfg['mu']}, margin = {cfg['margin']}, Adadelta{_schedule(cfg)}; the selected "
-        f"checkpoint was reached after {(meta['training'].get('wall_clock_s') or 0) / 60:.1f} "
-        "min of training (threads and full-run times: benchmarks/results/training/).",
+        f" on {cfg['spectral']['bspline_interval']}, P = {cfg['p']}, K_out = {cfg['k_out']}"
+        f"{window}, μ = {cfg['mu']}, margin = {cfg['margin']}, Adadelta{_schedule(cfg)}; "
+        "the selected checkpoint was reached after "
+        f"{(meta['training'].get('wall_clock_s') or 0) / 60:.1f} min of training "
+        "(threads and full-run times: benchmarks/results/training/).",
         f"* Terms: {meta['training_data']['terms']}. The weights derive from these data: "
         "research use only.",
         f"* Weights SHA-256 `{meta['weights_sha256'][:16]}…`, lscnn {meta['lscnn_version']}.",

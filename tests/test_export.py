@@ -13,7 +13,8 @@ onnx = pytest.importorskip("onnx")
 from lscnn.descriptors import geometry_vectors  # noqa: E402
 from lscnn.registry import ModelRegistry, OnnxDescriptor  # noqa: E402
 from lscnn.spectrum import SpectralSettings, SpectralShape  # noqa: E402
-from model_export.export import export  # noqa: E402
+from model_export.export import ROOT, export  # noqa: E402
+from model_export.ship import MODELS, card  # noqa: E402
 from training.config import named_config  # noqa: E402
 from training.models import build_model  # noqa: E402
 
@@ -125,3 +126,20 @@ def test_registry_refuses_broken_and_mismatched_files(exported, tmp_path, caplog
     assert reg.default == "nn1"
     with pytest.raises(ValueError, match="expected a model in"):
         reg.get("nope")
+
+
+def test_model_cards_match_the_shipped_models():
+    """models/README.md is what model_export.ship writes from the shipped ONNX files'
+    metadata, and each LSCNN card names the window its config trained with."""
+    readme = (ROOT / "models" / "README.md").read_text()
+    for name in MODELS:
+        m = OnnxDescriptor(ROOT / "models" / f"{name}.onnx")
+        text = card(name, "faust_faust_r", m)
+        assert text in readme, f"models/README.md is stale for {name}: rerun model_export.ship"
+        sigma = m.metadata["config"]["window_sigma"]
+        if m.kind == "lscnn1":
+            assert f"fixed Gaussian window \u03c3 = {sigma:g}" in text
+        elif m.kind == "lscnn2":
+            assert f"starting as Gaussians of \u03c3 = {sigma:g}" in text
+        else:
+            assert "\u03c3 =" not in text.split("* Terms")[0]

@@ -45,9 +45,21 @@ Named configurations (``NAMED_CONFIGS``):
     and runs are compared on those. LSCNN1, 58 min on 2 threads (partly
     beside other work): 0.592 (0.573 without), and ahead on all three
     splits (0.523 vs 0.500, 0.492 vs 0.472, 0.395 vs 0.366). NN1: 0.570
-    (0.562 without), ahead on all three (on SCAPE_r val by 0.001). The
-    config of the shipped LSCNN2, LSCNN1 and NN1; OSD with it lost (0.501
-    against 0.511) (benchmarks/results/experiments/).
+    (0.562 without), ahead on all three (on SCAPE_r val by 0.001). OSD
+    with it lost (0.501 against 0.511) (benchmarks/results/experiments/).
+    The config of the
+    shipped NN1; the LSCNN2 and LSCNN1 trained with it were shipped until
+    ``fast_stretch0.15x2_s1600_mu0.98_36k_anneal24k``.
+``fast_stretch0.15x2_s1600_mu0.98_36k_anneal24k``
+    The same with the four times wider spectral window of
+    ``fast_s1600_mu0.98_24k_anneal16k``, σ = 1600 (LSCNN1's fixed window,
+    LSCNN2's initial one; near the all-pass limit of the K = 300 basis).
+    75 minutes on one core each, LSCNN1 and LSCNN2 side by side.
+    Training-time validation LSCNN2 0.596 (σ = 400: 0.600), LSCNN1 0.581
+    (0.592); on the mean acc@0.05 of the three validation splits both are
+    ahead (LSCNN2 0.513 vs 0.503, LSCNN1 0.475 vs 0.470), with CMC@1 up on
+    every split. The config of the shipped LSCNN2 and LSCNN1
+    (benchmarks/results/experiments/).
 ``fast_p32_mu0.98_24k_anneal16k``
     P = 32 channels (twice the WFT work: 0.12 s per update on 2 threads, 53
     minutes a run), μ = 0.98, 24000 updates, the learning rate annealed from
@@ -269,6 +281,15 @@ NAMED_CONFIGS: dict[str, TrainConfig] = {
         lr_anneal_start=24000,
         stretch=0.15,
         stretch_copies=2,
+    ),
+    "fast_stretch0.15x2_s1600_mu0.98_36k_anneal24k": TrainConfig(
+        name="fast_stretch0.15x2_s1600_mu0.98_36k_anneal24k",
+        mu=0.98,
+        updates=36000,
+        lr_anneal_start=24000,
+        stretch=0.15,
+        stretch_copies=2,
+        window_sigma=1600.0,
     ),
     "fast_p32_mu0.98_24k_anneal16k": _anneal16k("fast_p32_mu0.98_24k_anneal16k", p=32),
     "fast_s1600_mu0.98_24k_anneal16k": _anneal16k(

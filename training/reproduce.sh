@@ -17,15 +17,16 @@ t() {  # train SET MODEL [collections...]
 }
 (
   t faust lscnn2 faust
-  # the shipped LSCNN2, on stretched copies too: 46 min alone with --threads 2, plus
-  # 7 min for the copies' spectra (the unaugmented fast_mu0.98_36k_anneal24k: 43 min)
-  CONFIG=fast_stretch0.15x2_mu0.98_36k_anneal24k t faust_faust_r lscnn2 faust faust_r
+  # the shipped LSCNN2, on stretched copies too, window σ = 1600 at the start: 75 min on one
+  # core beside the LSCNN1 run below (about 46 min alone on 2 threads), plus 7 min once for
+  # the copies' spectra
+  CONFIG=fast_stretch0.15x2_s1600_mu0.98_36k_anneal24k t faust_faust_r lscnn2 faust faust_r
   CONFIG=fast_mu0.98_24k t scape_r lscnn2 scape_r  # 43 min
 ) &
 (
   t faust lscnn1 faust; t faust osd faust; t faust nn1 faust
   # each shipped model's config is the one with its best validation score
-  CONFIG=fast_stretch0.15x2_mu0.98_36k_anneal24k t faust_faust_r lscnn1 faust faust_r  # 58 min on 2 threads
+  CONFIG=fast_stretch0.15x2_s1600_mu0.98_36k_anneal24k t faust_faust_r lscnn1 faust faust_r  # 75 min, one core
   CONFIG=fast_mu0.98_24k t faust_faust_r osd faust faust_r
   CONFIG=fast_stretch0.15x2_mu0.98_36k_anneal24k t faust_faust_r nn1 faust faust_r
   t scape_r lscnn1 scape_r; t scape_r osd scape_r; t scape_r nn1 scape_r
