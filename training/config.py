@@ -58,8 +58,13 @@ Named configurations (``NAMED_CONFIGS``):
     Training-time validation LSCNN2 0.596 (σ = 400: 0.600), LSCNN1 0.581
     (0.592); on the mean acc@0.05 of the three validation splits both are
     ahead (LSCNN2 0.513 vs 0.503, LSCNN1 0.475 vs 0.470), with CMC@1 up on
-    every split. The config of the shipped LSCNN2 and LSCNN1
-    (benchmarks/results/experiments/).
+    every split. The config of the shipped LSCNN2 (benchmarks/results/experiments/).
+``fast_stretch0.15x2_allpass_mu0.98_36k_anneal24k``
+    The same with a flat (all-pass) window, σ = 100000 over eigenvalues
+    below 4500: the paper's Case II, the narrowest atom of the K = 300
+    basis. LSCNN1: validation mean over the three splits 0.487 against
+    0.475 for σ = 1600, ahead on each; 48 minutes on 2 threads after a
+    3500-update pilot. The config of the shipped LSCNN1.
 ``fast_p32_mu0.98_24k_anneal16k``
     P = 32 channels (twice the WFT work: 0.12 s per update on 2 threads, 53
     minutes a run), μ = 0.98, 24000 updates, the learning rate annealed from
@@ -290,6 +295,15 @@ NAMED_CONFIGS: dict[str, TrainConfig] = {
         stretch=0.15,
         stretch_copies=2,
         window_sigma=1600.0,
+    ),
+    "fast_stretch0.15x2_allpass_mu0.98_36k_anneal24k": TrainConfig(
+        name="fast_stretch0.15x2_allpass_mu0.98_36k_anneal24k",
+        mu=0.98,
+        updates=36000,
+        lr_anneal_start=24000,
+        stretch=0.15,
+        stretch_copies=2,
+        window_sigma=100000.0,
     ),
     "fast_p32_mu0.98_24k_anneal16k": _anneal16k("fast_p32_mu0.98_24k_anneal16k", p=32),
     "fast_s1600_mu0.98_24k_anneal16k": _anneal16k(
