@@ -271,6 +271,20 @@ def _anneal16k(name: str, **change: Any) -> TrainConfig:
     return TrainConfig(name=name, mu=0.98, updates=24000, lr_anneal_start=16000, **change)
 
 
+def _stretch36k(name: str, **change: Any) -> TrainConfig:
+    """μ = 0.98, 36000 updates annealed from 24000, two copies of every training
+    shape stretched by up to 15%: the schedule the stretched variants share."""
+    return TrainConfig(
+        name=name,
+        mu=0.98,
+        updates=36000,
+        lr_anneal_start=24000,
+        stretch=0.15,
+        stretch_copies=2,
+        **change,
+    )
+
+
 NAMED_CONFIGS: dict[str, TrainConfig] = {
     "paper": TrainConfig(name="paper", k_out=300, n_pairs=None, updates=25000, val_every=1000),
     "fast": TrainConfig(name="fast"),
@@ -279,31 +293,14 @@ NAMED_CONFIGS: dict[str, TrainConfig] = {
     "fast_mu0.98_36k_anneal24k": TrainConfig(
         name="fast_mu0.98_36k_anneal24k", mu=0.98, updates=36000, lr_anneal_start=24000
     ),
-    "fast_stretch0.15x2_mu0.98_36k_anneal24k": TrainConfig(
-        name="fast_stretch0.15x2_mu0.98_36k_anneal24k",
-        mu=0.98,
-        updates=36000,
-        lr_anneal_start=24000,
-        stretch=0.15,
-        stretch_copies=2,
+    "fast_stretch0.15x2_mu0.98_36k_anneal24k": _stretch36k(
+        "fast_stretch0.15x2_mu0.98_36k_anneal24k"
     ),
-    "fast_stretch0.15x2_s1600_mu0.98_36k_anneal24k": TrainConfig(
-        name="fast_stretch0.15x2_s1600_mu0.98_36k_anneal24k",
-        mu=0.98,
-        updates=36000,
-        lr_anneal_start=24000,
-        stretch=0.15,
-        stretch_copies=2,
-        window_sigma=1600.0,
+    "fast_stretch0.15x2_s1600_mu0.98_36k_anneal24k": _stretch36k(
+        "fast_stretch0.15x2_s1600_mu0.98_36k_anneal24k", window_sigma=1600.0
     ),
-    "fast_stretch0.15x2_allpass_mu0.98_36k_anneal24k": TrainConfig(
-        name="fast_stretch0.15x2_allpass_mu0.98_36k_anneal24k",
-        mu=0.98,
-        updates=36000,
-        lr_anneal_start=24000,
-        stretch=0.15,
-        stretch_copies=2,
-        window_sigma=100000.0,
+    "fast_stretch0.15x2_allpass_mu0.98_36k_anneal24k": _stretch36k(
+        "fast_stretch0.15x2_allpass_mu0.98_36k_anneal24k", window_sigma=100000.0
     ),
     "fast_p32_mu0.98_24k_anneal16k": _anneal16k("fast_p32_mu0.98_24k_anneal16k", p=32),
     "fast_s1600_mu0.98_24k_anneal16k": _anneal16k(
