@@ -47,9 +47,8 @@ Named configurations (``NAMED_CONFIGS``):
     splits (0.523 vs 0.500, 0.492 vs 0.472, 0.395 vs 0.366). NN1: 0.570
     (0.562 without), ahead on all three (on SCAPE_r val by 0.001). OSD
     with it lost (0.501 against 0.511) (benchmarks/results/experiments/).
-    The config of the
-    shipped NN1; the LSCNN2 and LSCNN1 trained with it were shipped until
-    ``fast_stretch0.15x2_s1600_mu0.98_36k_anneal24k``.
+    The config of the shipped NN1; the LSCNN2 and LSCNN1 trained with it
+    were shipped until ``fast_stretch0.15x2_s1600_mu0.98_36k_anneal24k``.
 ``fast_stretch0.15x2_s1600_mu0.98_36k_anneal24k``
     The same with the four times wider spectral window of
     ``fast_s1600_mu0.98_24k_anneal16k``, σ = 1600 (LSCNN1's fixed window,
@@ -58,7 +57,8 @@ Named configurations (``NAMED_CONFIGS``):
     Training-time validation LSCNN2 0.596 (σ = 400: 0.600), LSCNN1 0.581
     (0.592); on the mean acc@0.05 of the three validation splits both are
     ahead (LSCNN2 0.513 vs 0.503, LSCNN1 0.475 vs 0.470), with CMC@1 up on
-    every split. The config of the shipped LSCNN2 (benchmarks/results/experiments/).
+    every split. The config of the shipped LSCNN2
+    (benchmarks/results/experiments/).
 ``fast_stretch0.15x2_allpass_mu0.98_36k_anneal24k``
     The same with a flat (all-pass) window, σ = 100000 over eigenvalues
     below 4500: the paper's Case II, the narrowest atom of the K = 300
