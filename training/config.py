@@ -57,14 +57,23 @@ Named configurations (``NAMED_CONFIGS``):
     Training-time validation LSCNN2 0.596 (σ = 400: 0.600), LSCNN1 0.581
     (0.592); on the mean acc@0.05 of the three validation splits both are
     ahead (LSCNN2 0.513 vs 0.503, LSCNN1 0.475 vs 0.470), with CMC@1 up on
-    every split. The config of the shipped LSCNN2
+    every split. The config of the shipped LSCNN2 until
+    ``fast_stretch0.15x2_s1600_mu0.98_36k_anneal24k_seed1``
     (benchmarks/results/experiments/).
 ``fast_stretch0.15x2_allpass_mu0.98_36k_anneal24k``
     The same with a flat (all-pass) window, σ = 100000 over eigenvalues
     below 4500: the paper's Case II, the narrowest atom of the K = 300
     basis. LSCNN1: validation mean over the three splits 0.487 against
     0.475 for σ = 1600, ahead on each; 48 minutes on 2 threads after a
-    3500-update pilot. The config of the shipped LSCNN1.
+    3500-update pilot. The config of the shipped LSCNN1 (seed 1 of it, 86
+    minutes on one core: validation mean 0.4845, behind; not shipped).
+``fast_stretch0.15x2_s1600_mu0.98_36k_anneal24k_seed1``
+    ``fast_stretch0.15x2_s1600_mu0.98_36k_anneal24k`` with seed 1 (other
+    initial weights, shape pairs, vertex subsets and training-time
+    validation points); 89 minutes on one core beside the LSCNN1 seed 1.
+    LSCNN2: validation mean over the three splits 0.5136 against seed 0's
+    0.5126 (ahead on FAUST and FAUST_r val, behind on SCAPE_r val), so by
+    the between-runs rule the config of the shipped LSCNN2.
 ``fast_p32_mu0.98_24k_anneal16k``
     P = 32 channels (twice the WFT work: 0.12 s per update on 2 threads, 53
     minutes a run), μ = 0.98, 24000 updates, the learning rate annealed from
@@ -301,6 +310,9 @@ NAMED_CONFIGS: dict[str, TrainConfig] = {
     ),
     "fast_stretch0.15x2_allpass_mu0.98_36k_anneal24k": _stretch36k(
         "fast_stretch0.15x2_allpass_mu0.98_36k_anneal24k", window_sigma=100000.0
+    ),
+    "fast_stretch0.15x2_s1600_mu0.98_36k_anneal24k_seed1": _stretch36k(
+        "fast_stretch0.15x2_s1600_mu0.98_36k_anneal24k_seed1", window_sigma=1600.0, seed=1
     ),
     "fast_p32_mu0.98_24k_anneal16k": _anneal16k("fast_p32_mu0.98_24k_anneal16k", p=32),
     "fast_s1600_mu0.98_24k_anneal16k": _anneal16k(

@@ -17,10 +17,10 @@ t() {  # train SET MODEL [collections...]
 }
 (
   t faust lscnn2 faust
-  # the shipped LSCNN2, on stretched copies too, window σ = 1600 at the start: 75 min on one
+  # the shipped LSCNN2 (seed 1), on stretched copies too, window σ = 1600 at the start: 89 min on one
   # core beside the LSCNN1 run below (about 46 min alone on 2 threads), plus 7 min once for
   # the copies' spectra
-  CONFIG=fast_stretch0.15x2_s1600_mu0.98_36k_anneal24k t faust_faust_r lscnn2 faust faust_r
+  CONFIG=fast_stretch0.15x2_s1600_mu0.98_36k_anneal24k_seed1 t faust_faust_r lscnn2 faust faust_r
   CONFIG=fast_mu0.98_24k t scape_r lscnn2 scape_r  # 43 min
 ) &
 (
