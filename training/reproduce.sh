@@ -26,7 +26,7 @@ t() {  # train SET MODEL [collections...]
 (
   t faust lscnn1 faust; t faust osd faust; t faust nn1 faust
   # each shipped model's config is the one with its best validation score
-  CONFIG=fast_stretch0.15x2_allpass_mu0.98_36k_anneal24k t faust_faust_r lscnn1 faust faust_r  # ~75 min, one core
+  CONFIG=fast_stretch0.15x2_allpass_mu0.98_36k_anneal24k t faust_faust_r lscnn1 faust faust_r  # 86 min on one core beside the LSCNN2 run (seed 1, measured)
   CONFIG=fast_mu0.98_24k t faust_faust_r osd faust faust_r
   CONFIG=fast_stretch0.15x2_mu0.98_36k_anneal24k t faust_faust_r nn1 faust faust_r
   t scape_r lscnn1 scape_r; t scape_r osd scape_r; t scape_r nn1 scape_r
