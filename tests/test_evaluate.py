@@ -9,7 +9,7 @@ import pytest
 pytest.importorskip("torch")
 from test_training import _mirrored_items
 
-from training.evaluate import evaluate
+from training.evaluate import evaluate, protocol_pairs
 from training.symmetry import analyse
 
 
@@ -29,6 +29,14 @@ def test_exact_and_mirrored_descriptors_score_what_they_must(tmp_path):
     assert res["exact"]["pairs"] == 3
     assert res["exact"]["acc_r005"] == 1.0 and res["exact"]["cmc1"] == 1.0
     assert res["exact"]["mean_geodesic_error"] < 1e-6 and res["exact"]["flip_share"] == 0.0
+    # per-pair hits, in the order of protocol_pairs: exact hits everywhere for "exact";
+    # "mirrored" is exact on pair (1, 2) only, and its per-pair hits add up to its scores
+    assert protocol_pairs(3) == [(0, 1), (0, 2), (1, 2)]
+    assert res["exact"]["per_pair"] == {"acc_r005": [200] * 3, "cmc1": [200] * 3}
+    per = res["mirrored"]["per_pair"]
+    assert per["cmc1"][2] == 200 and per["acc_r005"][2] == 200
+    assert sum(per["acc_r005"]) / 600 == pytest.approx(res["mirrored"]["acc_r005"])
+    assert sum(per["cmc1"]) / 600 == pytest.approx(res["mirrored"]["cmc1"])
     sym = analyse(items, methods, n_points=200, geo_cache=tmp_path)
     # pairs (0, 1) and (0, 2) land on the mirror; pair (1, 2) is exact
     near = np.array([b["points"] for b in sym["methods"]["mirrored"]["bins"]])[0] / 600

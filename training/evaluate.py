@@ -127,6 +127,12 @@ def match_errors(
     return p2p, geo[rows, p2p], geo_sym[rows, p2p]
 
 
+def protocol_pairs(n_items: int) -> list[tuple[int, int]]:
+    """The protocol's pairs: every (i, j) with i < j, the template points of
+    item i matched into item j, in the order the results list them."""
+    return [(i, j) for i in range(n_items) for j in range(i + 1, n_items)]
+
+
 def protocol_geodesics(
     items: list[Item],
     rng: np.random.Generator,
@@ -170,13 +176,14 @@ def evaluate(
 
     rng = np.random.default_rng(seed)
     pts, geo, geo_sym = protocol_geodesics(items, rng, n_points, progress, geo_cache)
-    pairs = [(i, j) for i in range(len(items)) for j in range(i + 1, len(items))]
+    pairs = protocol_pairs(len(items))
     out: dict[str, dict[str, Any]] = {}
     for name, describe in methods.items():
         t0 = time.perf_counter()
         desc = [describe(it) for it in items]
         t_desc = time.perf_counter() - t0
         errs, flips, ranks, pos_d, neg_d = [], [], [], [], []
+        hits_r005, hits_cmc1 = [], []
         for i, j in tqdm(pairs, desc=name, disable=not progress):
             src = items[i].t2v[pts]
             gt = items[j].t2v[pts]
@@ -185,6 +192,8 @@ def evaluate(
             errs.append(e)
             flips.append((e > 0.05) & (es <= 0.05))
             ranks.append(match_ranks(q, desc[j], gt))
+            hits_r005.append(int(np.sum(e <= 0.05)))
+            hits_cmc1.append(int(np.sum(ranks[-1] == 0)))
             pos_d.append(np.linalg.norm(q - desc[j][gt], axis=1))
             rnd = rng.integers(0, items[j].n_vertices, size=n_points)
             neg_d.append(np.linalg.norm(q - desc[j][rnd], axis=1))
@@ -208,6 +217,9 @@ def evaluate(
             "princeton_r": PRINCETON_RADII.tolist(),
             "princeton": princeton.tolist(),
             "descriptor_seconds": t_desc,
+            # hits per pair (same order as ``pairs`` of the report), for the
+            # shape bootstrap of ``training.compare``
+            "per_pair": {"acc_r005": hits_r005, "cmc1": hits_cmc1},
         }
         log.info(
             "%s: acc@0.05 %.3f, mean err %.3f, cmc@1 %.3f, flips %.3f",
@@ -263,6 +275,8 @@ def main(argv: list[str] | None = None) -> None:
         "protocol": "NN matching of 1000 fixed template points over all test pairs; "
         "heat-method geodesics (potpourri3d) on unit-area targets (r / sqrt(area))",
         "methods": info,
+        "shapes": [it.ref.name for it in items],
+        "pairs": [list(ij) for ij in protocol_pairs(len(items))],
         "results": res,
     }
     args.out.mkdir(parents=True, exist_ok=True)

@@ -43,6 +43,7 @@ from training.evaluate import (
     match_errors,
     parse_methods,
     protocol_geodesics,
+    protocol_pairs,
 )
 from training.geodesics import GEO_CACHE
 
@@ -131,7 +132,7 @@ def analyse(
     rng = np.random.default_rng(seed)
     pts, geo, geo_sym = protocol_geodesics(items, rng, n_points, False, geo_cache)
     d_mirror = mirror_distances(pts, items, geo)
-    pairs = [(i, j) for i in range(len(items)) for j in range(i + 1, len(items))]
+    pairs = protocol_pairs(len(items))
     d_all = np.concatenate([d_mirror[j] for _, j in pairs])
     out: dict[str, Any] = {
         "pairs": len(pairs),
