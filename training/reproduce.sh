@@ -33,3 +33,7 @@ t() {  # train SET MODEL [collections...]
 ) &
 wait
 bash training/evaluate_all.sh
+# which steps of the paper's ordering the test shapes resolve (shape bootstrap)
+for test in faust faust_r scape_r; do
+  python -m training.compare "benchmarks/results/eval/faust_faust_r-trained__${test}.json"
+done
