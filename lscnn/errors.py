@@ -13,6 +13,7 @@ __all__ = [
     "EmptyShapeError",
     "FaceIndexError",
     "NonFiniteCoordinatesError",
+    "OrientationError",
     "ShapeError",
     "ShapeFormatError",
     "TooFewVerticesError",
@@ -57,3 +58,8 @@ class TooManyVerticesError(ShapeError):
 class EigensolverError(ShapeError):
     """The eigenproblem could not be solved, even after shifted retries and a
     dense fallback. In practice this means a degenerate operator."""
+
+
+class OrientationError(ShapeError):
+    """A model with orientation channels got a shape without a defined outward
+    side: a point cloud (no faces) or faces that do not wind consistently."""

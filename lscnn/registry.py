@@ -13,15 +13,20 @@ key                    value
 ``spectral``           JSON :class:`~lscnn.spectrum.SpectralSettings`: how the
                        inputs must be computed (K, operator, normalisation,
                        B-spline interval and M)
-``config``             JSON of the full training config
+``config``             JSON of the full training config; its
+                       ``orientation_scales`` S and ``orientation_smooth``
+                       (absent = 0, the paper's input) say whether the
+                       input carries orientation channels
 ``training_data``      JSON: collections, shapes, split, terms
 ``validation``         JSON: the selected checkpoint's validation metrics
 ``evaluation``         JSON: test numbers measured with the training evaluator
 ``weights_sha256``     hash of the weights; ``lscnn_version``
 =====================  ====================================================
 
-The graph's inputs are ``geovec [N, M]``, ``evecs [N, K]``, ``evals [K]``,
-``mass [N]`` (float32) and its output ``descriptors [N, Q]``. The service and
+The graph's inputs are ``geovec [N, M + C]``, ``evecs [N, K]``, ``evals [K]``,
+``mass [N]`` (float32) and its output ``descriptors [N, Q]``, with C = S (S - 1) / 2
+orientation channels (:mod:`lscnn.orientation`, C = 0 for the paper's models)
+after the M geometry vectors. The service and
 the command line compute the inputs from the metadata alone. HKS, WKS and GPS
 are served through the same interface (:class:`SpectralDescriptor`).
 """
@@ -40,6 +45,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from lscnn.descriptors import gps, hks, wks
+from lscnn.orientation import orientation_channels
 from lscnn.spectrum import SpectralSettings, SpectralShape
 
 __all__ = [
@@ -148,6 +154,11 @@ class OnnxDescriptor:
         self.kind = str(self.metadata["kind"])
         self.dim = int(self.metadata["dim"])
         self.settings = SpectralSettings.from_dict(self.metadata["spectral"])
+        cfg = self.metadata["config"]
+        self.orientation_scales = int(cfg.get("orientation_scales", 0) or 0)
+        self.orientation_smooth = int(cfg.get("orientation_smooth", 60) or 60)
+        #: input width: M geometry vectors and C orientation channels
+        self.n_inputs = self.settings.bspline_m + orientation_channels(self.orientation_scales)
         self._check_graph()
 
     def _parse(self, meta: dict[str, str]) -> dict[str, Any]:
@@ -172,6 +183,11 @@ class OnnxDescriptor:
         try:
             SpectralSettings.from_dict(parsed["spectral"])
             int(parsed["dim"])
+            if not isinstance(parsed["config"], dict):
+                raise TypeError(f"config is {type(parsed['config']).__name__}, not an object")
+            scales = int(parsed["config"].get("orientation_scales", 0) or 0)
+            if scales < 0 or scales == 1:
+                raise ValueError(f"orientation_scales {scales}, expected 0 or >= 2")
         except (TypeError, ValueError, KeyError) as exc:
             raise ModelLoadError(f"{self.path.name}: bad spectral settings or dim ({exc})") from exc
         return parsed
@@ -181,7 +197,7 @@ class OnnxDescriptor:
         outputs = {o.name: o.shape for o in self.session.get_outputs()}
         st = self.settings
         expect: dict[str, list[int | None]] = {
-            "geovec": [None, st.bspline_m],
+            "geovec": [None, self.n_inputs],
             "evecs": [None, st.k],
             "evals": [st.k],
             "mass": [None],
@@ -203,7 +219,7 @@ class OnnxDescriptor:
         # a tiny smoke run: the graph executes and returns [N, Q]
         n = 4
         probe = self.run(
-            np.zeros((n, st.bspline_m), np.float32),
+            np.zeros((n, self.n_inputs), np.float32),
             np.ones((n, st.k), np.float32) / np.sqrt(n),
             np.linspace(0, st.bspline_interval[1] * 0.5, st.k).astype(np.float32),
             np.full(n, 1.0 / n, np.float32),
@@ -237,6 +253,9 @@ class OnnxDescriptor:
                 f"got {shape.settings.spectrum_dict()}"
             )
         geo = shape.geometry_vectors_for(self.settings.bspline_m, self.settings.bspline_interval)
+        if self.orientation_scales:
+            o = shape.orientation_features(self.orientation_scales, self.orientation_smooth)
+            geo = np.concatenate([geo, o], axis=1)
         return self.run(geo, shape.evecs, shape.evals, shape.mass)
 
     def info(self) -> dict[str, Any]:
@@ -245,6 +264,7 @@ class OnnxDescriptor:
             "kind": self.kind,
             "dim": self.dim,
             "k": self.settings.k,
+            "orientation_channels": orientation_channels(self.orientation_scales),
             "metadata": self.metadata,
         }
 

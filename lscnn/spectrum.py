@@ -30,6 +30,7 @@ from lscnn.descriptors import geometry_vectors, gps, hks, wks
 from lscnn.eigen import eigenbasis
 from lscnn.errors import DegenerateShapeError
 from lscnn.laplacian import NormalizationName, OperatorName, laplacian, normalization_factor
+from lscnn.orientation import orientation_features
 from lscnn.shape import Shape, validate_shape
 from lscnn.wft import wft
 
@@ -377,6 +378,7 @@ class SpectralShape:
         self.compute = compute or compute_validated
         self.key = content_hash(self.shape, self.settings)
         self._geovec: dict[tuple[int, float, float], NDArray[np.float32]] = {}
+        self._orientation: dict[tuple[int, int], NDArray[np.float32]] = {}
         self._spectrum: Spectrum | None = None
         self._spectrum_lock = threading.Lock()
 
@@ -439,6 +441,22 @@ class SpectralShape:
                 self.evals, self.evecs, m=m, interval=interval
             ).astype(np.float32)
         return self._geovec[key]
+
+    def orientation_features(self, scales: int = 6, smooth: int = 60) -> NDArray[np.float32]:
+        """Orientation channels ``(N, S (S - 1) / 2)`` (cached); see
+        :func:`lscnn.orientation.orientation_features`. Triangle meshes only."""
+        key = (int(scales), int(smooth))
+        if key not in self._orientation:
+            self._orientation[key] = orientation_features(
+                self.shape.vertices,
+                self.shape.faces,
+                self.evals,
+                self.evecs,
+                self.mass,
+                scales=scales,
+                smooth=smooth,
+            ).astype(np.float32)
+        return self._orientation[key]
 
     def wft(self, f: ArrayLike, windows: ArrayLike, **kw: object) -> NDArray[np.float64]:
         """WFT of signals on this shape; see :func:`lscnn.wft.wft`."""

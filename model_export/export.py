@@ -2,7 +2,7 @@
 
     python -m model_export.export runs/faust/lscnn2/best.pt --name lscnn2 [--eval JSON ...]
 
-The graph takes dense arrays only (``geovec [N, M]``, ``evecs [N, K]``,
+The graph takes dense arrays only (``geovec [N, M + C]``, C orientation channels, ``evecs [N, K]``,
 ``evals [K]``, ``mass [N]``, N dynamic) and returns ``descriptors [N, Q]``;
 it contains the whole learned part, the WFT with its learned windows
 included. ``metadata_props`` carry everything the service needs to compute
@@ -116,7 +116,7 @@ def export(
     """Write one ONNX file; returns its path."""
     cfg, model, ck = load_checkpoint(checkpoint)
     graph = _Graph(model).eval()
-    n, k, m = 64, cfg.spectral.k, cfg.m
+    n, k, m = 64, cfg.spectral.k, cfg.n_inputs
     rng = np.random.default_rng(0)
     example = (
         torch.tensor(rng.random((n, m)), dtype=torch.float32),

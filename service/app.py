@@ -47,6 +47,7 @@ _SHAPE_ERRORS: dict[type[Exception], tuple[int, str]] = {
     errors.DegenerateShapeError: (422, "degenerate_shape"),
     errors.EigensolverError: (422, "eigensolver_failed"),
     errors.ShapeFormatError: (422, "bad_format"),
+    errors.OrientationError: (422, "unoriented_shape"),
 }
 
 

@@ -143,3 +143,43 @@ def test_model_cards_match_the_shipped_models():
             assert f"starting as Gaussians of \u03c3 = {sigma:g}" in text
         else:
             assert "\u03c3 =" not in text.split("* Terms")[0]
+
+
+def test_a_model_with_orientation_channels_exports_and_describes(tmp_path):
+    """The orientation channels travel in the config: the registry widens the
+    geovec input to M + C and computes them itself; point clouds are refused."""
+    from conftest import bumpy
+
+    from lscnn.errors import OrientationError
+    from lscnn.shape import Shape
+
+    cfg = named_config("fast", model="lscnn2", orientation_scales=4, orientation_smooth=40)
+    assert (cfg.m, cfg.n_orientation, cfg.n_inputs) == (150, 6, 156)
+    torch.manual_seed(3)
+    model = build_model(cfg)
+    rng = np.random.default_rng(3)
+    model.set_input_stats(rng.uniform(0.5, 2, cfg.n_inputs), rng.uniform(0.5, 2, cfg.n_inputs))
+    ck = tmp_path / "oriented.pt"
+    torch.save({"config": cfg.to_dict(), "state_dict": model.state_dict(), "step": 0}, ck)
+    m = OnnxDescriptor(export(ck, tmp_path / "oriented.onnx", "oriented"))
+    assert (m.orientation_scales, m.orientation_smooth, m.n_inputs) == (4, 40, 156)
+    assert m.info()["orientation_channels"] == 6
+    shape = SpectralShape(bumpy(4), SpectralSettings())
+    got = m.describe(shape)
+    inputs = np.concatenate([shape.geometry_vectors, shape.orientation_features(4, 40)], axis=1)
+    with torch.no_grad():
+        ref = model(
+            *(
+                torch.from_numpy(np.ascontiguousarray(a))
+                for a in (inputs, shape.evecs, shape.evals, shape.mass)
+            )
+        ).numpy()
+    np.testing.assert_allclose(got, ref, atol=1e-4 * np.abs(ref).max())
+    # the channels matter: the mirror image gets other descriptors
+    s = bumpy(4)
+    assert s.faces is not None
+    mirror = SpectralShape(Shape(s.vertices * [-1, 1, 1], s.faces[:, ::-1].copy()), shape.settings)
+    assert np.abs(m.describe(mirror) - got).max() > 1e-2 * np.abs(got).max()
+    cloud = SpectralShape(Shape(s.vertices, None), shape.settings)
+    with pytest.raises(OrientationError, match="point cloud"):
+        m.describe(cloud)

@@ -314,3 +314,31 @@ def test_request_timeout_answers_503_and_server_keeps_serving(settings, mesh_byt
         assert r.status_code == 503 and r.json()["error"] == "timeout"
         assert "Retry-After" in r.headers
         assert c.get("/healthz").status_code == 200
+
+
+def test_a_model_with_orientation_channels_refuses_point_clouds(tmp_path, mesh_bytes):
+    torch = pytest.importorskip("torch")
+    from model_export.export import export
+    from training.config import named_config
+    from training.models import build_model
+
+    folder = tmp_path / "models"
+    cfg = named_config("tiny", model="lscnn2", orientation_scales=3, orientation_smooth=30)
+    torch.manual_seed(0)
+    ck = tmp_path / "ck.pt"
+    state = build_model(cfg).state_dict()
+    torch.save({"config": cfg.to_dict(), "state_dict": state, "step": 0}, ck)
+    export(ck, folder / "oriented.onnx", "oriented")
+    settings = Settings(model_dir=folder, cache_dir=tmp_path / "cache", max_vertices=5000)
+    with TestClient(create_app(settings)) as client:
+        ok = client.post("/descriptors", files=_files(mesh_bytes), data={"model": "oriented"})
+        assert ok.status_code == 200, ok.text
+        assert np.array(ok.json()["descriptors"]).shape == (642, 16)
+        cloud = "".join(f"{x:.9g} {y:.9g} {z:.9g}\n" for x, y, z in bumpy(3).vertices).encode()
+        r = client.post("/descriptors", files=_files(cloud, "c.xyz"), data={"model": "oriented"})
+        assert r.status_code == 422, r.text
+        assert r.json()["error"] == "unoriented_shape", r.text
+        assert "point cloud" in r.json()["detail"]
+        # the side-blind descriptors still serve it
+        r = client.post("/descriptors", files=_files(cloud, "c.xyz"), data={"model": "hks"})
+        assert r.status_code == 200, r.text

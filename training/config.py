@@ -194,6 +194,15 @@ class TrainConfig:
         with the source's ground truth: non-isometric variation of body
         shape, meant for transfer to other subjects (SCAPE_r). The copies'
         spectra are computed once and cached like the benchmark's.
+    orientation_scales : int
+        Not in the paper (0 = none, every run before it). With S >= 2, the
+        input gains S (S - 1) / 2 orientation channels
+        (:func:`lscnn.orientation.orientation_features`: ``⟨n, ∇h_i × ∇h_j⟩``
+        of HKS scale pairs, which change sign under a left–right flip)
+        beside the M geometry vectors. Needs triangle meshes with a
+        consistent winding.
+    orientation_smooth : int
+        Eigenfunctions of the orientation channels' low-pass projection.
     train_collections : tuple of str
         Collections whose training split is sampled (pairs come from one
         collection, or FAUST with FAUST_r through the shared template).
@@ -228,6 +237,8 @@ class TrainConfig:
     mirror_min_dist: float = 0.1
     stretch: float = 0.0
     stretch_copies: int = 0
+    orientation_scales: int = 0
+    orientation_smooth: int = 60
     train_collections: tuple[str, ...] = ("faust",)
     val_collection: str = "faust"
     val_every: int = 250
@@ -247,9 +258,30 @@ class TrainConfig:
                 f"stretch={self.stretch}, stretch_copies={self.stretch_copies}"
             )
 
+        if self.orientation_scales == 1 or self.orientation_scales < 0:
+            raise ValueError(
+                f"expected orientation_scales 0 (none) or >= 2, got {self.orientation_scales}"
+            )
+        if self.orientation_scales and not 1 <= self.orientation_smooth <= self.spectral.k:
+            raise ValueError(
+                f"expected 1 <= orientation_smooth <= K = {self.spectral.k}, "
+                f"got {self.orientation_smooth}"
+            )
+
     @property
     def m(self) -> int:
+        """M, the number of geometry vectors."""
         return self.spectral.bspline_m
+
+    @property
+    def n_orientation(self) -> int:
+        """Number of orientation channels (0 for the paper's input)."""
+        return self.orientation_scales * (self.orientation_scales - 1) // 2
+
+    @property
+    def n_inputs(self) -> int:
+        """Input width: M geometry vectors, then the orientation channels."""
+        return self.m + self.n_orientation
 
     def lr_at(self, step: int) -> float:
         """Learning rate of update ``step`` (0-based)."""
@@ -313,6 +345,11 @@ NAMED_CONFIGS: dict[str, TrainConfig] = {
     ),
     "fast_stretch0.15x2_s1600_mu0.98_36k_anneal24k_seed1": _stretch36k(
         "fast_stretch0.15x2_s1600_mu0.98_36k_anneal24k_seed1", window_sigma=1600.0, seed=1
+    ),
+    "fast_stretch0.15x2_s1600_orient6_mu0.98_36k_anneal24k": _stretch36k(
+        "fast_stretch0.15x2_s1600_orient6_mu0.98_36k_anneal24k",
+        window_sigma=1600.0,
+        orientation_scales=6,
     ),
     "fast_p32_mu0.98_24k_anneal16k": _anneal16k("fast_p32_mu0.98_24k_anneal16k", p=32),
     "fast_s1600_mu0.98_24k_anneal16k": _anneal16k(

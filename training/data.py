@@ -219,6 +219,29 @@ def load_items(
     return items
 
 
+def model_inputs(item: Item, orientation_scales: int, orientation_smooth: int) -> Item:
+    """The item with ``geovec`` widened to a model's input: the M geometry
+    vectors, then (``orientation_scales`` >= 2) the orientation channels of
+    :func:`lscnn.orientation.orientation_features`. ``orientation_scales`` = 0
+    returns the item itself."""
+    if orientation_scales == 0:
+        return item
+    from lscnn.orientation import orientation_features
+
+    s = item.spectrum
+    o = orientation_features(
+        item.shape.vertices,
+        item.shape.faces,
+        s.evals,
+        s.evecs,
+        s.mass,
+        scales=orientation_scales,
+        smooth=orientation_smooth,
+    )
+    geovec = np.concatenate([item.geovec, o.astype(np.float32)], axis=1)
+    return replace(item, geovec=geovec)
+
+
 def stretch_vertices(
     vertices: NDArray[np.float64], amount: float, rng: np.random.Generator
 ) -> NDArray[np.float64]:

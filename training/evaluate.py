@@ -35,7 +35,7 @@ from lscnn.metrics import (
     princeton_curve,
     roc_curve,
 )
-from training.data import CACHE_DIR, ROOT, Item, load_items, split
+from training.data import CACHE_DIR, ROOT, Item, load_items, model_inputs, split
 from training.geodesics import GEO_CACHE, geodesics_from
 
 log = logging.getLogger(__name__)
@@ -73,8 +73,9 @@ def learned(checkpoint: Path) -> tuple[Describe, dict[str, Any]]:
     model.eval()
 
     def describe(item: Item) -> NDArray[np.float32]:
+        inputs = model_inputs(item, cfg.orientation_scales, cfg.orientation_smooth)
         with torch.no_grad():
-            return model(*Tensors.of(item).args()).numpy()
+            return model(*Tensors.of(inputs).args()).numpy()
 
     info = {
         "checkpoint": str(checkpoint),
@@ -94,7 +95,8 @@ def onnx_model(path: Path) -> tuple[Describe, dict[str, Any]]:
 
     def describe(item: Item) -> NDArray[np.float32]:
         s = item.spectrum
-        return model.run(item.geovec, s.evecs, s.evals, s.mass)
+        inputs = model_inputs(item, model.orientation_scales, model.orientation_smooth)
+        return model.run(inputs.geovec, s.evecs, s.evals, s.mass)
 
     return describe, {"onnx": str(path), "model": model.kind, "name": model.name}
 

@@ -7,7 +7,7 @@ ev() {  # TRAINSET TEST
   local out="benchmarks/results/eval/${set}-trained__${test}.json"
   # up to date already (newer than every checkpoint it reads): skip
   if [ -f "$out" ] && [ -z "$(find runs/$set -name best.pt -newer "$out")" ]; then return; fi
-  for model in osd nn1 lscnn1 lscnn2; do
+  for model in osd nn1 lscnn1 lscnn2 lscnn2_oriented; do
     [ -f "runs/$set/$model/best.pt" ] && m+=("$model=runs/$set/$model/best.pt")
   done
   python -m training.evaluate --test "$test" --tag "${set}-trained" --methods hks wks gps "${m[@]}"

@@ -124,8 +124,8 @@ class _Base(nn.Module):
     def __init__(self, cfg: TrainConfig):
         super().__init__()
         self.cfg = cfg
-        self.register_buffer("g_mean", torch.zeros(cfg.m))
-        self.register_buffer("g_std", torch.ones(cfg.m))
+        self.register_buffer("g_mean", torch.zeros(cfg.n_inputs))
+        self.register_buffer("g_std", torch.ones(cfg.n_inputs))
 
     def set_input_stats(self, mean: np.ndarray, std: np.ndarray) -> None:
         self.g_mean.copy_(torch.as_tensor(mean, dtype=torch.float32))
@@ -140,7 +140,7 @@ class OSD(_Base):
 
     def __init__(self, cfg: TrainConfig):
         super().__init__(cfg)
-        self.linear = nn.Linear(cfg.m, cfg.q, bias=False)
+        self.linear = nn.Linear(cfg.n_inputs, cfg.q, bias=False)
 
     def forward(
         self,
@@ -159,7 +159,7 @@ class NN1(_Base):
 
     def __init__(self, cfg: TrainConfig):
         super().__init__(cfg)
-        self.linear = nn.Linear(cfg.m, cfg.q)
+        self.linear = nn.Linear(cfg.n_inputs, cfg.q)
 
     def forward(
         self,
@@ -185,7 +185,7 @@ class LSCNN(_Base):
     def __init__(self, cfg: TrainConfig, learn_windows: bool):
         super().__init__(cfg)
         self.learn_windows = learn_windows
-        self.fc = nn.Linear(cfg.m, cfg.p)
+        self.fc = nn.Linear(cfg.n_inputs, cfg.p)
         self.filters = nn.Linear(cfg.p * (cfg.k_out + int(cfg.pointwise)), cfg.q, bias=False)
         self.basis = BSplineBasis(cfg.window_m, cfg.spectral.bspline_interval)
         if cfg.window_sigma_max is not None and not (learn_windows and cfg.window_sigma_max > 0):

@@ -13,7 +13,7 @@ from pathlib import Path
 
 from training.evaluate import RESULTS
 
-ORDER = ["hks", "wks", "gps", "osd", "nn1", "lscnn1", "lscnn2"]
+ORDER = ["hks", "wks", "gps", "osd", "nn1", "lscnn1", "lscnn2", "lscnn2_oriented"]
 TITLES = {"faust": "FAUST test", "faust_r": "FAUST_r test", "scape_r": "SCAPE_r test"}
 
 

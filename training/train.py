@@ -35,7 +35,15 @@ import torch
 from scipy.spatial import cKDTree
 
 from training.config import NAMED_CONFIGS, TrainConfig, named_config
-from training.data import CACHE_DIR, Item, correspondence, load_items, split, stretched_items
+from training.data import (
+    CACHE_DIR,
+    Item,
+    correspondence,
+    load_items,
+    model_inputs,
+    split,
+    stretched_items,
+)
 from training.models import build_model
 
 log = logging.getLogger(__name__)
@@ -232,6 +240,20 @@ def train(
         len(val_items),
         time.perf_counter() - t0,
     )
+    if cfg.orientation_scales:
+        t1 = time.perf_counter()
+        train_items = [
+            model_inputs(it, cfg.orientation_scales, cfg.orientation_smooth) for it in train_items
+        ]
+        val_items = [
+            model_inputs(it, cfg.orientation_scales, cfg.orientation_smooth) for it in val_items
+        ]
+        log.info(
+            "orientation channels (%d) for %d shapes in %.1fs",
+            cfg.n_orientation,
+            len(train_items) + len(val_items),
+            time.perf_counter() - t1,
+        )
     tensors = [Tensors.of(it) for it in train_items]
     lateral = (
         [lateral_points(it, cfg.mirror_min_dist) for it in train_items]
