@@ -1,6 +1,7 @@
 """Command-line entry point.
 
-    lscnn describe SHAPE --method lscnn2|lscnn1|nn1|osd|hks|wks|gps|geovec -o out.npy
+    lscnn describe SHAPE --method lscnn2|lscnn2_oriented|lscnn1|nn1|osd|hks|wks|gps|geovec
+        -o out.npy
     lscnn serve [--host 127.0.0.1] [--port 8000]
 
 Learned models come from the registry (``models/*.onnx``), which also fixes
@@ -77,7 +78,8 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument(
         "--method",
         default="hks",
-        help="a registered model (lscnn2, lscnn1, nn1, osd, hks, wks, gps) or geovec",
+        help="a registered model (lscnn2, lscnn2_oriented, lscnn1, nn1, osd, hks, wks, gps) "
+        "or geovec",
     )
     d.add_argument("-o", "--output", required=True, help="output .npy file, float32 (N, Q)")
     d.add_argument("--format", choices=SUPPORTED_FORMATS, default=None, help="override sniffing")

@@ -2,7 +2,7 @@
 
     python -m model_export.ship --train-set faust_faust_r
 
-For each of osd, nn1, lscnn1, lscnn2 in ``runs/<train-set>/``: strip the
+For each of osd, nn1, lscnn1, lscnn2, lscnn2_oriented in ``runs/<train-set>/``: strip the
 checkpoint to config + weights + history (``models/checkpoints/<name>.pt``),
 export ``models/<name>.onnx`` with the evaluation numbers of
 ``benchmarks/results/eval/<train-set>-trained__*.json`` in its metadata, and
@@ -23,7 +23,7 @@ from lscnn.registry import OnnxDescriptor
 from model_export.export import ROOT, export
 from training.config import TrainConfig
 
-MODELS = ("osd", "nn1", "lscnn1", "lscnn2")
+MODELS = ("osd", "nn1", "lscnn1", "lscnn2", "lscnn2_oriented")
 EVAL = ROOT / "benchmarks" / "results" / "eval"
 TESTS = {"faust": "FAUST test", "faust_r": "FAUST_r test", "scape_r": "SCAPE_r test"}
 
@@ -68,9 +68,23 @@ def card(name: str, train_set: str, m: OnnxDescriptor) -> str:
         "lscnn1": f", fixed Gaussian window {sigma}",
         "lscnn2": f", learned windows starting as Gaussians of {sigma}",
     }.get(m.kind, "")
+    scales = cfg.get("orientation_scales", 0)
+    inputs = (
+        [
+            f"* Input: the M geometry vectors and {m.n_inputs - cfg['spectral']['bspline_m']} "
+            f"orientation channels (HKS scale pairs of {scales} scales, low-passed on "
+            f"{cfg['orientation_smooth']} eigenfunctions; `lscnn.orientation`, not in the "
+            "paper). They change sign under a left/right flip, so the descriptor can tell the "
+            "sides apart. Needs triangle meshes with a consistent winding: point clouds get "
+            "422 `unoriented_shape`."
+        ]
+        if scales
+        else []
+    )
     lines = [
         f"## `{name}` ({m.kind}, Q = {m.dim})",
         "",
+        *inputs,
         f"* Trained on: {', '.join(cfg['train_collections'])} training split "
         f"({sources} shapes{augmented}), validation split of "
         f"{cfg['val_collection']} ({len(meta['training_data']['val_shapes'])} shapes), "

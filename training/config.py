@@ -74,6 +74,14 @@ Named configurations (``NAMED_CONFIGS``):
     LSCNN2: validation mean over the three splits 0.5136 against seed 0's
     0.5126 (ahead on FAUST and FAUST_r val, behind on SCAPE_r val), so by
     the between-runs rule the config of the shipped LSCNN2.
+``fast_stretch0.15x2_s1600_orient6_mu0.98_36k_anneal24k``
+    ``fast_stretch0.15x2_s1600_mu0.98_36k_anneal24k`` (seed 0) with
+    ``orientation_scales`` = 6: 15 orientation channels beside the 150
+    geometry vectors (not in the paper; the model is the paper's LSCNN2).
+    49 minutes on 2 threads; training-time validation 0.799 at update
+    32250 against 0.596 without the channels. The config of the shipped
+    ``lscnn2_oriented`` (benchmarks/results/experiments/, "Orientation
+    channels").
 ``fast_p32_mu0.98_24k_anneal16k``
     P = 32 channels (twice the WFT work: 0.12 s per update on 2 threads, 53
     minutes a run), μ = 0.98, 24000 updates, the learning rate annealed from

@@ -22,6 +22,11 @@ t() {  # train SET MODEL [collections...]
   # the copies' spectra
   CONFIG=fast_stretch0.15x2_s1600_mu0.98_36k_anneal24k_seed1 t faust_faust_r lscnn2 faust faust_r
   CONFIG=fast_mu0.98_24k t scape_r lscnn2 scape_r  # 43 min
+  # LSCNN2 with orientation channels (not in the paper; the shipped lscnn2_oriented): the seed-0
+  # LSCNN2 config with S = 6 HKS scales of orientation input, 49 min alone on 2 threads
+  python -m training.train --config fast_stretch0.15x2_s1600_orient6_mu0.98_36k_anneal24k \
+    --model lscnn2 --train faust faust_r --val faust --out runs/faust_faust_r/lscnn2_oriented \
+    --threads 1 > logs/train_faust_faust_r_lscnn2_oriented.log 2>&1
 ) &
 (
   t faust lscnn1 faust; t faust osd faust; t faust nn1 faust
