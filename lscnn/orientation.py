@@ -52,7 +52,16 @@ __all__ = [
 
 
 def orientation_channels(scales: int) -> int:
-    """Number of channels :func:`orientation_features` returns for ``scales`` HKS scales."""
+    """Number of channels :func:`orientation_features` returns for ``scales`` HKS scales
+    (0 scales: none, the paper's input).
+
+    Raises
+    ------
+    ValueError
+        ``scales`` other than 0 or >= 2.
+    """
+    if scales < 0 or scales == 1:
+        raise ValueError(f"expected orientation_scales 0 (none) or >= 2, got {scales}")
     return scales * (scales - 1) // 2
 
 

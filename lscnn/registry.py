@@ -185,9 +185,7 @@ class OnnxDescriptor:
             int(parsed["dim"])
             if not isinstance(parsed["config"], dict):
                 raise TypeError(f"config is {type(parsed['config']).__name__}, not an object")
-            scales = int(parsed["config"].get("orientation_scales", 0) or 0)
-            if scales < 0 or scales == 1:
-                raise ValueError(f"orientation_scales {scales}, expected 0 or >= 2")
+            orientation_channels(int(parsed["config"].get("orientation_scales", 0) or 0))
         except (TypeError, ValueError, KeyError) as exc:
             raise ModelLoadError(f"{self.path.name}: bad spectral settings or dim ({exc})") from exc
         return parsed

@@ -131,6 +131,7 @@ import math
 from dataclasses import asdict, dataclass, field, replace
 from typing import Any
 
+from lscnn.orientation import orientation_channels
 from lscnn.spectrum import SpectralSettings
 
 __all__ = ["NAMED_CONFIGS", "TrainConfig", "named_config"]
@@ -266,10 +267,7 @@ class TrainConfig:
                 f"stretch={self.stretch}, stretch_copies={self.stretch_copies}"
             )
 
-        if self.orientation_scales == 1 or self.orientation_scales < 0:
-            raise ValueError(
-                f"expected orientation_scales 0 (none) or >= 2, got {self.orientation_scales}"
-            )
+        orientation_channels(self.orientation_scales)  # raises on 1 or < 0
         if self.orientation_scales and not 1 <= self.orientation_smooth <= self.spectral.k:
             raise ValueError(
                 f"expected 1 <= orientation_smooth <= K = {self.spectral.k}, "
@@ -284,7 +282,7 @@ class TrainConfig:
     @property
     def n_orientation(self) -> int:
         """Number of orientation channels (0 for the paper's input)."""
-        return self.orientation_scales * (self.orientation_scales - 1) // 2
+        return orientation_channels(self.orientation_scales)
 
     @property
     def n_inputs(self) -> int:
