@@ -17,6 +17,7 @@ __all__ = [
     "ShapeError",
     "ShapeFormatError",
     "TooFewVerticesError",
+    "TooManyFacesError",
     "TooManyVerticesError",
 ]
 
@@ -53,6 +54,11 @@ class TooFewVerticesError(ShapeError):
 
 class TooManyVerticesError(ShapeError):
     """More vertices than the configured maximum."""
+
+
+class TooManyFacesError(ShapeError):
+    """More faces than the configured maximum (declared or, after splitting polygons,
+    actual)."""
 
 
 class EigensolverError(ShapeError):

@@ -48,6 +48,7 @@ import os
 import re
 import struct
 import urllib.parse
+import warnings
 from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
 from typing import Any
@@ -64,8 +65,10 @@ from lscnn.errors import (
     FaceIndexError,
     ShapeError,
     ShapeFormatError,
+    TooManyFacesError,
     TooManyVerticesError,
 )
+from lscnn.limits import FACES_PER_MAX_VERTEX, check_face_structure
 from lscnn.shape import Shape, validate_shape
 
 __all__ = ["SUPPORTED_FORMATS", "load_shape", "sniff_format"]
@@ -308,32 +311,131 @@ def sniff_format(data: bytes, name: str | None = None) -> str:
 # XYZ
 
 
-def _parse_xyz(data: bytes, max_vertices: int | None) -> _Parsed:
-    text = _decode_text(data)
-    lines = text.splitlines()
-    # a leading line holding only an integer is the point count of .pts files
-    for i, line in enumerate(lines):
-        content = line.split("#", 1)[0].strip()
-        if content:
-            if content.isdigit():
-                logger.debug("xyz: skipping point-count line %d", i + 1)
-                lines[i] = ""
-            break
-    else:
-        raise EmptyShapeError("expected at least one point, the XYZ file has no data lines")
-    body = "\n".join(lines).replace(",", " ")
-    try:
-        vertices = np.loadtxt(
-            io.StringIO(body), comments="#", usecols=(0, 1, 2), ndmin=2, dtype=np.float64
-        )
-    except ValueError:
-        vertices = None
-    if vertices is not None:
-        return vertices.reshape(-1, 3), None
+# vectorised readers: numpy over the byte buffer, counts checked before arrays
 
-    # slow path, only to name the first bad line
-    for lineno, raw in enumerate(lines, start=1):
-        line = raw.split("#", 1)[0].strip()
+# bytes that separate tokens (space, \t, \n, \v, \f, \r)
+_WS = np.zeros(256, dtype=bool)
+_WS[[9, 10, 11, 12, 13, 32]] = True
+_COMMENT = re.compile(rb"#[^\n]*")
+_BLANK_LINES = re.compile(rb"(?:[ \t\r\f\v]*(?:#[^\n]*)?\n)*")
+
+
+def _strip_comments(data: bytes) -> bytes:
+    """``data`` with every ``#`` comment removed (newlines kept, so line numbers stay)."""
+    return _COMMENT.sub(b"", data) if b"#" in data else data
+
+
+def _tokens_per_line(text: bytes) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
+    """The number of whitespace-separated tokens on every line of ``text`` and the offset
+    one past each line's last byte (its newline or the end of ``text``).
+
+    Vectorised over the bytes: memory is a few bytes per byte of ``text`` and 8 bytes
+    per token and per line, whatever the content.
+    """
+    buf = np.frombuffer(text, dtype=np.uint8)
+    newlines = np.flatnonzero(buf == 10)
+    tok = ~_WS[buf]
+    starts = np.flatnonzero(tok[1:] & ~tok[:-1]) + 1
+    if tok.size and tok[0]:
+        starts = np.concatenate([np.zeros(1, dtype=starts.dtype), starts])
+    del tok
+    counts = np.bincount(np.searchsorted(newlines, starts), minlength=newlines.size + 1)
+    return counts, np.append(newlines, buf.size)
+
+
+def _numbers(text: bytes, dtype: type) -> NDArray[Any] | None:
+    """Every whitespace-separated number in ``text``, parsed by numpy in C; None when
+    a token is not a number of that type."""
+    if not text.strip():
+        return np.zeros(0, dtype=dtype)  # np.fromstring reads blank text as [-1]
+    try:
+        return np.fromstring(text, dtype=dtype, sep=" ")  # text mode: not deprecated
+    except ValueError:
+        return None
+
+
+def _first_columns(values: NDArray[Any], counts: NDArray[np.int64], m: int) -> NDArray[Any]:
+    """The first ``m`` values of every row, for rows of ``counts`` values laid end to end."""
+    if np.all(counts == m):
+        return values.reshape(-1, m)
+    offsets = np.cumsum(counts) - counts
+    return values[offsets[:, None] + np.arange(m)]
+
+
+def _line_number(data: bytes, offset: int) -> int:
+    return data.count(b"\n", 0, offset) + 1
+
+
+def _check_faces(n: int, max_faces: int | None, what: str) -> None:
+    if max_faces is not None and n > max_faces:
+        raise TooManyFacesError(f"expected at most {max_faces} faces, but {what} declares {n}")
+
+
+def _fan_ragged(
+    values: NDArray[Any], first: NDArray[np.int64], sizes: NDArray[np.int64], cast: bool = True
+) -> NDArray[Any]:
+    """Fan-triangulate polygons whose ``sizes[i]`` indices start at ``values[first[i]]``,
+    keeping each polygon's triangles together and in polygon order."""
+    if np.all(sizes == 3):
+        out = values[first[:, None] + np.arange(3)]
+        return out.astype(np.int64) if cast else out
+    n_tri = sizes - 2
+    total = int(n_tri.sum())
+    poly = np.repeat(np.arange(sizes.size), n_tri)
+    j = np.arange(total) - np.repeat(np.cumsum(n_tri) - n_tri, n_tri) + 1
+    base = first[poly]
+    out = np.stack([values[base], values[base + j], values[base + j + 1]], axis=1)
+    return out.astype(np.int64) if cast else out
+
+
+# ---------------------------------------------------------------------------
+# XYZ
+
+
+def _parse_xyz(data: bytes, max_vertices: int | None, max_faces: int | None) -> _Parsed:
+    """numpy's C ``loadtxt``, stopped after ``max_vertices + 1`` rows: a file with more
+    points is refused after reading that many, whatever its size."""
+    raw = data[3:] if data.startswith(b"\xef\xbb\xbf") else data
+    body = raw
+    # a leading line holding only an integer is the point count of .pts files
+    first = _BLANK_LINES.match(body).end()  # type: ignore[union-attr]
+    skip = body.count(b"\n", 0, first)
+    content = body[first : body.find(b"\n", first) % (len(body) + 1)].split(b"#", 1)[0].strip()
+    if not content:
+        raise EmptyShapeError("expected at least one point, the XYZ file has no data lines")
+    if content.isdigit():
+        logger.debug("xyz: skipping point-count line %d", skip + 1)
+        skip += 1
+    if b"," in body:
+        body = body.replace(b",", b" ")
+    limit = None if max_vertices is None else max_vertices + 1
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", UserWarning)  # blank lines do not count as rows
+            vertices = np.loadtxt(
+                io.BytesIO(body),
+                comments="#",
+                usecols=(0, 1, 2),
+                ndmin=2,
+                dtype=np.float64,
+                skiprows=skip,
+                max_rows=limit,
+            )
+    except ValueError:
+        _xyz_bad_line(raw, skip)
+        raise ShapeFormatError("XYZ: could not read the point coordinates") from None
+    _check_max(vertices.shape[0], max_vertices, "the XYZ file")
+    if vertices.shape[0] == 0:
+        raise EmptyShapeError("expected at least one point, the XYZ file has no data lines")
+    return vertices.reshape(-1, 3), None
+
+
+def _xyz_bad_line(data: bytes, skip: int) -> None:
+    """Raise for the first XYZ line that is not 3 or more numbers (scanned lazily)."""
+    for lineno, match in enumerate(re.finditer(rb"[^\n]*\n|[^\n]+\Z", data), start=1):
+        if lineno <= skip:
+            continue
+        line = match.group().decode("utf-8", errors="replace").split("#", 1)[0].strip()
         if not line:
             continue
         tokens = _XYZ_SPLIT.split(line)
@@ -347,14 +449,109 @@ def _parse_xyz(data: bytes, max_vertices: int | None) -> _Parsed:
             raise ShapeFormatError(
                 f"XYZ line {lineno}: expected numeric coordinates, got {line!r}"
             ) from None
-    raise ShapeFormatError("XYZ: could not read the point coordinates")  # pragma: no cover
 
 
 # ---------------------------------------------------------------------------
 # OFF
 
 
-def _parse_off(data: bytes, max_vertices: int | None) -> _Parsed:
+_OFF_HEAD = re.compile(rb"\s*(\S+)[ \t\r\f\v]*([^\n]*)")
+_NEXT_LINE = re.compile(rb"\s*([^\n]*)")
+
+
+def _parse_off(data: bytes, max_vertices: int | None, max_faces: int | None) -> _Parsed:
+    """Counts from the header checked first; then every number read by numpy at once."""
+    raw = data[3:] if data.startswith(b"\xef\xbb\xbf") else data
+    text = _strip_comments(raw)
+    head = _OFF_HEAD.match(text)
+    if head is None:
+        raise EmptyShapeError("expected an OFF file, got no content")
+    keyword = head.group(1)
+    if not _OFF_KEYWORD.fullmatch(keyword):
+        raise ShapeFormatError(
+            f"OFF line {_line_number(text, head.start(1))}: expected OFF, COFF or NOFF, got "
+            f"{keyword.decode('utf-8', errors='replace')!r}"
+        )
+    counts_text, counts_at, pos = head.group(2), head.start(2), head.end()
+    if counts_text.split()[:1] and counts_text.split()[0].upper() == b"BINARY":
+        raise ShapeFormatError("binary OFF files are not supported; use ASCII OFF")
+    if not counts_text.split():
+        nxt = _NEXT_LINE.match(text, pos)
+        if nxt is None or not nxt.group(1).strip():
+            raise ShapeFormatError("OFF file ends before its vertex and face counts")
+        counts_text, counts_at, pos = nxt.group(1), nxt.start(1), nxt.end()
+    count_line = _line_number(text, counts_at)
+    tokens = counts_text.split()
+    try:
+        n_vertices, n_faces = int(tokens[0]), int(tokens[1])
+    except (ValueError, IndexError):
+        shown = counts_text.decode("utf-8", errors="replace").strip()
+        raise ShapeFormatError(
+            f"OFF line {count_line}: expected vertex and face counts, got {shown!r}"
+        ) from None
+    if n_vertices < 0 or n_faces < 0:
+        raise ShapeFormatError(f"OFF line {count_line}: negative counts {n_vertices} {n_faces}")
+    _check_max(n_vertices, max_vertices, "the OFF header")
+    _check_faces(n_faces, max_faces, "the OFF header")
+    body = text[pos:]  # line i of body is line count_line + i of the file
+    declared = f"OFF header declares {n_vertices} vertices and {n_faces} faces"
+    n_lines = body.count(b"\n") + 1
+    if n_vertices + n_faces > n_lines:
+        raise ShapeFormatError(
+            f"{declared}, but the file has only {n_lines} lines after its counts "
+            f"({len(data)} bytes)"
+        )
+    per_line, ends = _tokens_per_line(body)
+    rows = np.flatnonzero(per_line)
+    if n_vertices + n_faces > rows.size:
+        raise ShapeFormatError(
+            f"{declared}, but the file has only {rows.size} data lines ({len(data)} bytes)"
+        )
+    if n_vertices == 0:
+        raise EmptyShapeError("expected at least one vertex, the OFF header declares 0")
+
+    def line(i: int) -> tuple[int, str]:  # file line number and content of data row i
+        r = int(rows[i])
+        start = int(ends[r - 1]) + 1 if r > 0 else 0
+        content = body[start : int(ends[r])].decode("utf-8", errors="replace").strip()
+        return count_line + r, content
+
+    vc = per_line[rows[:n_vertices]]
+    short = np.flatnonzero(vc < 3)
+    if short.size:
+        lineno, content = line(int(short[0]))
+        raise ShapeFormatError(f"OFF line {lineno}: expected 3 vertex coordinates, got {content!r}")
+    v_end = int(ends[rows[n_vertices - 1]])
+    f_end = int(ends[rows[n_vertices + n_faces - 1]]) if n_faces else v_end
+    values = _numbers(body[:v_end], np.float64)
+    if values is None or values.size != int(vc.sum()):
+        # a bad token somewhere: the line-by-line reader names it (on the declared lines only)
+        return _parse_off_slow(text[:pos] + body[:f_end], max_vertices)
+    vertices = _first_columns(values, vc, 3)
+    if n_faces == 0:
+        return vertices, None
+    fc = per_line[rows[n_vertices : n_vertices + n_faces]]
+    fvalues = _numbers(body[v_end:f_end], np.float64)
+    if fvalues is None or fvalues.size != int(fc.sum()):
+        return _parse_off_slow(text[:pos] + body[:f_end], max_vertices)
+    first = np.cumsum(fc) - fc
+    sizes = fvalues[first]
+    bad = np.flatnonzero((sizes != np.round(sizes)) | (sizes < 3) | (sizes > fc - 1))
+    if bad.size:
+        lineno, content = line(n_vertices + int(bad[0]))
+        raise ShapeFormatError(
+            f"OFF line {lineno}: expected a face 'n i1 ... in' with n >= 3, got {content!r}"
+        )
+    n = sizes.astype(np.int64)
+    _check_faces(int((n - 2).sum()), max_faces, "the OFF file (polygons split into triangles)")
+    tri = _fan_ragged(fvalues, first + 1, n, cast=False)
+    if not np.all(tri == np.round(tri)) or np.abs(tri).max() > 2.0**62:
+        return _parse_off_slow(text[:pos] + body[:f_end], max_vertices)
+    return vertices, tri.astype(np.int64)
+
+
+def _parse_off_slow(data: bytes, max_vertices: int | None) -> _Parsed:
+    """The line-by-line OFF reader: only to name the first bad line (bounded input)."""
     text = _decode_text(data)
     lines: list[tuple[int, str]] = []
     for lineno, raw in enumerate(text.splitlines(), start=1):
@@ -467,7 +664,125 @@ def _obj_index(token: str, n_so_far: int, lineno: int) -> int:
     raise ShapeFormatError(f"OBJ line {lineno}: vertex index 0 is invalid (indices start at 1)")
 
 
-def _parse_obj(data: bytes, max_vertices: int | None) -> _Parsed:
+_OBJ_V = re.compile(rb"(?m)^[ \t]*v(?:[ \t]+([^\n]*)|[ \t\r]*$)")
+_OBJ_F = re.compile(rb"(?m)^[ \t]*f(?:[ \t]+([^\n]*)|[ \t\r]*$)")
+_OBJ_VF = re.compile(rb"(?m)^[ \t]*([vf])(?:[ \t]|[\r]*$)")
+_OBJ_SLASHES = re.compile(rb"/[^ \t\r\n]*")
+_OBJ_COUNT = {k: re.compile(rb"\n[ \t]*" + k + rb"[ \t]()") for k in (b"v", b"f")}
+
+
+def _obj_lineno(text: bytes, pattern: re.Pattern[bytes], i: int) -> int:
+    """File line number of the ``i``-th match of ``pattern`` (error messages only)."""
+    for j, match in enumerate(pattern.finditer(text)):
+        if j == i:
+            return _line_number(text, match.start())
+    return 0  # pragma: no cover
+
+
+def _obj_first_unknown(text: bytes) -> tuple[int, str] | None:
+    """The first line that is no OBJ statement, scanned lazily (error messages only)."""
+    for lineno, match in enumerate(re.finditer(rb"[^\n]*\n|[^\n]+\Z", text), start=1):
+        tokens = match.group().split()
+        if tokens and tokens[0].decode("utf-8", errors="replace") not in _OBJ_STATEMENTS:
+            return lineno, match.group().decode("utf-8", errors="replace").strip()[:40]
+    return None
+
+
+def _parse_obj(data: bytes, max_vertices: int | None, max_faces: int | None) -> _Parsed:
+    """Counts of ``v`` and ``f`` lines checked first (by ``bytes.count`` and regular
+    expressions, in C); then all coordinates and indices read by numpy at once."""
+    raw = data[3:] if data.startswith(b"\xef\xbb\xbf") else data
+    # the counts of v and f lines, before any object per line exists: an upper bound
+    # from bytes.count, and where that is over the limit the exact count (a regular
+    # expression whose matches are all the same empty bytes object: 8 bytes each)
+    for kind, limit, check in ((b"v", max_vertices, _check_max), (b"f", max_faces, _check_faces)):
+        if limit is None or raw.count(kind + b" ") + raw.count(kind + b"\t") <= limit:
+            continue
+        lines = b"\n" + kind
+        at_least = raw.count(lines + b" ") + raw.count(lines + b"\t") + raw.startswith(kind)
+        if at_least > limit:  # unindented statements alone are too many
+            check(at_least, limit, f"the OBJ file (at least: its '{kind.decode()}' lines)")
+        n = len(_OBJ_COUNT[kind].findall(b"\n" + raw))
+        check(n, limit, f"the OBJ file (its '{kind.decode()}' lines)")
+    text = _strip_comments(raw)
+    if b"\\\n" in text or b"\\\r\n" in text:  # line continuations: the line-by-line reader
+        return _parse_obj_slow(raw, max_vertices)
+    v_rows = _OBJ_V.findall(text)
+    _check_max(len(v_rows), max_vertices, "the OBJ file")
+    f_rows = _OBJ_F.findall(text)
+    _check_faces(len(f_rows), max_faces, "the OBJ file")
+    if not v_rows:
+        unknown = _obj_first_unknown(text)
+        if unknown is not None:
+            raise ShapeFormatError(
+                f"expected OBJ vertex ('v') lines, found none; line {unknown[0]} is not an OBJ "
+                f"statement: {unknown[1]!r}"
+            )
+        return np.zeros((0, 3), dtype=np.float64), None
+    vblob = b"\n".join(v_rows)
+    vc, _ = _tokens_per_line(vblob)
+    short = np.flatnonzero(vc < 3)
+    if short.size:
+        i = int(short[0])
+        shown = ("v " + v_rows[i].decode("utf-8", errors="replace")).strip()
+        raise ShapeFormatError(
+            f"OBJ line {_obj_lineno(text, _OBJ_V, i)}: expected 3 vertex coordinates, got {shown!r}"
+        )
+    values = _numbers(vblob, np.float64)
+    if values is not None and values.size == int(vc.sum()):
+        vertices = _first_columns(values, vc, 3)
+    else:  # one row at a time, to name the bad one (at most max_vertices rows)
+        rows = [r.decode("utf-8", errors="replace").split()[:3] for r in v_rows]
+        linenos = [m.start() for m in _OBJ_V.finditer(text)]
+        vertices = _floats_or_error(
+            rows, [_line_number(text, p) for p in linenos] if linenos else [], "OBJ"
+        )
+    del vblob
+    if not f_rows:
+        return vertices, None
+    fblob = _OBJ_SLASHES.sub(b"", b"\n".join(f_rows))  # v/vt/vn -> v
+    fc, _ = _tokens_per_line(fblob)
+    short = np.flatnonzero(fc < 3)
+    if short.size:
+        i = int(short[0])
+        raise ShapeFormatError(
+            f"OBJ line {_obj_lineno(text, _OBJ_F, i)}: a face needs at least 3 vertices, got "
+            f"{int(fc[i])}"
+        )
+    index = _numbers(fblob, np.int64)
+    if index is None or index.size != int(fc.sum()):
+        for i, row in enumerate(f_rows):
+            for token in _OBJ_SLASHES.sub(b"", row).split():
+                try:
+                    int(token)
+                except ValueError:
+                    raise ShapeFormatError(
+                        f"OBJ line {_obj_lineno(text, _OBJ_F, i)}: expected a vertex index, got "
+                        f"{token.decode('utf-8', errors='replace')!r}"
+                    ) from None
+        raise ShapeFormatError("OBJ: could not read the face indices")  # pragma: no cover
+    zero = np.flatnonzero(index == 0)
+    if zero.size:
+        row = int(np.searchsorted(np.cumsum(fc), zero[0], side="right"))
+        raise ShapeFormatError(
+            f"OBJ line {_obj_lineno(text, _OBJ_F, row)}: vertex index 0 is invalid (indices "
+            "start at 1)"
+        )
+    if np.any(index < 0):  # relative to the vertices listed so far
+        kinds = np.frombuffer(b"".join(_OBJ_VF.findall(text)), dtype=np.uint8)
+        v_before = np.cumsum(kinds == ord("v"))[kinds == ord("f")]
+        so_far = np.repeat(v_before, fc)
+        index = np.where(index > 0, index - 1, so_far + index)
+    else:
+        index = index - 1
+    first = np.cumsum(fc) - fc
+    _check_faces(int((fc - 2).sum()), max_faces, "the OBJ file (polygons split into triangles)")
+    return vertices, _fan_ragged(index, first, fc)
+
+
+def _parse_obj_slow(data: bytes, max_vertices: int | None) -> _Parsed:
+    """The line-by-line OBJ reader: for line continuations, and to name the first bad
+    line (only ever given input whose counts were checked)."""
     text = _decode_text(data)
     rows: list[list[str]] = []
     row_lines: list[int] = []
@@ -587,11 +902,12 @@ def _ply_header(data: bytes) -> tuple[str, dict[str, int], int, int]:
     return encoding, counts, min_bytes, end_offset
 
 
-def _parse_ply(data: bytes, max_vertices: int | None) -> _Parsed:
+def _parse_ply(data: bytes, max_vertices: int | None, max_faces: int | None) -> _Parsed:
     encoding, counts, min_bytes, body_offset = _ply_header(data)
     n_vertices = counts.get("vertex", 0)
     n_faces = counts.get("face", 0)
     _check_max(n_vertices, max_vertices, "the PLY header")
+    _check_faces(n_faces, max_faces, "the PLY header")
     body = len(data) - body_offset
     declared = f"PLY header declares {n_vertices} vertices and {n_faces} faces"
     if encoding == "ascii":
@@ -644,7 +960,7 @@ def _parse_ply(data: bytes, max_vertices: int | None) -> _Parsed:
 # STL
 
 
-def _parse_stl(data: bytes, max_vertices: int | None) -> _Parsed:
+def _parse_stl(data: bytes, max_vertices: int | None, max_faces: int | None) -> _Parsed:
     if _is_binary_stl(data):
         (n,) = struct.unpack_from("<I", data, 80)
         _check_max(3 * n, max_vertices, f"the binary STL header ({n} triangles)")
@@ -663,6 +979,10 @@ def _parse_stl(data: bytes, max_vertices: int | None) -> _Parsed:
             f"binary STL header declares {n} triangles, which need {84 + 50 * n} bytes, "
             f"but the file has {len(data)} bytes"
         )
+    else:  # ASCII: trimesh splits the whole text into tokens, so count the corners first
+        corners = data.count(b"vertex")
+        _check_max(corners, max_vertices, f"the ASCII STL ({corners} 'vertex' lines)")
+        _check_faces(data.count(b"facet") // 2, max_faces, "the ASCII STL")
     kwargs = trimesh.exchange.stl.load_stl(io.BytesIO(data))
     parts = list(kwargs["geometry"].values()) if "geometry" in kwargs else [kwargs]
     vertex_parts: list[_Vertices] = []
@@ -709,7 +1029,7 @@ def _json_tree(data: bytes) -> dict[str, Any]:
     return tree
 
 
-def _parse_glb(data: bytes, max_vertices: int | None) -> _Parsed:
+def _parse_glb(data: bytes, max_vertices: int | None, max_faces: int | None) -> _Parsed:
     if len(data) < 20:
         raise ShapeFormatError(f"expected a GLB file of at least 20 bytes, got {len(data)}")
     magic, version, length = struct.unpack_from("<4sII", data, 0)
@@ -735,11 +1055,11 @@ def _parse_glb(data: bytes, max_vertices: int | None) -> _Parsed:
     if not chunks or chunks[0][0] != _GLB_JSON:
         raise ShapeFormatError("expected a GLB file whose first chunk is JSON")
     binary = next((chunk for kind, chunk in chunks[1:] if kind == _GLB_BIN), None)
-    return _gltf_geometry(_json_tree(chunks[0][1]), binary, len(data), max_vertices)
+    return _gltf_geometry(_json_tree(chunks[0][1]), binary, len(data), max_vertices, max_faces)
 
 
-def _parse_gltf(data: bytes, max_vertices: int | None) -> _Parsed:
-    return _gltf_geometry(_json_tree(data), None, len(data), max_vertices)
+def _parse_gltf(data: bytes, max_vertices: int | None, max_faces: int | None) -> _Parsed:
+    return _gltf_geometry(_json_tree(data), None, len(data), max_vertices, max_faces)
 
 
 def _node_matrix(node: Mapping[str, Any]) -> NDArray[np.float64]:
@@ -811,7 +1131,11 @@ def _decode_buffer(index: int, buffer: Mapping[str, Any], binary: bytes | None) 
 
 
 def _gltf_geometry(
-    tree: dict[str, Any], binary: bytes | None, n_bytes: int, max_vertices: int | None
+    tree: dict[str, Any],
+    binary: bytes | None,
+    n_bytes: int,
+    max_vertices: int | None,
+    max_faces: int | None = None,
 ) -> _Parsed:
     required = set(tree.get("extensionsRequired") or [])
     if required & _COMPRESSION_EXTENSIONS:
@@ -827,6 +1151,7 @@ def _gltf_geometry(
     # (mesh, primitive) -> new single-primitive mesh for trimesh to decode
     prims: dict[tuple[int, int], dict[str, Any]] = {}
     vertex_counts: dict[int, int] = {}
+    face_counts: dict[int, int] = {}
     for m, mesh in enumerate(meshes):
         vertex_counts[m] = 0
         for p, prim in enumerate(mesh.get("primitives") or []):
@@ -846,13 +1171,22 @@ def _gltf_geometry(
             if "indices" in prim and mode != _GL_POINTS:
                 new["indices"] = int(prim["indices"])
             prims[(m, p)] = new
-            vertex_counts[m] += int(
-                _at(accessors, new["attributes"]["POSITION"], "accessor")["count"]
-            )
+            n_pos = int(_at(accessors, new["attributes"]["POSITION"], "accessor")["count"])
+            vertex_counts[m] += n_pos
+            if mode != _GL_POINTS:  # triangles: index count / 3 (list) or - 2 (strip)
+                n_idx = (
+                    int(_at(accessors, new["indices"], "accessor")["count"])
+                    if ("indices" in new)
+                    else n_pos
+                )
+                face_counts[m] = face_counts.get(m, 0) + max(
+                    0, n_idx // 3 if mode == _GL_TRIANGLES else n_idx - 2
+                )
 
     instances = _gltf_instances(tree)
     total = sum(vertex_counts.get(m, 0) for m, _ in instances)
     _check_max(total, max_vertices, "the glTF scene")
+    _check_faces(sum(face_counts.get(m, 0) for m, _ in instances), max_faces, "the glTF scene")
     if total > _GLTF_VERTICES_PER_BYTE * n_bytes:
         raise ShapeFormatError(
             f"the glTF scene declares {total} vertices (meshes instanced by its nodes), more "
@@ -963,7 +1297,7 @@ def _prim_accessors(prim: Mapping[str, Any]) -> list[int]:
 # ---------------------------------------------------------------------------
 # entry point
 
-_PARSERS: dict[str, Callable[[bytes, int | None], _Parsed]] = {
+_PARSERS: dict[str, Callable[[bytes, int | None, int | None], _Parsed]] = {
     "off": _parse_off,
     "ply": _parse_ply,
     "obj": _parse_obj,
@@ -980,6 +1314,7 @@ def load_shape(
     *,
     k: int | None = None,
     max_vertices: int | None = None,
+    max_faces: int | None = None,
 ) -> Shape:
     """Load a mesh or point cloud from a file path or from a file's bytes.
 
@@ -998,7 +1333,12 @@ def load_shape(
         ``k + 1`` vertices.
     max_vertices : int, optional
         Largest accepted vertex count. Files whose header declares more are
-        rejected before their data is read.
+        rejected before their data is read; text files (OBJ, XYZ) whose lines
+        add up to more are rejected before any array is built.
+    max_faces : int, optional
+        Largest accepted triangle count (after polygons are split), checked the
+        same way. Default: ``FACES_PER_MAX_VERTEX * max_vertices`` (4 x) when
+        ``max_vertices`` is given, else no limit.
 
     Returns
     -------
@@ -1024,6 +1364,15 @@ def load_shape(
     TooManyVerticesError
         If there are (or the header declares) more than ``max_vertices``
         vertices.
+    TooManyFacesError
+        If there are (or the header declares) more than ``max_faces`` faces.
+    DegenerateShapeError
+        Also for faces that no surface has (:func:`lscnn.limits.check_face_structure`):
+        a triangle listed twice, a vertex in more than
+        :data:`~lscnn.limits.MAX_FACES_PER_VERTEX` faces, or more than
+        :data:`~lscnn.limits.MAX_MEAN_FACES_PER_VERTEX` faces per used vertex on
+        average. These make the operator and eigensolver slow without describing a
+        surface.
 
     Notes
     -----
@@ -1069,6 +1418,9 @@ def load_shape(
     if not data:
         raise EmptyShapeError("expected a shape file, got 0 bytes")
 
+    faces_limit = max_faces
+    if faces_limit is None and max_vertices is not None:
+        faces_limit = FACES_PER_MAX_VERTEX * max_vertices
     if format is None:
         fmt = sniff_format(data, name)
     else:
@@ -1076,7 +1428,7 @@ def load_shape(
         if not fmt:
             raise ShapeFormatError(f"expected a format among {_supported()}, got {format!r}")
     try:
-        vertices, faces = _PARSERS[fmt](data, max_vertices)
+        vertices, faces = _PARSERS[fmt](data, max_vertices, faces_limit)
     except ShapeError:
         raise
     except Exception as exc:
@@ -1087,6 +1439,8 @@ def load_shape(
         raise ShapeFormatError(
             f"could not read the data as {fmt.upper()}: {type(exc).__name__}: {detail}"
         ) from exc
+    if faces is not None:
+        _check_faces(len(faces), faces_limit, f"the {fmt.upper()} file")
     try:
         shape = validate_shape(vertices, faces, k=k, max_vertices=max_vertices)
     except ArithmeticError as exc:
@@ -1094,6 +1448,8 @@ def load_shape(
         raise ShapeFormatError(
             f"could not validate the {fmt.upper()} coordinates: {type(exc).__name__}: {exc}"
         ) from exc
+    if shape.faces is not None:
+        check_face_structure(shape.n_vertices, shape.faces)
     logger.debug(
         "loaded %s: %d vertices, %s",
         fmt,
