@@ -537,7 +537,8 @@ components:
           - type: string
           - type: 'null'
           title: Model
-          description: registered model; default lscnn2
+          description: 'registered model, or auto (the default): the best one for
+            the input'
         method:
           type: string
           title: Method
@@ -580,7 +581,8 @@ components:
           - type: string
           - type: 'null'
           title: Model
-          description: registered model; default lscnn2
+          description: 'registered model, or auto (the default): the best one for
+            the input'
         format:
           anyOf:
           - type: string
@@ -636,7 +638,8 @@ components:
           - type: string
           - type: 'null'
           title: Model
-          description: registered model; default lscnn2
+          description: 'registered model, or auto (the default): the best one for
+            the input'
         format:
           anyOf:
           - type: string
@@ -653,9 +656,15 @@ components:
         model:
           type: string
           title: Model
+          description: the model used (what auto resolved to)
         method:
           type: string
           title: Method
+        init:
+          type: string
+          title: Init
+          description: 'nn: descriptors; fmap: the initialisation whose refined map
+            won (model+wks or wks)'
         source_id:
           type: string
           title: Source Id
@@ -676,6 +685,18 @@ components:
           type: integer
           title: Target Computed On
           description: see DescriptorsOut.computed_on
+        source_working_copy:
+          items:
+            type: string
+          type: array
+          title: Source Working Copy
+          description: see DescriptorsOut.working_copy
+        target_working_copy:
+          items:
+            type: string
+          type: array
+          title: Target Working Copy
+          description: see DescriptorsOut.working_copy
         map:
           items:
             type: integer
@@ -692,12 +713,15 @@ components:
       required:
       - model
       - method
+      - init
       - source_id
       - target_id
       - n_source
       - n_target
       - source_computed_on
       - target_computed_on
+      - source_working_copy
+      - target_working_copy
       - map
       - distance
       title: CorrespondOut
@@ -717,6 +741,15 @@ components:
           title: Computed On
           description: 'vertices of the shape the spectrum was computed on: n_vertices,
             or a simplified proxy''s for shapes above LSCNN_PROXY_ABOVE vertices'
+        working_copy:
+          items:
+            type: string
+          type: array
+          title: Working Copy
+          description: 'what the working copy the spectrum was computed on did to
+            the shape (triangulated, largest_component, winding_repaired, outward);
+            empty: the shape as sent. The descriptors are always one row per vertex
+            sent'
         dim:
           type: integer
           title: Dim
@@ -829,6 +862,17 @@ components:
         k:
           type: integer
           title: K
+        point_clouds:
+          type: boolean
+          title: Point Clouds
+          description: serves point clouds (no orientation channels)
+        auto_for:
+          items:
+            type: string
+          type: array
+          title: Auto For
+          description: 'where model=auto picks it: task/input pairs such as fmap/mesh,
+            nn/cloud'
         default:
           type: boolean
           title: Default
@@ -842,6 +886,7 @@ components:
       - kind
       - dim
       - k
+      - point_clouds
       - default
       - metadata
       title: ModelOut

@@ -21,7 +21,18 @@ key                    value
 ``validation``         JSON: the selected checkpoint's validation metrics
 ``evaluation``         JSON: test numbers measured with the training evaluator
 ``weights_sha256``     hash of the weights; ``lscnn_version``
+``spectral_support``   JSON float: eigenvalues at or above it never reached
+                       the model in training (the first B-spline channel
+                       of the geometry vectors whose training spread is
+                       zero starts there); absent = the B-spline interval's
+                       upper end
 =====================  ====================================================
+
+Eigenpairs at or above ``spectral_support`` are left out of a learned model's
+input (geometry vectors and WFT): the model standardises each geometry-vector
+channel by its training spread, so a channel that was always zero in training
+(an eigenvalue band no training shape reached) would be divided by ~0. Finer
+or noisier meshes than the training shapes reach such bands with K = 300.
 
 The graph's inputs are ``geovec [N, M + C]``, ``evecs [N, K]``, ``evals [K]``,
 ``mass [N]`` (float32) and its output ``descriptors [N, Q]``, with C = S (S - 1) / 2
@@ -44,11 +55,12 @@ from typing import Any, Protocol
 import numpy as np
 from numpy.typing import NDArray
 
-from lscnn.descriptors import gps, hks, wks
+from lscnn.descriptors import geometry_vectors, gps, hks, wks
 from lscnn.orientation import orientation_channels
 from lscnn.spectrum import SpectralSettings, SpectralShape
 
 __all__ = [
+    "AUTO",
     "FORMAT_VERSION",
     "INPUT_NAMES",
     "META_PREFIX",
@@ -69,6 +81,9 @@ META_PREFIX = "lscnn."
 INPUT_NAMES = ("geovec", "evecs", "evals", "mass")
 OUTPUT_NAME = "descriptors"
 DEFAULT_MODEL = "lscnn2"
+#: The name that stands for the best model for the input (resolved by
+#: :func:`lscnn.matching.choose_model`); without an input it is :data:`DEFAULT_MODEL`.
+AUTO = "auto"
 
 
 class ModelLoadError(ValueError):
@@ -126,6 +141,7 @@ class SpectralDescriptor:
             "kind": self.kind,
             "dim": self.dim,
             "k": self.settings.k,
+            "point_clouds": True,
             "metadata": {"k_used": self.k_used, "spectral": self.settings.to_dict()},
         }
 
@@ -159,6 +175,9 @@ class OnnxDescriptor:
         self.orientation_smooth = int(cfg.get("orientation_smooth", 60) or 60)
         #: input width: M geometry vectors and C orientation channels
         self.n_inputs = self.settings.bspline_m + orientation_channels(self.orientation_scales)
+        self.spectral_support = float(
+            self.metadata.get("spectral_support", self.settings.bspline_interval[1])
+        )
         self._check_graph()
 
     def _parse(self, meta: dict[str, str]) -> dict[str, Any]:
@@ -186,6 +205,8 @@ class OnnxDescriptor:
             if not isinstance(parsed["config"], dict):
                 raise TypeError(f"config is {type(parsed['config']).__name__}, not an object")
             orientation_channels(int(parsed["config"].get("orientation_scales", 0) or 0))
+            if "spectral_support" in parsed and not float(parsed["spectral_support"]) > 0:
+                raise ValueError(f"spectral_support {parsed['spectral_support']!r} is not > 0")
         except (TypeError, ValueError, KeyError) as exc:
             raise ModelLoadError(f"{self.path.name}: bad spectral settings or dim ({exc})") from exc
         return parsed
@@ -250,11 +271,20 @@ class OnnxDescriptor:
                 f"expected a shape computed with {self.settings.spectrum_dict()}, "
                 f"got {shape.settings.spectrum_dict()}"
             )
-        geo = shape.geometry_vectors_for(self.settings.bspline_m, self.settings.bspline_interval)
+        st = self.settings
+        evals, evecs = shape.evals, shape.evecs
+        inside = evals < self.spectral_support
+        if inside.all():
+            geo = shape.geometry_vectors_for(st.bspline_m, st.bspline_interval)
+        else:  # bands the model never saw in training are left out (module docstring)
+            geo = geometry_vectors(
+                evals[inside], evecs[:, inside], m=st.bspline_m, interval=st.bspline_interval
+            ).astype(np.float32)
+            evecs = np.where(inside[None, :], evecs, np.float32(0))
         if self.orientation_scales:
             o = shape.orientation_features(self.orientation_scales, self.orientation_smooth)
             geo = np.concatenate([geo, o], axis=1)
-        return self.run(geo, shape.evecs, shape.evals, shape.mass)
+        return self.run(geo, evecs, evals, shape.mass)
 
     def info(self) -> dict[str, Any]:
         return {
@@ -263,6 +293,7 @@ class OnnxDescriptor:
             "dim": self.dim,
             "k": self.settings.k,
             "orientation_channels": orientation_channels(self.orientation_scales),
+            "point_clouds": self.orientation_scales == 0,
             "metadata": self.metadata,
         }
 
@@ -274,20 +305,20 @@ class ModelRegistry:
     ----------
     models : dict
         Name -> descriptor.
-    default : str
-        The model used when a client names none.
+    default : str, optional
+        The model used when a client names none: ``"auto"`` (the default when
+        a learned model is present; the service picks by input and task, see
+        :func:`lscnn.matching.choose_model`) or a registered name.
     """
 
     def __init__(self, models: dict[str, Descriptor], default: str | None = None):
         self.models = dict(models)
-        if default is None:
-            learned = [n for n, m in self.models.items() if m.kind != "spectral"]
-            default = (
-                DEFAULT_MODEL
-                if DEFAULT_MODEL in self.models
-                else (learned[0] if learned else "hks")
-            )
-        self.default = default
+        learned = [n for n, m in self.models.items() if m.kind != "spectral"]
+        #: what ``auto`` stands for when there is no input to choose by
+        self.fallback = (
+            DEFAULT_MODEL if DEFAULT_MODEL in self.models else (learned[0] if learned else "hks")
+        )
+        self.default = default if default is not None else (AUTO if learned else "hks")
         self.refused: dict[str, str] = {}
 
     @classmethod
@@ -324,9 +355,11 @@ class ModelRegistry:
 
     def get(self, name: str | None = None) -> Descriptor:
         key = self.default if name is None else name
+        if key == AUTO:
+            key = self.fallback
         try:
             return self.models[key]
         except KeyError:
             raise UnknownModelError(
-                f"expected a model in {sorted(self.models)}, got {key!r}"
+                f"expected {AUTO!r} or a model in {sorted(self.models)}, got {key!r}"
             ) from None

@@ -70,6 +70,29 @@ def weights_hash(model: nn.Module) -> str:
     return h.hexdigest()
 
 
+#: A geometry-vector channel whose training standard deviation is at most this
+#: (the floor of ``set_input_stats`` is 1e-6) never saw a non-zero value.
+UNSEEN_STD = 1e-5
+
+
+def spectral_support(cfg: TrainConfig, model: nn.Module) -> float:
+    """The eigenvalue from which on the model saw no geometry-vector input in training.
+
+    The start of the support of the lowest B-spline channel from which every
+    channel up has a training spread of at most :data:`UNSEEN_STD`; the
+    interval's upper end when every channel saw data. See :mod:`lscnn.registry`.
+    """
+    from lscnn.bspline import bspline_knots
+
+    st = cfg.spectral
+    std = model.g_std.detach().cpu().numpy()[: st.bspline_m]  # type: ignore[operator]
+    seen = np.flatnonzero(std > UNSEEN_STD)
+    first_unseen = int(seen[-1]) + 1 if seen.size else 0
+    if first_unseen >= st.bspline_m:
+        return float(st.bspline_interval[1])
+    return float(bspline_knots(st.bspline_m, st.bspline_interval)[first_unseen])
+
+
 def metadata(
     name: str,
     cfg: TrainConfig,
@@ -89,6 +112,7 @@ def metadata(
         "weights_sha256": weights_hash(model),
         "config": cfg.to_dict(),
         "spectral": cfg.spectral.to_dict(),
+        "spectral_support": spectral_support(cfg, model),
         "training_data": {
             "collections": list(cfg.train_collections),
             "train_shapes": ck.get("train_shapes", []),

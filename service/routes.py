@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import asyncio
+import threading
 import time
+from collections import OrderedDict
 from concurrent.futures import ThreadPoolExecutor
 from typing import Annotated, Any
 
@@ -11,12 +13,16 @@ import numpy as np
 from fastapi import APIRouter, Depends, File, Form, Header, Request, UploadFile
 from fastapi.responses import JSONResponse, PlainTextResponse, Response
 from numpy.typing import NDArray
+from scipy.spatial import cKDTree
 
+from lscnn import fmap
 from lscnn.errors import ShapeError
 from lscnn.io import SUPPORTED_FORMATS, load_shape, sniff_format
+from lscnn.matching import AUTO_MODELS, Match, choose_model, match
 from lscnn.proxy import Proxy
-from lscnn.registry import Descriptor, ModelRegistry
+from lscnn.registry import AUTO, Descriptor, ModelRegistry
 from lscnn.shape import Shape
+from lscnn.working import WorkingCopy, working_copy
 from service.app import ApiError
 from service.encoding import JSON, NPY, PLY, json_bytes, npy_bytes, ply_bytes, wants
 from service.metrics import Metrics
@@ -32,7 +38,7 @@ from service.schemas import (
     SimilarityOut,
 )
 from service.settings import Settings, get_settings
-from service.store import ShapeStore
+from service.store import ShapeStore, shape_id
 
 router = APIRouter()
 
@@ -61,6 +67,50 @@ def get_metrics(request: Request) -> Metrics:
     return request.app.state.metrics
 
 
+class WorkingCopies:
+    """Memory LRU of working copies (:mod:`lscnn.working`) by shape id, each built once."""
+
+    def __init__(self, max_entries: int):
+        self.max_entries = max_entries
+        self._items: OrderedDict[str, tuple[str, WorkingCopy]] = OrderedDict()
+        self._lock = threading.Lock()
+        self._key_locks: dict[str, threading.Lock] = {}
+
+    def get(self, key: str, shape: Shape) -> tuple[str, WorkingCopy]:
+        """The working copy of a stored shape and its own id (the shape's id when unchanged)."""
+        with self._lock:
+            hit = self._items.get(key)
+            if hit is not None:
+                self._items.move_to_end(key)
+                return hit
+            lock = self._key_locks.setdefault(key, threading.Lock())
+        with lock:
+            with self._lock:
+                hit = self._items.get(key)
+                if hit is not None:
+                    return hit
+            wc = working_copy(shape)
+            entry = (key if wc.identity else shape_id(wc.shape), wc)
+            with self._lock:
+                self._items[key] = entry
+                while len(self._items) > self.max_entries:
+                    self._items.popitem(last=False)
+                self._key_locks.pop(key, None)
+        return entry
+
+
+_WORKING_LOCK = threading.Lock()
+
+
+def get_working(request: Request) -> WorkingCopies:
+    with _WORKING_LOCK:
+        working = getattr(request.app.state, "working", None)
+        if working is None:
+            working = WorkingCopies(4 * request.app.state.store.max_entries)
+            request.app.state.working = working
+    return working
+
+
 class Core:
     """What a route needs, gathered by dependencies."""
 
@@ -71,9 +121,10 @@ class Core:
         store: Annotated[ShapeStore, Depends(get_store)],
         pool: Annotated[ComputePool, Depends(get_pool)],
         metrics: Annotated[Metrics, Depends(get_metrics)],
+        working: Annotated[WorkingCopies, Depends(get_working)],
     ):
         self.settings, self.registry, self.store = settings, registry, store
-        self.pool, self.metrics = pool, metrics
+        self.pool, self.metrics, self.working = pool, metrics, working
 
     def stage(self, name: str, t0: float) -> float:
         t1 = time.perf_counter()
@@ -89,8 +140,15 @@ class Core:
         self.stage("parse", t0)
         return key, shape
 
+    def work(self, key: str, shape: Shape) -> tuple[str, WorkingCopy]:
+        """The working copy a stored shape's spectrum and descriptors are computed on."""
+        t0 = time.perf_counter()
+        entry = self.working.get(key, shape)
+        self.stage("working_copy", t0)
+        return entry
+
     def on(self, key: str, shape: Shape) -> tuple[str, Shape, Proxy | None]:
-        """What a stored shape's spectrum is computed on: itself, or its simplified proxy
+        """What a working shape's spectrum is computed on: itself, or its simplified proxy
         (with the proxy's own id) when it has more than ``settings.proxy_above`` vertices."""
         if shape.n_vertices <= self.settings.proxy_above:
             return key, shape, None
@@ -100,14 +158,25 @@ class Core:
         return pkey, proxy.shape, proxy
 
     def describe(self, key: str, shape: Shape, model: Descriptor) -> NDArray[np.float32]:
+        """Descriptors ``(N, Q)`` of a stored shape, one row per vertex the user sent."""
         cached = self.store.descriptors(key, model.name)
         if cached is not None:
             self.metrics.inc("lscnn_descriptor_cache_hits_total")
             return cached
         self.metrics.inc("lscnn_descriptor_cache_misses_total")
+        wkey, wc = self.work(key, shape)
+        desc = wc.values_to_user(self.describe_working(wkey, wc.shape, model))
+        self.store.put_descriptors(key, model.name, desc)
+        return desc
+
+    def describe_working(self, key: str, shape: Shape, model: Descriptor) -> NDArray[np.float32]:
+        """Descriptors of a working shape (on its proxy when it is big)."""
+        cached = self.store.descriptors(key, model.name)
+        if cached is not None:
+            return cached
         pkey, pshape, proxy = self.on(key, shape)
         if proxy is not None:  # the proxy's own descriptors are cached under its id
-            desc = proxy.transfer(self.describe(pkey, pshape, model)).astype(np.float32)
+            desc = proxy.transfer(self.describe_working(pkey, pshape, model)).astype(np.float32)
         else:
             t0 = time.perf_counter()
             sshape = self.store.spectral(key, shape, model.settings)
@@ -117,6 +186,22 @@ class Core:
             self.stage("descriptor", t0)
         self.store.put_descriptors(key, model.name, desc)
         return desc
+
+    def computed_on(self, key: str, shape: Shape) -> int:
+        wkey, wc = self.work(key, shape)
+        return self.on(wkey, wc.shape)[1].n_vertices
+
+    def model(self, name: str | None, task: str, *shapes: tuple[str, Shape]) -> Descriptor:
+        """The named model, or the one ``auto`` (the default) stands for on these shapes."""
+        if name is not None and name != AUTO:
+            return self.registry.get(name)
+        if name is None and self.registry.default != AUTO:
+            return self.registry.get(None)
+        meshes = all(not self.work(k, s)[1].shape.is_point_cloud for k, s in shapes)
+        ok = {
+            n: bool(self.registry.get(n).info().get("point_clouds")) for n in self.registry.names()
+        }
+        return self.registry.get(choose_model(ok, task, meshes=meshes, point_clouds_ok=ok))
 
     async def shape(
         self, file: UploadFile | None, shape_id: str | None, fmt: str | None, what: str = "file"
@@ -161,7 +246,10 @@ IdField = Annotated[str | None, Form(description="id from POST /shapes instead o
 FormatField = Annotated[
     str | None, Form(description=f"one of {SUPPORTED_FORMATS}; sniffed if absent")
 ]
-ModelField = Annotated[str | None, Form(description="registered model; default lscnn2")]
+ModelField = Annotated[
+    str | None,
+    Form(description="registered model, or auto (the default): the best one for the input"),
+]
 AcceptHeader = Annotated[str | None, Header()]
 
 
@@ -179,16 +267,19 @@ async def descriptors(
     format: FormatField = None,
     accept: AcceptHeader = None,
 ) -> Response:
-    m = core.registry.get(model)
+    if model is not None and model != AUTO:
+        core.registry.get(model)  # an unknown name is refused before the upload is parsed
     key, shape = await core.shape(file, shape_id, format)
 
     def work() -> Response:
+        m = core.model(model, "describe", (key, shape))
         desc = core.describe(key, shape, m)
         payload = {
             "model": m.name,
             "shape_id": key,
             "n_vertices": shape.n_vertices,
-            "computed_on": core.on(key, shape)[1].n_vertices,
+            "computed_on": core.computed_on(key, shape),
+            "working_copy": list(core.work(key, shape)[1].steps),
             "dim": int(desc.shape[1]),
             "descriptors": desc.tolist() if not wants(accept, NPY) else [],
         }
@@ -261,7 +352,8 @@ async def correspond(
 ) -> Response:
     if method not in ("nn", "fmap"):
         raise ApiError(422, "bad_method", f"expected method 'nn' or 'fmap', got {method!r}")
-    m = core.registry.get(model)
+    if model is not None and model != AUTO:
+        core.registry.get(model)
     # both parsed at once; a bad source is reported before a bad target
     got = await asyncio.gather(
         core.shape(source, source_id, source_format, "source"),
@@ -274,54 +366,55 @@ async def correspond(
     (k1, s1), (k2, s2) = got  # type: ignore[misc]
 
     def work() -> Response:
-        from lscnn import fmap
-
-        if k1 == k2:
-            d1 = d2 = core.describe(k1, s1, m)
+        with ThreadPoolExecutor(2, thread_name_prefix="lscnn-pair") as pair:
+            w1, w2 = pair.submit(core.work, k1, s1), pair.submit(core.work, k2, s2)
+            (wk1, wc1), (wk2, wc2) = w1.result(), w2.result()
+        m = core.model(model, method, (k1, s1), (k2, s2))
+        if wk1 == wk2:
+            e1 = e2 = core.describe_working(wk1, wc1.shape, m)
         else:  # both at once: with worker processes the two eigenbases run in parallel
             with ThreadPoolExecutor(2, thread_name_prefix="lscnn-pair") as pair:
-                f1, f2 = (
-                    pair.submit(core.describe, k1, s1, m),
-                    pair.submit(core.describe, k2, s2, m),
-                )
-                d1, d2 = f1.result(), f2.result()
+                f1 = pair.submit(core.describe_working, wk1, wc1.shape, m)
+                f2 = pair.submit(core.describe_working, wk2, wc2.shape, m)
+                e1, e2 = f1.result(), f2.result()
         t0 = time.perf_counter()
+        # on a big shape's proxy: its spectrum and descriptors are already cached
+        pk1, on1, proxy1 = core.on(wk1, wc1.shape)
+        pk2, on2, proxy2 = core.on(wk2, wc2.shape)
         if method == "nn":
-            p2p_12 = fmap.nn_correspondence(d1, d2)
+            found = Match(fmap.nn_correspondence(e1, e2), "descriptors")
+            p2p_w = found.p2p_12
         else:
-            # on a big shape's proxy: its spectrum and descriptors are already cached
-            pk1, on1, proxy1 = core.on(k1, s1)
-            pk2, on2, proxy2 = core.on(k2, s2)
-            e1, e2 = core.describe(pk1, on1, m), core.describe(pk2, on2, m)
+            d1, d2 = core.describe_working(pk1, on1, m), core.describe_working(pk2, on2, m)
             sp1 = core.store.spectral(pk1, on1, m.settings).spectrum
             sp2 = core.store.spectral(pk2, on2, m.settings).spectrum
-            p2p_12 = fmap.fmap_correspondence(
-                sp1,
-                fmap.fmap_descriptors(sp1.evals, sp1.evecs, e1),
-                sp2,
-                fmap.fmap_descriptors(sp2.evals, sp2.evecs, e2),
-                vertices1=on1.vertices,
-                faces1=None if on1.is_point_cloud else on1.faces,
-                vertices2=on2.vertices,
-                faces2=None if on2.is_point_cloud else on2.faces,
-            )
-            if proxy2 is not None:  # proxy target vertex -> nearest original target vertex
-                from scipy.spatial import cKDTree
-
-                p2p_12 = cKDTree(s2.vertices).query(proxy2.shape.vertices)[1][p2p_12]
-            if proxy1 is not None:  # every original source vertex takes its proxy's match
-                p2p_12 = p2p_12[proxy1.nearest]
-        dist = np.linalg.norm(d1.astype(np.float64) - d2[p2p_12], axis=1)
+            found = match(
+                sp1, d1, sp2, d2, method="fmap",
+                vertices1=on1.vertices, faces1=None if on1.is_point_cloud else on1.faces,
+                vertices2=on2.vertices, faces2=None if on2.is_point_cloud else on2.faces,
+            )  # fmt: skip
+            p2p_w = found.p2p_12
+            if proxy2 is not None:  # proxy target vertex -> nearest working target vertex
+                p2p_w = cKDTree(wc2.shape.vertices).query(on2.vertices)[1][p2p_w]
+            if proxy1 is not None:  # every working source vertex takes its proxy's match
+                p2p_w = p2p_w[proxy1.nearest]
+        # working ids -> the user's: each source vertex reads its working vertex's match
+        p2p_12 = wc2.map_to_user(wc1.values_to_user(p2p_w))
+        d1u, d2u = wc1.values_to_user(e1), wc2.values_to_user(e2)
+        dist = np.linalg.norm(d1u.astype(np.float64) - d2u[p2p_12], axis=1)
         core.stage("match", t0)
         payload = {
             "model": m.name,
             "method": method,
+            "init": found.init,
             "source_id": k1,
             "target_id": k2,
             "n_source": s1.n_vertices,
             "n_target": s2.n_vertices,
-            "source_computed_on": core.on(k1, s1)[1].n_vertices,
-            "target_computed_on": core.on(k2, s2)[1].n_vertices,
+            "source_computed_on": on1.n_vertices,
+            "target_computed_on": on2.n_vertices,
+            "source_working_copy": list(wc1.steps),
+            "target_working_copy": list(wc2.steps),
             "map": p2p_12.tolist() if not wants(accept, NPY) else [],
             "distance": dist.astype(np.float32).tolist() if not wants(accept, NPY) else [],
         }
@@ -372,10 +465,15 @@ async def delete_shape(core: Annotated[Core, Depends()], shape_id: str) -> Respo
 
 @router.get("/models", response_model=ModelsOut)
 async def models(registry: Annotated[ModelRegistry, Depends(get_registry)]) -> ModelsOut:
+    ok = {n: bool(registry.get(n).info().get("point_clouds")) for n in registry.names()}
+    picks: dict[str, list[str]] = {}
+    for task, kind in AUTO_MODELS:
+        name = choose_model(ok, task, meshes=kind == "mesh", point_clouds_ok=ok)
+        picks.setdefault(name, []).append(f"{task}/{kind}")
     out = []
     for name in registry.names():
         info = registry.get(name).info()
-        out.append(ModelOut(**info, default=name == registry.default))
+        out.append(ModelOut(**info, auto_for=picks.get(name, []), default=name == registry.default))
     return ModelsOut(default=registry.default, models=out)
 
 

@@ -20,6 +20,12 @@ class DescriptorsOut(BaseModel):
         description="vertices of the shape the spectrum was computed on: n_vertices, or "
         "a simplified proxy's for shapes above LSCNN_PROXY_ABOVE vertices"
     )
+    working_copy: list[str] = Field(
+        default_factory=list,
+        description="what the working copy the spectrum was computed on did to the shape "
+        "(triangulated, largest_component, winding_repaired, outward); empty: the "
+        "shape as sent. The descriptors are always one row per vertex sent",
+    )
     dim: int
     descriptors: list[list[float]] = Field(description="[N, Q] float32 values")
 
@@ -35,14 +41,20 @@ class SimilarityOut(BaseModel):
 
 
 class CorrespondOut(BaseModel):
-    model: str
+    model: str = Field(description="the model used (what auto resolved to)")
     method: str
+    init: str = Field(
+        description="nn: descriptors; fmap: the initialisation whose refined map won "
+        "(model+wks or wks)"
+    )
     source_id: str
     target_id: str
     n_source: int
     n_target: int
     source_computed_on: int = Field(description="see DescriptorsOut.computed_on")
     target_computed_on: int = Field(description="see DescriptorsOut.computed_on")
+    source_working_copy: list[str] = Field(description="see DescriptorsOut.working_copy")
+    target_working_copy: list[str] = Field(description="see DescriptorsOut.working_copy")
     map: list[int] = Field(description="map[i]: target vertex matched to source vertex i")
     distance: list[float] = Field(description="descriptor distance of each matched pair")
 
@@ -59,6 +71,11 @@ class ModelOut(BaseModel):
     kind: str
     dim: int
     k: int
+    point_clouds: bool = Field(description="serves point clouds (no orientation channels)")
+    auto_for: list[str] = Field(
+        default_factory=list,
+        description="where model=auto picks it: task/input pairs such as fmap/mesh, nn/cloud",
+    )
     default: bool
     metadata: dict[str, Any]
 

@@ -123,8 +123,10 @@ def test_registry_refuses_broken_and_mismatched_files(exported, tmp_path, caplog
     assert set(reg.refused) == {"garbage.onnx", "mismatched.onnx", "nometa.onnx"}
     for name in reg.refused:
         assert name in caplog.text
-    assert reg.default == "nn1"
-    with pytest.raises(ValueError, match="expected a model in"):
+    assert reg.default == "auto"
+    assert reg.fallback == "nn1"
+    assert reg.get().name == "nn1"
+    with pytest.raises(ValueError, match="or a model in"):
         reg.get("nope")
 
 

@@ -316,7 +316,7 @@ def test_request_timeout_answers_503_and_server_keeps_serving(settings, mesh_byt
         assert c.get("/healthz").status_code == 200
 
 
-def test_a_model_with_orientation_channels_refuses_point_clouds(tmp_path, mesh_bytes):
+def test_a_model_with_orientation_channels_serves_point_clouds_triangulated(tmp_path, mesh_bytes):
     torch = pytest.importorskip("torch")
     from model_export.export import export
     from training.config import named_config
@@ -336,9 +336,9 @@ def test_a_model_with_orientation_channels_refuses_point_clouds(tmp_path, mesh_b
         assert np.array(ok.json()["descriptors"]).shape == (642, 16)
         cloud = "".join(f"{x:.9g} {y:.9g} {z:.9g}\n" for x, y, z in bumpy(3).vertices).encode()
         r = client.post("/descriptors", files=_files(cloud, "c.xyz"), data={"model": "oriented"})
-        assert r.status_code == 422, r.text
-        assert r.json()["error"] == "unoriented_shape", r.text
-        assert "point cloud" in r.json()["detail"]
-        # the side-blind descriptors still serve it
+        assert r.status_code == 200, r.text
+        assert r.json()["working_copy"][0] == "triangulated"
+        assert np.array(r.json()["descriptors"]).shape == (642, 16)
+        # the side-blind descriptors serve it too
         r = client.post("/descriptors", files=_files(cloud, "c.xyz"), data={"model": "hks"})
         assert r.status_code == 200, r.text

@@ -1,0 +1,219 @@
+"""Dense correspondence between two working shapes: the service's matching stage.
+
+:func:`match` takes two shapes' eigenbases and descriptors (computed on their
+working copies, :mod:`lscnn.working`) and returns ``p2p_12``, either by nearest
+neighbours in descriptor space (``method="nn"``) or through a functional map
+(``method="fmap"``, :func:`lscnn.fmap.fmap_correspondence` on the descriptors
+plus 20 WKS bands, with the orientation term on triangle meshes and ZoomOut).
+
+For ``fmap`` several initialisations are fitted — the model's descriptors
+with the WKS bands, and the WKS bands alone — and the one whose refined map
+has the lowest :func:`map_energy` is returned; :class:`Match` names it. The
+energy needs no ground truth: an isometric correspondence between two shapes
+of equal area has an orthogonal functional map that commutes with the
+Laplacians, and a map that folds or tears (a failed initialisation) has not.
+
+:func:`choose_model` resolves ``model="auto"``.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from lscnn import fmap
+from lscnn.descriptors import wks
+from lscnn.registry import AUTO
+
+__all__ = [
+    "AUTO",
+    "AUTO_MODELS",
+    "METHODS",
+    "Match",
+    "choose_model",
+    "map_energy",
+    "match",
+]
+
+log = logging.getLogger(__name__)
+
+METHODS = ("nn", "fmap")
+
+#: ``model="auto"``: the model used for (method, input), first available wins.
+#: ``mesh``: both shapes are (or were triangulated into) consistently wound meshes;
+#: ``cloud``: at least one is a bare point cloud.
+AUTO_MODELS: Mapping[tuple[str, str], tuple[str, ...]] = {
+    ("fmap", "mesh"): ("lscnn2", "wks"),
+    ("fmap", "cloud"): ("lscnn2", "wks"),
+    ("nn", "mesh"): ("lscnn2_oriented", "lscnn2", "hks"),
+    ("nn", "cloud"): ("lscnn2", "hks"),
+    ("describe", "mesh"): ("lscnn2_oriented", "lscnn2", "hks"),
+    ("describe", "cloud"): ("lscnn2", "hks"),
+}
+
+#: Basis size at which :func:`map_energy` compares candidate maps.
+ENERGY_K = 50
+
+
+def choose_model(
+    available: Mapping[str, Any], task: str, *, meshes: bool, point_clouds_ok: Mapping[str, bool]
+) -> str:
+    """The model ``model="auto"`` stands for.
+
+    Parameters
+    ----------
+    available : mapping
+        Registered model names.
+    task : str
+        ``"nn"``, ``"fmap"`` or ``"describe"``.
+    meshes : bool
+        Every shape involved is a triangle mesh (after its working copy).
+    point_clouds_ok : mapping
+        Model name -> whether it serves point clouds.
+
+    Returns
+    -------
+    str
+    """
+    kind = "mesh" if meshes else "cloud"
+    for name in AUTO_MODELS[(task, kind)]:
+        if name in available and (meshes or point_clouds_ok.get(name, False)):
+            return name
+    return "hks"
+
+
+@dataclass(frozen=True)
+class Match:
+    """A correspondence and how it was found.
+
+    Attributes
+    ----------
+    p2p_12 : (N1,) int64
+        ``p2p_12[i]`` is the vertex of shape 2 matched to vertex ``i`` of shape 1.
+    init : str
+        ``"descriptors"`` (nearest neighbours), or the winning fmap initialisation:
+        ``"model+wks"`` or ``"wks"``.
+    energies : dict
+        :func:`map_energy` of every fmap candidate.
+    """
+
+    p2p_12: NDArray[np.int64]
+    init: str
+    energies: dict[str, float] = field(default_factory=dict)
+
+
+def map_energy(
+    p2p_12: NDArray[np.int64],
+    evals1: NDArray,
+    evecs1: NDArray,
+    mass1: NDArray,
+    evals2: NDArray,
+    evecs2: NDArray,
+    k: int = ENERGY_K,
+) -> float:
+    """How far the functional map of a point map is from an area-preserving isometry's.
+
+    ``C_21 = Φ1⁺ Π_12 Φ2`` (``k × k``, from the point map, see
+    :func:`lscnn.fmap.fmap_from_p2p`) is scored by
+    ``||C_21ᵀ C_21 - I||² / k + ||C_21 Λ2 - Λ1 C_21||² / ||Λ1||²``: zero for an
+    isometry between unit-area shapes, large for a map that folds or tears.
+
+    Parameters
+    ----------
+    p2p_12 : (N1,) int
+    evals1 : (K1,) float
+    evecs1 : (N1, K1) float
+    mass1 : (N1,) float
+    evals2 : (K2,) float
+    evecs2 : (N2, K2) float
+    k : int
+
+    Returns
+    -------
+    float
+    """
+    k = min(k, np.shape(evecs1)[1], np.shape(evecs2)[1])
+    phi1 = np.asarray(evecs1, dtype=np.float64)[:, :k]
+    phi2 = np.asarray(evecs2, dtype=np.float64)[:, :k]
+    m1 = np.asarray(mass1, dtype=np.float64)
+    c = phi1.T @ (m1[:, None] * phi2[p2p_12])  # C_21 by A1-projection of pulled-back Φ2
+    orth = float(np.sum((c.T @ c - np.eye(k)) ** 2)) / k
+    l1 = np.asarray(evals1, dtype=np.float64)[:k]
+    l2 = np.asarray(evals2, dtype=np.float64)[:k]
+    comm = float(np.sum((c * l2[None, :] - l1[:, None] * c) ** 2)) / float(np.sum(l1**2))
+    return orth + comm
+
+
+def _wks_bands(evals: NDArray, evecs: NDArray) -> NDArray[np.float64]:
+    ev = np.asarray(evals, dtype=np.float64)
+    k = min(200, ev.shape[0])
+    return wks(ev[:k], np.asarray(evecs, dtype=np.float64)[:, :k], q=100)[:, ::5]
+
+
+def match(
+    spec1: fmap.SpectralBasis,
+    desc1: NDArray,
+    spec2: fmap.SpectralBasis,
+    desc2: NDArray,
+    *,
+    method: str = "fmap",
+    vertices1: NDArray | None = None,
+    faces1: NDArray | None = None,
+    vertices2: NDArray | None = None,
+    faces2: NDArray | None = None,
+    candidates: tuple[str, ...] = ("model+wks", "wks"),
+) -> Match:
+    """Vertex map from shape 1 to shape 2.
+
+    Parameters
+    ----------
+    spec1, spec2 : SpectralBasis
+        ``evals (K,)``, ``evecs (N, K)``, ``mass (N,)`` of each (working) shape.
+    desc1 : (N1, Q) float
+    desc2 : (N2, Q) float
+    method : {"nn", "fmap"}
+    vertices1, faces1, vertices2, faces2 : arrays, optional
+        Triangle meshes for the orientation term (skipped when either has no faces).
+    candidates : tuple of str
+        fmap initialisations to try: ``"model+wks"`` (the descriptors and 20 WKS
+        bands) and ``"wks"`` (the WKS bands alone).
+
+    Returns
+    -------
+    Match
+    """
+    if method not in METHODS:
+        raise ValueError(f"expected method in {METHODS}, got {method!r}")
+    if method == "nn":
+        return Match(fmap.nn_correspondence(desc1, desc2), "descriptors")
+    bands1 = _wks_bands(spec1.evals, spec1.evecs)
+    bands2 = _wks_bands(spec2.evals, spec2.evecs)
+    fits = {
+        "model+wks": (np.hstack([np.asarray(desc1, np.float64), bands1]),
+                      np.hstack([np.asarray(desc2, np.float64), bands2])),
+        "wks": (bands1, bands2),
+    }  # fmt: skip
+    unknown = [c for c in candidates if c not in fits]
+    if unknown or not candidates:
+        raise ValueError(f"expected candidates among {tuple(fits)}, got {candidates}")
+    best: Match | None = None
+    energies: dict[str, float] = {}
+    for name in candidates:
+        f1, f2 = fits[name]
+        p2p = fmap.fmap_correspondence(
+            spec1, f1, spec2, f2,
+            vertices1=vertices1, faces1=faces1, vertices2=vertices2, faces2=faces2,
+        )  # fmt: skip
+        energies[name] = map_energy(
+            p2p, spec1.evals, spec1.evecs, spec1.mass, spec2.evals, spec2.evecs
+        )
+        if best is None or energies[name] < energies[best.init]:
+            best = Match(p2p, name)
+    assert best is not None
+    log.info("fmap candidates %s: %s wins", energies, best.init)
+    return Match(best.p2p_12, best.init, energies)

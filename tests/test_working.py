@@ -1,0 +1,139 @@
+"""The working copy (lscnn.working) and the matching stage (lscnn.matching)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import trimesh
+from conftest import bumpy
+
+from lscnn.matching import AUTO_MODELS, choose_model, map_energy, match
+from lscnn.orientation import orientation_sign, winding_consistent
+from lscnn.shape import Shape
+from lscnn.spectrum import SpectralSettings, SpectralShape
+from lscnn.working import consistent_winding, largest_component, working_copy
+
+
+def _flip_some(faces: np.ndarray, share: float, seed: int = 0) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    f = faces.copy()
+    idx = rng.random(len(f)) < share
+    f[idx] = f[idx][:, ::-1]
+    return f
+
+
+def test_consistent_winding_restores_a_closed_mesh():
+    s = bumpy(3)
+    mixed = _flip_some(s.faces, 0.3)
+    assert not winding_consistent(mixed)
+    fixed = consistent_winding(mixed)
+    assert winding_consistent(fixed)
+    # the same faces, each either as given or reversed: one global choice per patch
+    same = np.all(fixed == s.faces, axis=1)
+    reversed_ = np.all(fixed == s.faces[:, ::-1], axis=1)
+    assert np.all(same | reversed_)
+    assert same.all() or reversed_.all()
+
+
+def test_consistent_winding_handles_several_patches():
+    a = trimesh.creation.icosphere(2)
+    b = trimesh.creation.icosphere(2)
+    faces = np.vstack([a.faces, b.faces[:, ::-1] + len(a.vertices)])
+    fixed = consistent_winding(_flip_some(faces, 0.5, seed=3))
+    assert winding_consistent(fixed)
+
+
+def test_working_copy_is_identity_on_a_clean_mesh():
+    s = bumpy(3)
+    wc = working_copy(s)
+    assert wc.identity and wc.shape is s
+    p2p = np.arange(s.n_vertices)
+    assert wc.map_to_user(p2p) is p2p
+
+
+def test_working_copy_repairs_winding_and_orients_outward():
+    s = bumpy(3)
+    inward = Shape(s.vertices, _flip_some(s.faces[:, ::-1].copy(), 0.3, seed=1))
+    wc = working_copy(inward)
+    assert "winding_repaired" in wc.steps
+    assert winding_consistent(wc.shape.faces)
+    assert orientation_sign(wc.shape.vertices, wc.shape.faces) > 0
+    np.testing.assert_array_equal(wc.shape.vertices, s.vertices)
+    np.testing.assert_array_equal(inward.faces, _flip_some(s.faces[:, ::-1].copy(), 0.3, seed=1))
+
+
+def test_working_copy_keeps_the_largest_component_and_maps_the_rest_by_proximity():
+    body = trimesh.creation.icosphere(3)
+    frag = trimesh.creation.icosphere(1, radius=0.05)
+    frag.vertices += [1.2, 0, 0]
+    v = np.vstack([frag.vertices, body.vertices, [[0, 0, 1.01]]])  # fragment first, loose point
+    f = np.vstack([frag.faces, body.faces + len(frag.vertices)])
+    user = Shape(v, f.astype(np.int64))
+    keep, n_comp = largest_component(v, user.faces)
+    assert n_comp == 2
+    np.testing.assert_array_equal(keep, np.arange(len(body.vertices)) + len(frag.vertices))
+    wc = working_copy(user)
+    assert wc.steps[0] == "largest_component"
+    assert wc.shape.n_vertices == len(body.vertices)
+    np.testing.assert_array_equal(wc.shape.vertices, v[wc.to_user])
+    # body vertices read from themselves; the loose point from the body vertex nearest it
+    body_ids = np.arange(len(frag.vertices), len(frag.vertices) + len(body.vertices))
+    np.testing.assert_array_equal(wc.to_user[wc.to_work[body_ids]], body_ids)
+    nearest = wc.to_user[wc.to_work[-1]]
+    assert np.argmin(np.linalg.norm(body.vertices - [0, 0, 1.01], axis=1)) == nearest - len(
+        frag.vertices
+    )
+    values = np.arange(wc.shape.n_vertices, dtype=float)
+    assert wc.values_to_user(values).shape == (user.n_vertices,)
+
+
+def test_point_cloud_is_triangulated_on_its_own_points():
+    pytest.importorskip("pymeshlab")
+    s = bumpy(3)
+    wc = working_copy(Shape(s.vertices))
+    assert wc.steps[0] == "triangulated"
+    np.testing.assert_array_equal(wc.shape.vertices, s.vertices[wc.to_user])
+    assert winding_consistent(wc.shape.faces)
+    assert orientation_sign(wc.shape.vertices, wc.shape.faces) > 0
+    # a closed sphere-like cloud is covered almost entirely by the main component
+    assert wc.shape.n_vertices >= 0.95 * s.n_vertices
+
+
+def test_map_energy_prefers_the_true_map_to_a_shuffled_one():
+    s = bumpy(3)
+    sh = SpectralShape(s, SpectralSettings(k=40))
+    sp = sh.spectrum
+    ident = np.arange(s.n_vertices)
+    rng = np.random.default_rng(0)
+    shuffled = rng.permutation(s.n_vertices)
+    e_true = map_energy(ident, sp.evals, sp.evecs, sp.mass, sp.evals, sp.evecs, k=20)
+    e_bad = map_energy(shuffled, sp.evals, sp.evecs, sp.mass, sp.evals, sp.evecs, k=20)
+    assert e_true < 1e-6
+    assert e_bad > 100 * max(e_true, 1e-6)
+
+
+def test_match_recovers_the_identity_and_names_the_winner():
+    s = bumpy(3)
+    sh = SpectralShape(s, SpectralSettings(k=60))
+    d = sh.hks()
+    found = match(sh.spectrum, d, sh.spectrum, d, method="fmap")
+    assert found.init in ("model+wks", "wks")
+    assert set(found.energies) == {"model+wks", "wks"}
+    assert np.mean(found.p2p_12 == np.arange(s.n_vertices)) > 0.9
+    nn = match(sh.spectrum, d, sh.spectrum, d, method="nn")
+    assert nn.init == "descriptors"
+    with pytest.raises(ValueError, match="expected method"):
+        match(sh.spectrum, d, sh.spectrum, d, method="zoom")
+    with pytest.raises(ValueError, match="expected candidates"):
+        match(sh.spectrum, d, sh.spectrum, d, candidates=("hks",))
+
+
+def test_auto_prefers_orientation_for_meshes_and_point_cloud_models_otherwise():
+    ok = {"hks": True, "wks": True, "lscnn2": True, "lscnn2_oriented": False}
+    assert choose_model(ok, "nn", meshes=True, point_clouds_ok=ok) == "lscnn2_oriented"
+    assert choose_model(ok, "nn", meshes=False, point_clouds_ok=ok) == "lscnn2"
+    assert choose_model(ok, "fmap", meshes=False, point_clouds_ok=ok) == "lscnn2"
+    # without learned models auto falls back to the spectral ones
+    plain = {"hks": True, "wks": True}
+    for task, kind in AUTO_MODELS:
+        assert choose_model(plain, task, meshes=kind == "mesh", point_clouds_ok=plain) in plain
