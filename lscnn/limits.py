@@ -21,6 +21,8 @@ raise :class:`~lscnn.errors.DegenerateShapeError` saying what they found.
 
 from __future__ import annotations
 
+from concurrent.futures import Executor
+
 import numpy as np
 import scipy.sparse as sp
 from numpy.typing import NDArray
@@ -28,6 +30,7 @@ from scipy.sparse.csgraph import connected_components
 
 from lscnn.errors import DegenerateShapeError
 from lscnn.shape import Shape
+from lscnn.spectrum import SpectralSettings, Spectrum, compute_validated
 
 __all__ = [
     "FACES_PER_MAX_VERTEX",
@@ -35,6 +38,7 @@ __all__ = [
     "MAX_MEAN_FACES_PER_VERTEX",
     "check_components",
     "check_face_structure",
+    "compute_checked",
     "count_components",
 ]
 
@@ -131,3 +135,17 @@ def check_components(shape: Shape, k: int) -> None:
             f"eigenvalue), got {n}; faces that share no vertices (a triangle soup, as in STL "
             "files) need their corners merged first"
         )
+
+
+def compute_checked(
+    shape: Shape,
+    settings: SpectralSettings,
+    key: str,
+    *,
+    executor: Executor | None = None,
+) -> Spectrum:
+    """:func:`~lscnn.spectrum.compute_validated` after :func:`check_components` (what
+    the service runs for every new spectrum; a module-level function, so that a worker
+    process can run it)."""
+    check_components(shape, settings.k)
+    return compute_validated(shape, settings, key, executor=executor)

@@ -23,7 +23,7 @@ import lscnn
 from lscnn import errors
 from lscnn.registry import ModelRegistry, UnknownModelError
 from service.metrics import Metrics
-from service.pool import ComputePool, ComputeTimeout, Overloaded
+from service.pool import ComputePool, ComputeTimeout, Overloaded, WorkerLost
 from service.settings import Settings, get_settings
 from service.store import ShapeStore
 
@@ -40,6 +40,7 @@ class ApiError(Exception):
 
 _SHAPE_ERRORS: dict[type[Exception], tuple[int, str]] = {
     errors.TooManyVerticesError: (413, "too_many_vertices"),
+    errors.TooManyFacesError: (413, "too_many_faces"),
     errors.TooFewVerticesError: (422, "too_few_vertices"),
     errors.EmptyShapeError: (422, "empty_shape"),
     errors.NonFiniteCoordinatesError: (422, "non_finite_coordinates"),
@@ -153,8 +154,11 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         if st.spectrum_processes > 0:
             from service.workers import SpectrumWorkers
 
-            workers = SpectrumWorkers(st.spectrum_processes, st.blas_threads)
+            workers = SpectrumWorkers(
+                st.spectrum_processes, st.blas_threads, timeout_s=st.request_timeout_s
+            )
             app.state.store.compute = workers.compute
+        app.state.workers = workers
         app.state.pool = ComputePool(
             st.workers, st.queue_size, st.request_timeout_s, adaptive_blas=st.adaptive_blas
         )
@@ -221,6 +225,13 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     @app.exception_handler(ComputeTimeout)
     async def timeout(_: Request, exc: ComputeTimeout) -> JSONResponse:
         return JSONResponse(_body("timeout", str(exc)), 503, headers={"Retry-After": "5"})
+
+    @app.exception_handler(WorkerLost)
+    async def worker_lost(_: Request, exc: WorkerLost) -> JSONResponse:
+        st = app.dependency_overrides.get(get_settings, get_settings)()
+        return JSONResponse(
+            _body("worker_lost", str(exc)), 503, headers={"Retry-After": str(st.retry_after_s)}
+        )
 
     @app.exception_handler(StarletteHTTPException)  # also FastAPI's subclass
     async def http_error(request: Request, exc: StarletteHTTPException) -> JSONResponse:

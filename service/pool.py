@@ -5,6 +5,7 @@ from __future__ import annotations
 import asyncio
 import os
 import threading
+import time
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from typing import Any, TypeVar
@@ -20,11 +21,38 @@ class ComputeTimeout(Exception):
     """A job ran past the per-request time limit."""
 
 
+class WorkerLost(Exception):
+    """A spectrum worker process died (killed from outside, or out of memory)."""
+
+
+_local = threading.local()
+
+
+def current_deadline() -> float | None:
+    """The :func:`time.monotonic` deadline of the pool job running in this thread
+    (None outside a job, e.g. in a thread that a job started itself)."""
+    return getattr(_local, "deadline", None)
+
+
+def _call_with_deadline(deadline: float, fn: Callable[..., T], *args: Any) -> T:
+    if time.monotonic() >= deadline:  # waited in the queue until its answer was sent
+        raise ComputeTimeout("the job waited past its deadline before it started")
+    _local.deadline = deadline
+    try:
+        return fn(*args)
+    finally:
+        _local.deadline = None
+
+
 class ComputePool:
     """At most ``workers`` jobs run and ``queue_size`` wait; more are refused at once.
 
     A job that times out keeps its slot until it really ends (threads cannot
-    be killed), so the bound holds for actual work, not just for requests.
+    be killed), so the bound holds for actual work, not just for requests. Each
+    job runs with a deadline (:func:`current_deadline`, ``timeout_s`` after it was
+    submitted) that the spectrum workers (:mod:`service.workers`) enforce by
+    killing the worker process, so a job that computes a spectrum ends, and frees
+    its slot, at its deadline; a job still queued at its deadline does not start.
 
     With ``adaptive_blas`` the BLAS thread count follows the load: a job that
     runs alone gets every core, ``n`` jobs in flight share them (one thread
@@ -69,7 +97,8 @@ class ComputePool:
                 raise Overloaded(f"{self.pending} jobs in flight")
             self.pending += 1
             self._retune()
-        fut = self._executor.submit(fn, *args)
+        deadline = time.monotonic() + self.timeout_s
+        fut = self._executor.submit(_call_with_deadline, deadline, fn, *args)
         fut.add_done_callback(self._release)
         try:
             return await asyncio.wait_for(asyncio.wrap_future(fut), self.timeout_s)

@@ -33,6 +33,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from lscnn.atomic import atomic_savez
+from lscnn.limits import compute_checked
 from lscnn.proxy import Proxy, make_proxy
 from lscnn.shape import Shape
 from lscnn.spectrum import SpectralSettings, SpectralShape, Spectrum, SpectrumCache, hash_shape
@@ -209,7 +210,9 @@ class ShapeStore:
                 if hit is not None:
                     self.hits += 1
                     return hit
-            sshape = SpectralShape(shape, settings, self.spectra, compute=self.compute)
+            sshape = SpectralShape(
+                shape, settings, self.spectra, compute=self.compute or compute_checked
+            )
             _ = sshape.spectrum
             with self._lock:
                 self.misses += 1

@@ -2,8 +2,8 @@
 uploads, a job past its time limit, a full pool; ``/healthz`` answers throughout.
 
 One server for the module: 1 worker, no queue, 1 s compute limit, 1 s body stall
-limit, 1 MB uploads. The heavy test runs last (its timed-out job keeps the only
-worker busy for a few seconds more).
+limit, 1 MB uploads. The heavy test runs last; its timed-out spectrum's worker
+process is killed at the deadline, so the only compute slot is free again at once.
 """
 
 from __future__ import annotations
@@ -36,6 +36,7 @@ def server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[LiveServer]:
         LSCNN_BODY_TIMEOUT_S="1",
         LSCNN_MAX_UPLOAD_BYTES=str(LIMIT),
         LSCNN_RETRY_AFTER_S="3",
+        LSCNN_SPECTRUM_PROCESSES="1",  # killable at the deadline (tests default to 0)
     ).start()
     yield live
     log = live.log()
@@ -204,8 +205,11 @@ def test_timeout_then_overload_while_healthz_answers(server: LiveServer, tmp_pat
         busy = httpx.post(f"{server.url}/descriptors", data={"shape_id": sid, "model": "wks"})
         worker.join(timeout=20)
         heavy_s = time.perf_counter() - t0
-        # the timed-out job still holds the only worker: still overloaded, not queued
+        # the timed-out spectrum's worker process was killed at the deadline: the only
+        # compute slot is free again at once, and the next request is served
+        t1 = time.perf_counter()
         after = httpx.post(f"{server.url}/shapes", files={"file": ("big.ply", _ply(big))})
+        after_s = time.perf_counter() - t1
         time.sleep(0.3)
     assert busy.status_code == 503 and busy.json()["error"] == "overloaded", busy.text
     assert busy.headers["Retry-After"] == "3"
@@ -213,5 +217,6 @@ def test_timeout_then_overload_while_healthz_answers(server: LiveServer, tmp_pat
     assert slow.status_code == 503 and slow.json()["error"] == "timeout", slow.text
     assert "Retry-After" in slow.headers
     assert 0.9 < heavy_s < 5, heavy_s
-    assert after.status_code == 503 and after.json()["error"] == "overloaded", after.text
+    assert after.status_code == 201, after.text
+    assert after_s < 2.0, after_s
     health.check(n_min=10)

@@ -15,64 +15,36 @@ def _ply(shape) -> bytes:
     return trimesh.Trimesh(shape.vertices, shape.faces, process=False).export(file_type="ply")
 
 
-def test_a_lone_spectrum_stays_in_its_thread_and_concurrent_ones_go_to_workers():
-    from conftest import icosphere
-
-    from lscnn.spectrum import SpectralSettings, content_hash
-    from service.workers import SpectrumWorkers
-
-    st = SpectralSettings(k=8)
-    shapes = [icosphere(2), bumpy(2)]
-    workers = SpectrumWorkers(1)
-    where: list[str] = []
-    real = workers.compute_in_worker
-
-    def spy(*args):
-        where.append("worker")
-        return real(*args)
-
-    workers.compute_in_worker = spy  # type: ignore[method-assign]
-    try:
-        workers.compute(shapes[0], st, content_hash(shapes[0], st))
-        assert where == []  # alone: computed in this thread
-        workers.active += 1  # another spectrum under way
-        try:
-            workers.compute(shapes[1], st, content_hash(shapes[1], st))
-        finally:
-            workers.active -= 1
-        assert where == ["worker"]
-    finally:
-        workers.shutdown()
-
-
-def test_a_lone_spectrum_shares_its_slices_with_one_worker():
-    """Alone, a spectrum's eigensolver slices are solved by its thread and, one at a
-    time, by a worker process (two cores); the basis is the single-thread one. Once
-    another spectrum is under way, the pool declines further slices."""
-    import pytest
-
-    from lscnn.eigen import ExecutorBusy
+def test_a_lone_spectrum_shares_its_slices_with_another_worker():
+    """Alone, a spectrum is computed in one worker process while another solves some of
+    its eigensolver slices (two cores); the basis is the single-thread one. Once another
+    spectrum is under way, further slices are declined and the first worker solves them."""
+    from lscnn.eigen import _solve_slice
     from lscnn.spectrum import SpectralSettings, compute_validated, content_hash
-    from service.workers import SpectrumWorkers, _WhileAlone
+    from service.workers import SpectrumWorkers
 
     shape = bumpy(4)  # above the dense solver's limit: sliced, 3 slices at K = 150
     st = SpectralSettings(k=150)
     key = content_hash(shape, st)
     workers = SpectrumWorkers(2)
-    submitted: list[str] = []
-    real_submit = workers._pool.submit
-
-    def spy(fn, *args, **kwargs):
-        submitted.append(fn.__name__)
-        return real_submit(fn, *args, **kwargs)
-
-    workers._pool.submit = spy  # type: ignore[method-assign]
+    sent: list[tuple[int, object]] = []
     try:
+        for worker in list(workers._idle):
+            real = worker.conn.send
+
+            def spy(msg, real=real, pid=worker.proc.pid):
+                sent.append((pid, msg[0]))
+                return real(msg)
+
+            worker.conn.send = spy  # type: ignore[method-assign]
         got = workers.compute(shape, st, key)
-        assert "_solve_slice" in submitted
-        workers.active = 2  # another spectrum under way
-        with pytest.raises(ExecutorBusy):
-            _WhileAlone(workers).submit(len, [])
+        assert _solve_slice in [fn for _, fn in sent]  # a slice went to the other worker
+        assert len({pid for pid, _ in sent}) == 2
+        sent.clear()
+        workers.active = 1  # another spectrum under way: no help
+        busy = workers.compute(shape, SpectralSettings(k=149), "other")
+        assert _solve_slice not in [fn for _, fn in sent]
+        assert busy.evals.shape == (149,)
         workers.active = 0
     finally:
         workers.shutdown()
@@ -80,6 +52,67 @@ def test_a_lone_spectrum_shares_its_slices_with_one_worker():
     np.testing.assert_allclose(got.evals, want.evals, rtol=1e-6)
     dots = np.abs(np.sum(got.evecs * want.mass[:, None] * want.evecs, axis=0))
     np.testing.assert_allclose(dots, 1.0, atol=1e-4)
+
+
+def test_a_spectrum_past_its_deadline_is_killed_and_its_worker_replaced():
+    """The worker computing a spectrum is killed at the deadline: the caller gets
+    ComputeTimeout at once (not when the eigensolver ends), a fresh worker takes the
+    old one's place, and the next spectrum is computed normally."""
+    import time
+
+    import pytest
+    from conftest import icosphere
+
+    from lscnn.spectrum import SpectralSettings, content_hash
+    from service.pool import ComputeTimeout
+    from service.workers import SpectrumWorkers
+
+    big = bumpy(5)  # 10242 vertices, K = 300: well over 0.3 s on these cores
+    st = SpectralSettings(k=300)
+    workers = SpectrumWorkers(1, timeout_s=0.3)
+    try:
+        before = set(workers.pids())
+        t0 = time.perf_counter()
+        with pytest.raises(ComputeTimeout, match="stopped"):
+            workers.compute(big, st, content_hash(big, st))
+        assert time.perf_counter() - t0 < 2.0
+        after = set(workers.pids())
+        assert len(after) == 1 and not (before & after)  # killed and replaced
+        assert workers.killed == 1
+        small = icosphere(2)
+        workers.timeout_s = 30
+        ok = workers.compute(small, SpectralSettings(k=8), content_hash(small, st))
+        assert ok.evals.shape == (8,)
+    finally:
+        workers.shutdown()
+
+
+def test_a_triangle_soup_is_refused_before_its_spectrum():
+    """5000 disjoint triangles: as many components as eigenpairs or more. The worker
+    refuses it before building the operator, in well under a second; it used to hold
+    its worker for over 12 minutes."""
+    import time
+
+    import pytest
+
+    from lscnn.errors import DegenerateShapeError
+    from lscnn.shape import Shape
+    from lscnn.spectrum import SpectralSettings, content_hash
+    from service.workers import SpectrumWorkers
+
+    rng = np.random.default_rng(0)
+    v = (rng.normal(size=(5000, 1, 3)) * 5 + rng.normal(size=(5000, 3, 3))).reshape(-1, 3)
+    soup = Shape(v, np.arange(15000).reshape(-1, 3))
+    st = SpectralSettings(k=300)
+    workers = SpectrumWorkers(1, timeout_s=60)
+    try:
+        t0 = time.perf_counter()
+        with pytest.raises(DegenerateShapeError, match="5000"):
+            workers.compute(soup, st, content_hash(soup, st))
+        assert time.perf_counter() - t0 < 2.0
+        assert workers.killed == 0
+    finally:
+        workers.shutdown()
 
 
 def test_worker_processes_match_threads(tmp_path):
