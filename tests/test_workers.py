@@ -76,8 +76,13 @@ def test_a_spectrum_past_its_deadline_is_killed_and_its_worker_replaced():
         with pytest.raises(ComputeTimeout, match="stopped"):
             workers.compute(big, st, content_hash(big, st))
         assert time.perf_counter() - t0 < 2.0
+        assert not (before & set(workers.pids()))  # killed now
+        for _ in range(100):  # replaced in the background within a moment
+            if workers.pids():
+                break
+            time.sleep(0.05)
         after = set(workers.pids())
-        assert len(after) == 1 and not (before & after)  # killed and replaced
+        assert len(after) == 1 and not (before & after)
         assert workers.killed == 1
         small = icosphere(2)
         workers.timeout_s = 30
