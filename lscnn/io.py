@@ -668,6 +668,7 @@ _OBJ_V = re.compile(rb"(?m)^[ \t]*v(?:[ \t]+([^\n]*)|[ \t\r]*$)")
 _OBJ_F = re.compile(rb"(?m)^[ \t]*f(?:[ \t]+([^\n]*)|[ \t\r]*$)")
 _OBJ_VF = re.compile(rb"(?m)^[ \t]*([vf])(?:[ \t]|[\r]*$)")
 _OBJ_SLASHES = re.compile(rb"/[^ \t\r\n]*")
+_OBJ_INDENTS = [b""] + [b" " * i for i in range(1, 9)] + [b"\t" * i for i in range(1, 4)]
 _OBJ_COUNT = {k: re.compile(rb"\n[ \t]*" + k + rb"[ \t]()") for k in (b"v", b"f")}
 
 
@@ -698,8 +699,9 @@ def _parse_obj(data: bytes, max_vertices: int | None, max_faces: int | None) -> 
     for kind, limit, check in ((b"v", max_vertices, _check_max), (b"f", max_faces, _check_faces)):
         if limit is None or raw.count(kind + b" ") + raw.count(kind + b"\t") <= limit:
             continue
-        lines = b"\n" + kind
-        at_least = raw.count(lines + b" ") + raw.count(lines + b"\t") + raw.startswith(kind)
+        at_least = raw.startswith(kind) + sum(  # statements indented uniformly, counted in C
+            raw.count(b"\n" + pad + kind + ws) for pad in _OBJ_INDENTS for ws in (b" ", b"\t")
+        )
         if at_least > limit:  # unindented statements alone are too many
             check(at_least, limit, f"the OBJ file (at least: its '{kind.decode()}' lines)")
         n = len(_OBJ_COUNT[kind].findall(b"\n" + raw))

@@ -311,12 +311,23 @@ async def similarity(
         raise ApiError(
             422, "vertex_out_of_range", f"expected vertex indices in [0, {n}), got {bad[:10]}"
         )
+    limit = core.settings.max_similarity_values
+    if len(vertex) * n > limit:  # the answer is len(vertex) x N values: bound it first
+        raise ApiError(
+            422,
+            "too_many_values",
+            f"expected at most {limit} distances (vertex values x N, LSCNN_MAX_SIMILARITY_"
+            f"VALUES), got {len(vertex)} x {n} = {len(vertex) * n}; at most "
+            f"{max(1, limit // n)} vertex values for this shape",
+        )
 
     def work() -> Response:
-        desc = core.describe(key, shape, m).astype(np.float64)
+        desc = core.describe(key, shape, m)
         t0 = time.perf_counter()
-        dist = np.stack([np.linalg.norm(desc - desc[v], axis=1) for v in vertex])
-        dist = dist.astype(np.float32)
+        d64 = desc.astype(np.float64)
+        dist = np.empty((len(vertex), n), dtype=np.float32)
+        for j, v in enumerate(vertex):  # one row at a time: memory N x Q, not V x N x Q
+            dist[j] = np.linalg.norm(d64 - d64[v], axis=1)
         core.stage("match", t0)
         if wants(accept, PLY):
             return Response(ply_bytes(shape, dist[0].astype(np.float64)), media_type=PLY)

@@ -26,6 +26,18 @@ class Settings(BaseSettings):
     cache_disk_entries: int = Field(2000, ge=1, description="shapes kept on disk (LRU)")
     max_upload_bytes: int = Field(64 * 1024 * 1024, ge=1, description="enforced while reading")
     max_vertices: int = Field(250_000, ge=1)
+    max_similarity_values: int = Field(
+        2_000_000,
+        ge=1,
+        description="distances per /similarity answer (vertex values x N): 8 per vertex at "
+        "250000 vertices, 400 at 5000 (a JSON answer of about 24 MB)",
+    )
+    cache_max_bytes: int = Field(
+        2 * 1024**3,
+        ge=1,
+        description="disk budget of the cache folder (shapes and spectra together); least "
+        "recently used entries are removed first",
+    )
     request_timeout_s: float = Field(120.0, gt=0, description="compute time limit per request")
     workers: int = Field(2, ge=1, description="concurrent compute jobs")
     queue_size: int = Field(8, ge=0, description="jobs waiting beyond workers before 503")

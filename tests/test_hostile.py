@@ -9,6 +9,7 @@ resources must not make the server open a file or a socket.
 
 from __future__ import annotations
 
+import io
 import json
 import socket
 import struct
@@ -394,3 +395,41 @@ def test_external_references_are_never_opened(
     assert listener.connections == 0
     touched = [p for p in opened if Path(p).name in {sentinel.name, mtl.name, "passwd"}]
     assert touched == []
+
+
+# ---------------------------------------------------------------------------
+# issue 24: /similarity answers are bounded
+
+
+def test_similarity_values_are_bounded(tmp_path: Path) -> None:
+    """The answer has len(vertex) x N values: past LSCNN_MAX_SIMILARITY_VALUES a clear 422
+    before any descriptor is computed (997 values on a 5K shape were a 92 MB body)."""
+    from conftest import icosphere
+
+    s = icosphere(3)  # 642 vertices
+    ply = _export(_mesh(s.vertices, s.faces), "ply")
+    settings = Settings(
+        model_dir=tmp_path / "no-models",
+        cache_dir=tmp_path / "cache",
+        max_similarity_values=3 * 642,
+    )
+    with TestClient(create_app(settings)) as c:
+        ok = c.post(
+            "/similarity",
+            files={"file": ("s.ply", ply)},
+            data={"model": "hks", "vertex": ["0", "5", "641"]},
+            headers={"Accept": "application/x-npy"},
+        )
+        assert ok.status_code == 200, ok.text
+        dist = np.load(io.BytesIO(ok.content), allow_pickle=False)
+        assert dist.shape == (3, 642) and dist.dtype == np.float32
+        assert np.all(dist[[0, 1, 2], [0, 5, 641]] == 0)
+        r = c.post(
+            "/similarity",
+            files={"file": ("s.ply", ply)},
+            data={"model": "hks", "vertex": ["0", "1", "2", "3"]},
+        )
+        assert r.status_code == 422, r.text
+        body = r.json()
+        assert body["error"] == "too_many_values"
+        assert "4 x 642 = 2568" in body["detail"] and "at most 3 vertex values" in body["detail"]

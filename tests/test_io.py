@@ -35,6 +35,7 @@ from lscnn.errors import (
     ShapeError,
     ShapeFormatError,
     TooFewVerticesError,
+    TooManyFacesError,
     TooManyVerticesError,
 )
 from lscnn.io import SUPPORTED_FORMATS, load_shape, sniff_format
@@ -977,3 +978,118 @@ def test_mutated_files_fail_only_with_shape_errors(
         return
     assert shape.vertices.ndim == 2 and shape.vertices.shape[1] == 3
     assert shape.n_vertices <= 10_000
+
+
+# ---------------------------------------------------------------------------
+# issue 24, defect 3: text files are counted before anything per line is built
+
+
+def _timed(data: bytes, fmt: str, **kw: Any) -> tuple[BaseException, float, int]:
+    """The error, the seconds it took, and the peak traced memory (a second run: tracing
+    slows numpy's small allocations down)."""
+    start = time.perf_counter()
+    with pytest.raises(ShapeError) as info:
+        load_shape(data, fmt, **kw)
+    seconds = time.perf_counter() - start
+    tracemalloc.start()
+    try:
+        with pytest.raises(ShapeError):
+            load_shape(data, fmt, **kw)
+        return info.value, seconds, tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+
+
+@pytest.mark.parametrize(
+    ("fmt", "line"),
+    [("obj", b"v 0.125 0.25 0.5\n"), ("obj", b"  v 0.125 0.25 0.5\n"), ("xyz", b"0.1 0.2 0.3\n")],
+)
+def test_text_files_over_the_vertex_limit_are_refused_early(fmt: str, line: bytes) -> None:
+    """1.5M lines (about 25 MB): refused in well under a second, with peak memory far
+    below the file's size (it was +1.86 GB and 36 s for an 8.3M-line OBJ)."""
+    data = line * 1_500_000
+    err, seconds, peak = _timed(data, fmt, max_vertices=250_000)
+    assert isinstance(err, TooManyVerticesError), err
+    assert seconds < 1.5, seconds
+    assert peak < 0.5 * len(data), peak
+
+
+def test_off_with_millions_of_copies_of_a_face_is_refused_from_its_header() -> None:
+    """400 vertices and 3M copies of one face: the face count in the header is over the
+    limit (4 x max_vertices by default), refused before any face is read. It was accepted
+    (201 after 63 s, +3.9 GB, a 176 MB cache entry)."""
+    rng = np.random.default_rng(0)
+    head = b"OFF\n400 3000000 0\n" + b"".join(
+        b"%f %f %f\n" % tuple(r) for r in rng.random((400, 3))
+    )
+    data = head + b"3 0 1 2\n" * 3_000_000
+    err, seconds, peak = _timed(data, "off", max_vertices=250_000)
+    assert isinstance(err, TooManyFacesError) and "3000000" in str(err), err
+    assert seconds < 0.5 and peak < 2**20, (seconds, peak)
+    err, _, _ = _timed(data, "off", max_vertices=250_000, max_faces=10**7)
+    assert isinstance(err, DegenerateShapeError) and "faces at any vertex" in str(err), err
+
+
+def test_faces_that_describe_no_surface_are_refused() -> None:
+    """Repeated triangles, a vertex in too many faces, too many faces per vertex."""
+    from lscnn.limits import MAX_FACES_PER_VERTEX, MAX_MEAN_FACES_PER_VERTEX
+
+    twice = _off(V, np.vstack([F, F[3:4, ::-1]]))  # the same triangle, other winding
+    with pytest.raises(DegenerateShapeError, match="repeats face 3"):
+        load_shape(twice)
+    n = MAX_FACES_PER_VERTEX + 1  # a fan of n faces around vertex 0 (all distinct)
+    fan_v = np.vstack(
+        [[0.0, 0, 0], np.c_[np.cos(np.arange(n + 1)), np.sin(np.arange(n + 1)), np.zeros(n + 1)]]
+    )
+    fan_f = np.c_[np.zeros(n, int), np.arange(1, n + 1), np.arange(2, n + 2)]
+    with pytest.raises(DegenerateShapeError, match=f"got {n} at vertex 0"):
+        load_shape(_off(fan_v, fan_f))
+    k = 12  # every triangle on 12 vertices: 220 faces, 55 per vertex
+    tri = np.array([(a, b, c) for a in range(k) for b in range(a + 1, k) for c in range(b + 1, k)])
+    assert 3 * len(tri) / k > MAX_MEAN_FACES_PER_VERTEX
+    with pytest.raises(DegenerateShapeError, match="on average"):
+        load_shape(_off(np.random.default_rng(0).random((k, 3)), tri))
+
+
+def test_face_limit_counts_triangles_after_polygons_are_split() -> None:
+    quads = b"OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n"
+    assert load_shape(quads, max_faces=2).faces.shape == (2, 3)
+    with pytest.raises(TooManyFacesError, match="expected at most 1 faces"):
+        load_shape(quads, max_faces=1)
+    obj = b"v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n"
+    with pytest.raises(TooManyFacesError):
+        load_shape(obj, "obj", max_faces=1)
+
+
+def test_vectorised_readers_match_the_line_by_line_ones() -> None:
+    """The numpy readers give exactly what the line-by-line ones gave (which stay for
+    error messages and OBJ line continuations)."""
+    from lscnn.io import _parse_obj_slow, _parse_off_slow
+
+    rng = np.random.default_rng(5)
+    v = rng.normal(size=(500, 3))
+    f = rng.integers(0, 500, size=(900, 3))
+    f = f[(f[:, 0] != f[:, 1]) & (f[:, 1] != f[:, 2]) & (f[:, 0] != f[:, 2])]
+    f = f[np.sort(np.unique(np.sort(f, axis=1), axis=0, return_index=True)[1])]  # distinct
+    quads, f = np.c_[f[:50], (f[:50, 0] + 1) % 500], f[50:]
+    off = (
+        b"COFF\n# c\n500 %d 0\n" % (len(f) + 50)
+        + b"".join(b"%r %r %r 255 0 0\n" % tuple(map(float, r)) for r in v)
+        + b"".join(b"3 %d %d %d\n" % tuple(r) for r in f)
+        + b"".join(b"4 %d %d %d %d 0.5 0.5 0.5\n" % tuple(r) for r in quads)
+    )
+    fast = load_shape(off, "off")
+    slow_v, slow_f = _parse_off_slow(off, None)
+    np.testing.assert_array_equal(fast.vertices, slow_v)
+    np.testing.assert_array_equal(fast.faces, slow_f)
+    obj = (
+        b"".join(b"v %r %r %r\n" % tuple(map(float, r)) for r in v[:250])
+        + b"f -1 -2 -3\n"
+        + b"".join(b"v %r %r %r 1.0\n" % tuple(map(float, r)) for r in v[250:])
+        + b"".join(b"f %d/1 %d/2/3 %d//4\n" % tuple(r + 1) for r in f)
+        + b"".join(b"  f %d %d %d %d\n" % tuple(r + 1) for r in quads)
+    )
+    fast = load_shape(obj, "obj")
+    slow_v, slow_f = _parse_obj_slow(obj, None)
+    np.testing.assert_array_equal(fast.vertices, slow_v)
+    np.testing.assert_array_equal(fast.faces, slow_f)
