@@ -10,12 +10,12 @@ queries from it.
 
 from __future__ import annotations
 
+import copy
 import hashlib
 import json
 import logging
 import os
 import threading
-from collections import OrderedDict
 from collections.abc import Callable, Mapping
 from concurrent.futures import Executor
 from dataclasses import asdict, dataclass, field
@@ -26,6 +26,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from lscnn.atomic import atomic_savez
+from lscnn.cache import DiskBudget, FileCache
 from lscnn.descriptors import geometry_vectors, gps, hks, wks
 from lscnn.eigen import eigenbasis
 from lscnn.errors import DegenerateShapeError
@@ -242,9 +243,11 @@ def _compute(
 class SpectrumCache:
     """LRU cache of spectra in memory, optionally backed by a disk directory.
 
-    Disk entries are ``<key>.npz`` files written atomically (temporary file,
-    then rename) and read with ``allow_pickle=False``; an entry that fails to
-    load or whose arrays disagree with its key is discarded and recomputed.
+    A :class:`lscnn.cache.FileCache`: disk entries are ``<key>.npz`` files written
+    atomically (temporary file, then rename) and read with ``allow_pickle=False``;
+    an entry that fails to load or whose arrays disagree with its key is discarded
+    and recomputed; the folder keeps at most ``max_disk_entries`` entries and the
+    folders sharing ``budget`` at most its bytes, least recently used removed first.
 
     Parameters
     ----------
@@ -252,59 +255,72 @@ class SpectrumCache:
         In-memory capacity; least recently used entries are evicted first.
     directory : path, optional
         Disk directory (created if missing).
+    max_disk_entries : int, optional
+        Files kept in ``directory`` (default: no limit).
+    budget : lscnn.cache.DiskBudget, optional
+        Byte budget shared with other cache folders.
     """
 
-    def __init__(self, max_entries: int = 32, directory: str | os.PathLike | None = None):
+    def __init__(
+        self,
+        max_entries: int = 32,
+        directory: str | os.PathLike | None = None,
+        *,
+        max_disk_entries: int | None = None,
+        budget: DiskBudget | None = None,
+    ):
         self.max_entries = int(max_entries)
         self.directory = Path(directory) if directory is not None else None
-        if self.directory is not None:
-            self.directory.mkdir(parents=True, exist_ok=True)
-        self._mem: OrderedDict[str, Spectrum] = OrderedDict()
-        self._lock = threading.Lock()
+        self.prefix = ""
+        self._files: FileCache[Spectrum] = FileCache(
+            max_entries,
+            self.directory,
+            save=self._save,
+            load=self._load_entry,
+            max_disk_entries=max_disk_entries,
+            budget=budget,
+            what="cache entry",
+            logger=log,
+        )
         self.hits = 0
         self.misses = 0
 
+    def scoped(self, prefix: str) -> SpectrumCache:
+        """A view of this cache whose entries are filed under ``<prefix>-<key>``, so that
+        :meth:`delete_scope` removes them together (the service files a shape's spectra
+        under its shape id)."""
+        if not prefix or "-" in prefix:
+            raise ValueError(f"expected a non-empty prefix without '-', got {prefix!r}")
+        view = copy.copy(self)
+        view.prefix = prefix
+        return view
+
+    def delete_scope(self, prefix: str) -> int:
+        """Forget every entry filed under ``prefix``; return how many files went."""
+        return self._files.delete_prefix(f"{prefix}-")
+
+    def _file_key(self, key: str) -> str:
+        return f"{self.prefix}-{key}" if self.prefix else key
+
     def __len__(self) -> int:
-        return len(self._mem)
+        return len(self._files)
 
     def __contains__(self, key: str) -> bool:
-        return key in self._mem or (self._path(key) is not None and self._path(key).exists())  # type: ignore[union-attr]
+        return self._file_key(key) in self._files
 
     def _path(self, key: str) -> Path | None:
-        return None if self.directory is None else self.directory / f"{key}.npz"
+        return self._files.path(self._file_key(key))
 
     def get(self, key: str) -> Spectrum | None:
-        with self._lock:
-            spec = self._mem.get(key)
-            if spec is not None:
-                self._mem.move_to_end(key)
-                self.hits += 1
-                return spec
-        spec = self._load(key)
-        if spec is not None:
-            self._remember(key, spec)
-            with self._lock:
-                self.hits += 1
-            return spec
-        with self._lock:
+        spec = self._files.get(self._file_key(key))
+        if spec is None:
             self.misses += 1
-        return None
+        else:
+            self.hits += 1
+        return spec
 
     def put(self, spec: Spectrum) -> None:
-        self._remember(spec.key, spec)
-        path = self._path(spec.key)
-        if path is not None:
-            try:
-                self._save(path, spec)
-            except OSError as exc:  # disk full, read-only folder: keep it in memory only
-                log.warning("could not write spectrum cache entry %s: %s", path, exc)
-
-    def _remember(self, key: str, spec: Spectrum) -> None:
-        with self._lock:
-            self._mem[key] = spec
-            self._mem.move_to_end(key)
-            while len(self._mem) > self.max_entries:
-                self._mem.popitem(last=False)
+        self._files.put(self._file_key(spec.key), spec)
 
     @staticmethod
     def _save(path: Path, spec: Spectrum) -> None:
@@ -319,26 +335,20 @@ class SpectrumCache:
             header=np.frombuffer(header.encode(), dtype=np.uint8),
         )
 
-    def _load(self, key: str) -> Spectrum | None:
-        path = self._path(key)
-        if path is None or not path.exists():
-            return None
-        try:
-            with np.load(path, allow_pickle=False) as z:
-                header = json.loads(bytes(z["header"]).decode())
-                evals, evecs, mass = z["evals"], z["evecs"], z["mass"]
-            ok = (
-                header.get("key") == key
-                and evals.ndim == 1
-                and evecs.shape == (mass.shape[0], evals.shape[0])
-                and np.all(np.isfinite(evecs))
-            )
-            if not ok:
-                raise ValueError("inconsistent cache entry")
-        except Exception as exc:  # corrupted or truncated: drop it and recompute
-            log.warning("discarding corrupted cache entry %s: %s", path.name, exc)
-            path.unlink(missing_ok=True)
-            return None
+    @staticmethod
+    def _load_entry(path: Path, file_key: str) -> Spectrum:
+        key = file_key.rsplit("-", 1)[-1]
+        with np.load(path, allow_pickle=False) as z:
+            header = json.loads(bytes(z["header"]).decode())
+            evals, evecs, mass = z["evals"], z["evecs"], z["mass"]
+        ok = (
+            header.get("key") == key
+            and evals.ndim == 1
+            and evecs.shape == (mass.shape[0], evals.shape[0])
+            and np.all(np.isfinite(evecs))
+        )
+        if not ok:
+            raise ValueError("inconsistent cache entry")
         return Spectrum(
             evals=evals,
             evecs=evecs,

@@ -149,7 +149,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             registry.get(st.default_model)
             registry.default = st.default_model
         app.state.registry = registry
-        app.state.store = ShapeStore(st.cache_entries, st.cache_dir, st.cache_disk_entries)
+        app.state.store = ShapeStore(
+            st.cache_entries, st.cache_dir, st.cache_disk_entries, max_bytes=st.cache_max_bytes
+        )
         workers = None
         if st.spectrum_processes > 0:
             from service.workers import SpectrumWorkers

@@ -38,7 +38,7 @@ from service.schemas import (
     SimilarityOut,
 )
 from service.settings import Settings, get_settings
-from service.store import ShapeStore, shape_id
+from service.store import ShapeStore, shape_id, valid_id
 
 router = APIRouter()
 
@@ -469,6 +469,12 @@ async def get_shape(core: Annotated[Core, Depends()], shape_id: str) -> ShapeOut
 
 @router.delete("/shapes/{shape_id}", status_code=204, responses=ERRORS)
 async def delete_shape(core: Annotated[Core, Depends()], shape_id: str) -> Response:
+    if not valid_id(shape_id):  # checked first: nothing else is looked up or touched
+        raise ApiError(
+            404,
+            "shape_not_found",
+            f"expected a shape id of 32 hex digits, got {shape_id[:64]!r}",
+        )
     if not core.store.delete(shape_id):
         raise ApiError(404, "shape_not_found", f"no stored shape with id {shape_id!r}")
     return Response(status_code=204)

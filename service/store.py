@@ -2,11 +2,14 @@
 
 A shape's id is the SHA-256 of its vertex and face arrays, so the same
 geometry uploaded twice (in any format) has one id and one eigenbasis. Shapes
-live in an in-memory LRU and, when a directory is configured, on disk
-(``shapes/<id>.npz``, written atomically, read without pickles, bounded by
-count with least-recently-used files removed first). Spectra go to a
-:class:`lscnn.spectrum.SpectrumCache` beside them. Concurrent requests for the
-same spectrum compute it once.
+and spectra are two :class:`lscnn.cache.FileCache` folders (``shapes/<id>.npz``,
+``spectra/<id>-<spectrum key>.npz``) under one :class:`lscnn.cache.DiskBudget`:
+each folder keeps at most ``max_disk_entries`` files, both together at most
+``max_bytes``, least recently used removed first. Spectra are filed under the id
+of the shape they belong to, so :meth:`ShapeStore.delete` removes a shape with
+everything derived from it: its file, its spectra on disk and in memory, its
+descriptors, its proxies and theirs. Concurrent requests for the same spectrum
+compute it once.
 
 Crash safety: every file is written to a ``.tmp-*`` file beside it and renamed
 over the final name (:func:`lscnn.atomic.atomic_savez`), so a process killed
@@ -22,7 +25,6 @@ from __future__ import annotations
 
 import hashlib
 import logging
-import os
 import threading
 import time
 from collections import OrderedDict
@@ -33,6 +35,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from lscnn.atomic import atomic_savez
+from lscnn.cache import TEMP_PREFIX, DiskBudget, FileCache
 from lscnn.limits import compute_checked
 from lscnn.proxy import Proxy, make_proxy
 from lscnn.shape import Shape
@@ -50,9 +53,6 @@ def shape_id(shape: Shape) -> str:
 
 def valid_id(key: str) -> bool:
     return len(key) == 32 and all(c in "0123456789abcdef" for c in key)
-
-
-TEMP_PREFIX = ".tmp-"  # what lscnn.atomic.atomic_savez names its temporary files
 
 
 def clean_stale_temp(folder: Path, older_than_s: float) -> int:
@@ -75,6 +75,15 @@ def clean_stale_temp(folder: Path, older_than_s: float) -> int:
     return removed
 
 
+def _load_shape(path: Path, key: str) -> Shape:
+    with np.load(path, allow_pickle=False) as z:
+        faces = z["faces"] if z["has_faces"] else None
+        shape = Shape(np.array(z["vertices"], dtype=np.float64), faces)
+    if shape_id(shape) != key:
+        raise ValueError("content does not match its id")
+    return shape
+
+
 class ShapeStore:
     """Shapes by id, with their spectral precomputations and descriptors."""
 
@@ -84,91 +93,76 @@ class ShapeStore:
         directory: Path | None = None,
         max_disk_entries: int = 2000,
         stale_temp_s: float = 3600.0,
+        max_bytes: int | None = None,
     ):
         self.max_entries = max_entries
         self.max_disk_entries = max_disk_entries
         self.directory = directory
-        self._shapes: OrderedDict[str, Shape] = OrderedDict()
+        self.budget = DiskBudget(max_bytes)  # shapes/ and spectra/ together
+        self._shapes: FileCache[Shape] = FileCache(
+            max_entries,
+            None if directory is None else directory / "shapes",
+            save=lambda path, shape: ShapeStore._write(path, shape),
+            load=_load_shape,
+            max_disk_entries=max_disk_entries,
+            budget=self.budget,
+            what="shape file",
+            logger=log,
+        )
         self._spectral: OrderedDict[tuple[str, str], SpectralShape] = OrderedDict()
         self._desc: OrderedDict[tuple[str, str, str], NDArray[np.float32]] = OrderedDict()
         self._proxies: OrderedDict[tuple[str, str, str], tuple[str, Proxy]] = OrderedDict()
+        self._derived: dict[str, set[str]] = {}  # shape id -> ids of shapes made from it
         # how a missing spectrum is computed (the service may set a worker-process pool)
         self.compute: Callable[[Shape, SpectralSettings, str], Spectrum] | None = None
         self._lock = threading.Lock()
         self._key_locks: dict[tuple[str, str], threading.Lock] = {}
-        spectra = None
-        if directory is not None:
-            (directory / "shapes").mkdir(parents=True, exist_ok=True)
-            spectra = directory / "spectra"
-        self.spectra = SpectrumCache(max_entries, spectra)
+        self.spectra = SpectrumCache(
+            max_entries,
+            None if directory is None else directory / "spectra",
+            max_disk_entries=max_disk_entries,
+            budget=self.budget,
+        )
         if directory is not None:
             for folder in (directory / "shapes", directory / "spectra"):
                 clean_stale_temp(folder, stale_temp_s)
+            self.budget.enforce()  # a smaller budget than the last run's applies at once
         self.hits = 0
         self.misses = 0
 
     # -- shapes ---------------------------------------------------------
     def _path(self, key: str) -> Path | None:
-        return None if self.directory is None else self.directory / "shapes" / f"{key}.npz"
+        return self._shapes.path(key)
 
     def put(self, shape: Shape) -> str:
+        """Store ``shape`` (memory and disk) and return its id."""
         key = shape_id(shape)
-        with self._lock:
-            self._shapes[key] = shape
-            self._shapes.move_to_end(key)
-            while len(self._shapes) > self.max_entries:
-                self._shapes.popitem(last=False)
-        path = self._path(key)
-        if path is not None and not path.exists():
-            try:
-                self._write(path, shape)
-            except OSError as exc:
-                log.warning("could not write shape file %s (kept in memory): %s", path.name, exc)
-            else:
-                self._evict_disk()
+        self._shapes.put(key, shape)
         return key
 
     def get(self, key: str) -> Shape | None:
+        """The stored shape with id ``key``; None for an unknown or malformed id."""
         if not valid_id(key):
             return None
-        with self._lock:
-            shape = self._shapes.get(key)
-            if shape is not None:
-                self._shapes.move_to_end(key)
-                return shape
-        path = self._path(key)
-        if path is None or not path.exists():
-            return None
-        try:
-            with np.load(path, allow_pickle=False) as z:
-                faces = z["faces"] if z["has_faces"] else None
-                shape = Shape(np.array(z["vertices"], dtype=np.float64), faces)
-            if shape_id(shape) != key:
-                raise ValueError("content does not match its id")
-        except Exception as exc:
-            log.warning("discarding corrupted shape file %s: %s", path.name, exc)
-            path.unlink(missing_ok=True)
-            return None
-        try:
-            os.utime(path)
-        except OSError:  # evicted meanwhile; the shape is still good
-            pass
-        with self._lock:
-            self._shapes[key] = shape
-        return shape
+        return self._shapes.get(key)
 
     def delete(self, key: str) -> bool:
-        found = False
+        """Forget the shape and everything derived from it: its file, its spectra (memory
+        and disk), descriptors and proxies, and theirs. False for an unknown or
+        malformed id (nothing is touched)."""
+        if not valid_id(key):
+            return False
+        found = self._shapes.delete(key)
         with self._lock:
-            found = self._shapes.pop(key, None) is not None
-            for sk in [k for k in self._spectral if k[0] == key]:
+            ids = {key, *self._derived.pop(key, set())}
+            for pk in [k for k in self._proxies if k[0] == key]:
+                ids.add(self._proxies.pop(pk)[0])
+            for sk in [k for k in self._spectral if k[0] in ids]:
                 del self._spectral[sk]
-            for dk in [k for k in self._desc if k[0] == key]:
+            for dk in [k for k in self._desc if k[0] in ids]:
                 del self._desc[dk]
-        path = self._path(key)
-        if path is not None and path.exists():
-            path.unlink(missing_ok=True)
-            found = True
+        for derived in ids:
+            found = self.spectra.delete_scope(derived) > 0 or found
         return found
 
     @staticmethod
@@ -178,20 +172,16 @@ class ShapeStore:
             path, vertices=shape.vertices, faces=faces, has_faces=np.array(shape.faces is not None)
         )
 
-    def _evict_disk(self) -> None:
-        if self.directory is None:
-            return
-        files = []
-        for p in (self.directory / "shapes").glob("*.npz"):
-            if p.name.startswith(TEMP_PREFIX):
-                continue  # another writer's, mid-write
-            try:
-                files.append((p.stat().st_mtime, p))
-            except OSError:
-                continue
-        files.sort()
-        for _, old in files[: max(0, len(files) - self.max_disk_entries)]:
-            old.unlink(missing_ok=True)
+    def add_derived(self, key: str, derived_id: str) -> None:
+        """Record that the shape ``derived_id`` was made from shape ``key`` (a proxy, a
+        working copy), so that deleting ``key`` deletes its derived data too."""
+        if derived_id != key:
+            with self._lock:
+                self._derived.setdefault(key, set()).add(derived_id)
+
+    def disk_bytes(self) -> int:
+        """Bytes the cache folder's entries take now."""
+        return self.budget.used_bytes()
 
     # -- derived data ---------------------------------------------------
     def spectral(self, key: str, shape: Shape, settings: SpectralSettings) -> SpectralShape:
@@ -210,16 +200,20 @@ class ShapeStore:
                 if hit is not None:
                     self.hits += 1
                     return hit
-            sshape = SpectralShape(
-                shape, settings, self.spectra, compute=self.compute or compute_checked
-            )
-            _ = sshape.spectrum
+            try:
+                scoped = self.spectra.scoped(key) if valid_id(key) else self.spectra
+                sshape = SpectralShape(
+                    shape, settings, scoped, compute=self.compute or compute_checked
+                )
+                _ = sshape.spectrum
+            finally:
+                with self._lock:
+                    self._key_locks.pop(skey, None)
             with self._lock:
                 self.misses += 1
                 self._spectral[skey] = sshape
                 while len(self._spectral) > self.max_entries:
                     self._spectral.popitem(last=False)
-                self._key_locks.pop(skey, None)
         return sshape
 
     def proxy(self, key: str, shape: Shape, n_vertices: int) -> tuple[str, Proxy]:
@@ -233,6 +227,7 @@ class ShapeStore:
         proxy = make_proxy(shape, n_vertices)
         entry = (shape_id(proxy.shape), proxy)
         with self._lock:
+            self._derived.setdefault(key, set()).add(entry[0])
             self._proxies[pkey] = entry
             while len(self._proxies) > self.max_entries:
                 self._proxies.popitem(last=False)

@@ -361,3 +361,74 @@ def test_sigkill_mid_write_restarts_with_a_valid_cache(tmp_path: Path) -> None:
     )
     ShapeStore(4, cache)
     assert _check_cache(cache)[1] == 0
+
+
+# ---------------------------------------------------------------------------
+# issue 24, defect 4: one cache, bounded by entries and bytes; DELETE removes derived data
+
+
+def _shapes(n: int) -> list[Shape]:
+    return [bumpy(1, seed=i) for i in range(n)]
+
+
+def test_shapes_and_spectra_are_bounded_by_entries_and_bytes(tmp_path: Path) -> None:
+    """30 distinct shapes with their spectra: with 5 disk entries, 5 shape files and 5
+    spectrum files stay (there were 30 spectra); with a byte budget, both folders
+    together stay within it, least recently used removed first."""
+    store = ShapeStore(4, tmp_path / "a", max_disk_entries=5)
+    for s in _shapes(30):
+        key = store.put(s)
+        _ = store.spectral(key, s, SMALL).spectrum
+    assert len(list((tmp_path / "a" / "shapes").glob("*.npz"))) == 5
+    assert len(list((tmp_path / "a" / "spectra").glob("*.npz"))) == 5
+
+    one = ShapeStore(4, tmp_path / "probe")
+    s0 = _shapes(1)[0]
+    _ = one.spectral(one.put(s0), s0, SMALL).spectrum
+    per_shape = one.disk_bytes()  # a shape file and its spectrum
+    budget = int(3.5 * per_shape)
+    store = ShapeStore(4, tmp_path / "b", max_bytes=budget)
+    keys = []
+    for s in _shapes(12):
+        keys.append(store.put(s))
+        _ = store.spectral(keys[-1], s, SMALL).spectrum
+        assert store.disk_bytes() <= budget
+    kept = {p.name for p in (tmp_path / "b" / "shapes").glob("*.npz")}
+    assert f"{keys[-1]}.npz" in kept and f"{keys[0]}.npz" not in kept  # LRU
+    # a smaller budget on the next start applies at once
+    again = ShapeStore(4, tmp_path / "b", max_bytes=per_shape)
+    assert again.disk_bytes() <= per_shape
+
+
+def test_delete_removes_everything_derived_from_the_shape(tmp_path: Path) -> None:
+    """DELETE /shapes/{id}: the shape file, its spectrum file and its descriptors go;
+    another shape's stay. A malformed id deletes nothing, even a file of that name."""
+    st = Settings(model_dir=tmp_path / "m", cache_dir=tmp_path / "cache")
+    a, b = bumpy(3, seed=1), bumpy(3, seed=2)  # 642 vertices: K = 300 fits
+    with TestClient(create_app(st)) as client:
+        ids = []
+        for s in (a, b):
+            r = client.post(
+                "/descriptors", files={"file": ("s.ply", _ply(s))}, data={"model": "hks"}
+            )
+            assert r.status_code == 200, r.text
+            ids.append(r.json()["shape_id"])
+        spectra = tmp_path / "cache" / "spectra"
+        assert {p.name.split("-")[0] for p in spectra.glob("*.npz")} == set(ids)
+        assert client.delete(f"/shapes/{ids[0]}").status_code == 204
+        assert {p.name.split("-")[0] for p in spectra.glob("*.npz")} == {ids[1]}
+        assert not (tmp_path / "cache" / "shapes" / f"{ids[0]}.npz").exists()
+        assert client.get(f"/shapes/{ids[0]}").status_code == 404
+        assert client.delete(f"/shapes/{ids[0]}").status_code == 404
+        # computed again from scratch when the shape comes back
+        again = client.post(
+            "/descriptors", files={"file": ("s.ply", _ply(a))}, data={"model": "hks"}
+        )
+        assert again.status_code == 200 and again.json()["shape_id"] == ids[0]
+
+        decoy = tmp_path / "cache" / "shapes" / "not-an-id.npz"
+        decoy.write_bytes(b"keep me")
+        r = client.delete("/shapes/not-an-id")
+        assert r.status_code == 404 and r.json()["error"] == "shape_not_found", r.text
+        assert "32 hex digits" in r.json()["detail"]
+        assert decoy.exists()
