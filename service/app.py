@@ -22,7 +22,7 @@ from starlette.types import ASGIApp, Message, Receive, Scope, Send
 import lscnn
 from lscnn import errors
 from lscnn.registry import ModelRegistry, UnknownModelError
-from service.metrics import Metrics
+from service.metrics import UNMATCHED, Metrics
 from service.pool import ComputePool, ComputeTimeout, Overloaded, WorkerLost
 from service.settings import Settings, get_settings
 from service.store import ShapeStore
@@ -193,8 +193,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     async def timing(request: Request, call_next: Callable[[Request], Awaitable[Response]]) -> Any:
         t0 = time.perf_counter()
         response = await call_next(request)
-        route = request.scope.get("route")
-        path = getattr(route, "path", "unmatched")
+        route = request.scope.get("route")  # a route of this app, or none: bounded labels
+        path = getattr(route, "path", None)
+        path = path if isinstance(path, str) else UNMATCHED
         app.state.metrics.count_request(
             request.method, path, response.status_code, time.perf_counter() - t0
         )

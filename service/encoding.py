@@ -87,5 +87,64 @@ def ply_bytes(shape: Shape, values: NDArray[np.float64]) -> bytes:
     return ("\n".join(header) + "\n").encode() + body
 
 
-def wants(accept: str | None, media: str) -> bool:
-    return accept is not None and media in accept
+_MAX_RANGES = 64
+
+
+def _ranges(accept: str) -> list[tuple[str, str, float]]:
+    """The media ranges of an ``Accept`` header: (type, subtype, q), in header order.
+    A malformed ``q`` counts as 0 (not acceptable); at most 64 ranges are read."""
+    out = []
+    for item in accept.split(",")[:_MAX_RANGES]:
+        media, *params = (p.strip() for p in item.split(";"))
+        kind, _, sub = media.lower().partition("/")
+        if not kind or not sub:
+            continue
+        q = 1.0
+        for param in params:
+            name, _, value = param.partition("=")
+            if name.strip().lower() == "q":
+                try:
+                    q = float(value.strip())
+                except ValueError:
+                    q = 0.0
+                q = q if 0.0 <= q <= 1.0 else 0.0
+        out.append((kind, sub, q))
+    return out
+
+
+def negotiate(accept: str | None, offered: tuple[str, ...]) -> str:
+    """The offered media type an ``Accept`` header prefers (RFC 9110, section 12.5.1).
+
+    Each offered type takes the ``q`` of the most specific range that matches it
+    (``type/subtype`` over ``type/*`` over ``*/*``); the highest ``q`` wins, then the
+    range listed first, then the first offered. ``q=0`` means "not this one". With no
+    header, or nothing acceptable, the first offered type (JSON) is the answer.
+    """
+    if accept is None or not accept.strip():
+        return offered[0]
+    ranges = _ranges(accept)
+    best: tuple[float, int, int] | None = None
+    choice = offered[0]
+    for rank, media in enumerate(offered):
+        kind, _, sub = media.partition("/")
+        match: tuple[int, float, int] | None = None  # (specificity, q, position)
+        for pos, (rk, rs, q) in enumerate(ranges):
+            spec = 2 if (rk, rs) == (kind, sub) else 1 if (rk == kind and rs == "*") else 0
+            if spec == 0 and (rk, rs) != ("*", "*"):
+                continue
+            if match is None or spec > match[0]:
+                match = (spec, q, pos)
+        if match is None or match[1] <= 0.0:
+            continue
+        key = (match[1], -match[2], -rank)
+        if best is None or key > best:
+            best, choice = key, media
+    return choice
+
+
+def wants(accept: str | None, media: str, offered: tuple[str, ...] = (JSON, NPY)) -> bool:
+    """Whether ``media`` is the answer to send for this ``Accept`` header, among
+    ``offered`` (``media`` is added to them if missing); see :func:`negotiate`."""
+    if media not in offered:
+        offered = (*offered, media)
+    return negotiate(accept, offered) == media

@@ -5,6 +5,11 @@ from __future__ import annotations
 import threading
 from collections import defaultdict
 
+#: HTTP methods counted under their own name (every other one is ``other``).
+METHODS = frozenset({"GET", "HEAD", "POST", "PUT", "PATCH", "DELETE", "OPTIONS", "TRACE"})
+#: Route label of a request that matched no route (any path).
+UNMATCHED = "unmatched"
+
 BUCKETS = (0.005, 0.01, 0.025, 0.05, 0.1, 0.25, 0.5, 1.0, 2.5, 5.0, 10.0, 30.0, 60.0)
 
 
@@ -18,6 +23,10 @@ class Metrics:
         self.counters: dict[str, int] = defaultdict(int)
 
     def count_request(self, method: str, route: str, status: int, seconds: float) -> None:
+        """Count one request. Methods outside :data:`METHODS` are counted as ``other``
+        and status codes outside 100-599 as 0, so that no client can add series."""
+        method = method if method in METHODS else "other"
+        status = status if 100 <= status <= 599 else 0
         with self._lock:
             self.requests[(method, route, status)] += 1
         self.observe("lscnn_request_seconds", route, seconds)

@@ -329,7 +329,7 @@ async def similarity(
         for j, v in enumerate(vertex):  # one row at a time: memory N x Q, not V x N x Q
             dist[j] = np.linalg.norm(d64 - d64[v], axis=1)
         core.stage("match", t0)
-        if wants(accept, PLY):
+        if wants(accept, PLY, (JSON, NPY, PLY)):
             return Response(ply_bytes(shape, dist[0].astype(np.float64)), media_type=PLY)
         payload = {
             "model": m.name,

@@ -17,7 +17,9 @@ from typing import Any
 
 from fastapi import FastAPI
 from fastapi.responses import JSONResponse
+from starlette.datastructures import Headers
 from starlette.middleware.cors import CORSMiddleware
+from starlette.responses import Response
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from service.settings import Settings
@@ -75,6 +77,37 @@ async def _no_receive() -> Message:  # pragma: no cover - a JSONResponse never r
     return {"type": "http.disconnect"}
 
 
+class JsonCORSMiddleware(CORSMiddleware):
+    """Starlette's CORS middleware, but a refused preflight gets the service's JSON error
+    body (400 ``cors_refused``, naming what was refused) instead of plain text."""
+
+    def preflight_response(self, request_headers: Headers) -> Response:
+        response = super().preflight_response(request_headers)
+        if response.status_code != 400:
+            return response
+        refused = bytes(response.body).decode().removeprefix("Disallowed CORS ")
+        asked = {
+            "origin": request_headers.get("origin", ""),
+            "method": request_headers.get("access-control-request-method", ""),
+            "headers": request_headers.get("access-control-request-headers", ""),
+        }
+        got = "; ".join(f"{k} {asked[k]!r}" for k in asked if k in refused)
+        allowed = (
+            f"origins {sorted(self.allow_origins)}, methods {sorted(self.allow_methods)}, "
+            f"headers {sorted(self.allow_headers)}"
+        )
+        headers = {
+            k: v
+            for k, v in response.headers.items()
+            if k.lower() not in ("content-length", "content-type")
+        }
+        return JSONResponse(
+            {"error": "cors_refused", "detail": f"expected {allowed}, got {got or refused}"},
+            400,
+            headers=headers,
+        )
+
+
 def install(app: FastAPI, settings: Settings) -> None:
     """Add the API-key and CORS middleware that ``settings`` ask for (none by default).
 
@@ -87,7 +120,7 @@ def install(app: FastAPI, settings: Settings) -> None:
         app.add_middleware(ApiKeyMiddleware, key=settings.api_key.get_secret_value())
     if settings.cors_origins:
         app.add_middleware(
-            CORSMiddleware,
+            JsonCORSMiddleware,
             allow_origins=list(settings.cors_origins),
             allow_methods=["GET", "POST", "DELETE"],
             allow_headers=[API_KEY_HEADER, "Content-Type", "Accept"],

@@ -263,3 +263,59 @@ def test_served_code_never_unpickles() -> None:
                 if isinstance(node, ast.Import | ast.ImportFrom):
                     names = [a.name for a in node.names] + [getattr(node, "module", "") or ""]
                     assert not {"pickle", "dill", "joblib"} & set(names), path
+
+
+# ---------------------------------------------------------------------------
+# issue 24: bounded metrics labels, JSON for refused preflights, Accept with q values
+
+
+def test_made_up_methods_and_paths_add_no_metric_series(tmp_path: Path) -> None:
+    """2000 requests with methods M1..M2000 gave 2144 series; an 8000-character method
+    became a label. Unknown methods are one label, unknown paths another."""
+    with TestClient(create_app(_settings(tmp_path))) as c:
+
+        def series() -> set[str]:
+            text = c.get("/metrics").text
+            return {ln.rsplit(" ", 1)[0] for ln in text.splitlines() if ln.startswith("lscnn_")}
+
+        series()  # /metrics itself gets its labels
+        for i in range(10):  # each kind once: the labels they get
+            c.request(f"M{i}", "/models")
+            c.get(f"/no/such/path/{i}")
+        c.request("X" * 8000, "/healthz")
+        before = series()
+        for i in range(10, 2000):
+            c.request(f"M{i}", "/models")
+            c.get(f"/no/such/path/{i}")
+        c.request("Y" * 8000, "/healthz")
+        assert series() == before  # no new series
+        assert all(len(s) < 200 for s in before), max(before, key=len)
+        text = c.get("/metrics").text
+        assert 'method="other"' in text and 'route="unmatched"' in text
+        assert "M17" not in text and "/no/such/path" not in text
+
+
+def test_refused_preflight_gets_the_json_error_body(tmp_path: Path) -> None:
+    st = _settings(tmp_path, cors_origins=["https://viewer.example"])
+    with TestClient(create_app(st)) as c:
+        r = c.options(
+            "/shapes",
+            headers={"Origin": "https://evil.example", "Access-Control-Request-Method": "PUT"},
+        )
+        assert r.status_code == 400 and r.headers["content-type"] == "application/json"
+        body = r.json()
+        assert body["error"] == "cors_refused"
+        assert "https://viewer.example" in body["detail"]
+        assert "'https://evil.example'" in body["detail"] and "'PUT'" in body["detail"]
+
+
+def test_accept_header_q_values_are_honoured() -> None:
+    from service.encoding import JSON, NPY, PLY, negotiate
+
+    offered = (JSON, NPY, PLY)
+    assert negotiate(f"{NPY};q=0, {PLY};q=0", offered) == JSON  # was PLY
+    assert negotiate(f"{PLY};q=0.2, {NPY};q=0.9", offered) == NPY
+    assert negotiate(f"{NPY}, {JSON}", offered) == NPY  # equal q: the one listed first
+    assert negotiate("application/*;q=0.5, application/json;q=0.1", offered) == NPY
+    assert negotiate("*/*", offered) == JSON and negotiate(None, offered) == JSON
+    assert negotiate(f"{NPY};q=bogus", offered) == JSON
