@@ -699,11 +699,11 @@ def _parse_obj(data: bytes, max_vertices: int | None, max_faces: int | None) -> 
     for kind, limit, check in ((b"v", max_vertices, _check_max), (b"f", max_faces, _check_faces)):
         if limit is None or raw.count(kind + b" ") + raw.count(kind + b"\t") <= limit:
             continue
-        at_least = raw.startswith(kind) + sum(  # statements indented uniformly, counted in C
-            raw.count(b"\n" + pad + kind + ws) for pad in _OBJ_INDENTS for ws in (b" ", b"\t")
-        )
-        if at_least > limit:  # unindented statements alone are too many
-            check(at_least, limit, f"the OBJ file (at least: its '{kind.decode()}' lines)")
+        at_least = int(raw.startswith(kind))
+        for pad in _OBJ_INDENTS:  # statements indented uniformly, counted in C
+            at_least += raw.count(b"\n" + pad + kind + b" ") + raw.count(b"\n" + pad + kind + b"\t")
+            if at_least > limit:
+                check(at_least, limit, f"the OBJ file (at least: its '{kind.decode()}' lines)")
         n = len(_OBJ_COUNT[kind].findall(b"\n" + raw))
         check(n, limit, f"the OBJ file (its '{kind.decode()}' lines)")
     text = _strip_comments(raw)
