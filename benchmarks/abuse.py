@@ -24,6 +24,7 @@ import json
 import logging
 import os
 import sys
+import tempfile
 import threading
 import time
 from collections.abc import Callable
@@ -449,7 +450,7 @@ def main(argv: list[str] | None = None) -> int:
     if not args.no_hostile:
         cases += [(n, "hostile corpus", s, f) for n, s, f in hostile_cases()]
     cases = [c for c in cases if args.only in c[0]]
-    log_path = args.out.with_suffix(".server.log")
+    log_path = Path(tempfile.gettempdir()) / "lscnn-abuse-server.log"  # quoted on failure
     log_path.unlink(missing_ok=True)
     results: list[Result] = []
     with server(env=env, log_path=log_path) as (base, proc):
