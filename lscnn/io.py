@@ -904,6 +904,81 @@ def _ply_header(data: bytes) -> tuple[str, dict[str, int], int, int]:
     return encoding, counts, min_bytes, end_offset
 
 
+def _nth_newline(data: bytes, start: int, n: int) -> int:
+    """Offset of the ``n``-th newline at or after ``start`` (``len(data)`` if fewer),
+    found by counting in 1 MiB chunks: no memory beyond one chunk's positions."""
+    pos, left, chunk = start, n, 1 << 20
+    while left > 0 and pos < len(data):
+        stop = min(len(data), pos + chunk)
+        found = data.count(b"\n", pos, stop)
+        if found < left:
+            left, pos = left - found, stop
+            continue
+        at = np.flatnonzero(np.frombuffer(data, np.uint8, count=stop - pos, offset=pos) == 10)
+        return pos + int(at[left - 1])
+    return len(data)
+
+
+def _ply_layout(data: bytes, body_offset: int) -> list[tuple[str, list[tuple[str, bool]]]]:
+    """Elements of a PLY header in order, each with its properties (name, is a list)."""
+    layout: list[tuple[str, list[tuple[str, bool]]]] = []
+    for line in data[:body_offset].decode("ascii", errors="replace").splitlines()[1:]:
+        tokens = line.split()
+        if tokens[:1] == ["element"] and len(tokens) >= 2:
+            layout.append((tokens[1], []))
+        elif tokens[:1] == ["property"] and layout:
+            layout[-1][1].append((tokens[-1], tokens[1:2] == ["list"]))
+    return layout
+
+
+def _ply_ascii(
+    data: bytes, body_offset: int, n_vertices: int, n_faces: int, max_faces: int | None
+) -> tuple[_Parsed | None, int]:
+    """ASCII PLY with a ``vertex`` element of scalars (x, y, z among them) and an optional
+    ``face`` element led by its index list, read by numpy; ``(None, end)`` for any other
+    layout, with ``end`` the offset one past the declared rows."""
+    need = n_vertices + n_faces
+    end = _nth_newline(data, body_offset, need) + 1  # rows after the declared ones: ignored
+    body = data[body_offset:end]
+    per_line, ends = _tokens_per_line(body)
+    rows = np.flatnonzero(per_line)
+    layout = _ply_layout(data, body_offset)
+    names = [name for name, _ in layout]
+    if names not in (["vertex"], ["vertex", "face"]) or rows.size < need:
+        return None, end
+    vprops = [name for name, is_list in layout[0][1] if not is_list]
+    if len(vprops) != len(layout[0][1]) or not {"x", "y", "z"} <= set(vprops):
+        return None, end
+    vc = per_line[rows[:n_vertices]]
+    v_end = int(ends[rows[n_vertices - 1]])
+    values = _numbers(body[:v_end], np.float64)
+    if not np.all(vc == len(vprops)) or values is None or values.size != int(vc.sum()):
+        return None, end
+    table = values.reshape(n_vertices, len(vprops))
+    vertices = table[:, [vprops.index("x"), vprops.index("y"), vprops.index("z")]]
+    if n_faces == 0:
+        return (vertices, None), end
+    fprops = layout[1][1]
+    if not fprops or not fprops[0][1] or any(is_list for _, is_list in fprops[1:]):
+        return None, end
+    fc = per_line[rows[n_vertices:need]]
+    fvalues = _numbers(body[v_end : int(ends[rows[need - 1]])], np.float64)
+    if fvalues is None or fvalues.size != int(fc.sum()):
+        return None, end
+    first = np.cumsum(fc) - fc
+    sizes = fvalues[first]
+    if np.any(sizes != np.round(sizes)) or np.any(sizes < 3):
+        return None, end
+    n = sizes.astype(np.int64)
+    if np.any(fc != n + len(fprops)):  # the list, then one token per other property
+        return None, end
+    _check_faces(int((n - 2).sum()), max_faces, "the PLY file (polygons split into triangles)")
+    tri = _fan_ragged(fvalues, first + 1, n, cast=False)
+    if not np.all(tri == np.round(tri)) or np.abs(tri).max() > 2.0**62:
+        return None, end
+    return (vertices, tri.astype(np.int64)), end
+
+
 def _parse_ply(data: bytes, max_vertices: int | None, max_faces: int | None) -> _Parsed:
     encoding, counts, min_bytes, body_offset = _ply_header(data)
     n_vertices = counts.get("vertex", 0)
@@ -927,6 +1002,13 @@ def _parse_ply(data: bytes, max_vertices: int | None, max_faces: int | None) -> 
         )
     if n_vertices == 0:
         raise EmptyShapeError("expected at least one vertex, the PLY header declares 0")
+    if encoding == "ascii":
+        # numpy over the declared rows; trimesh (one array per line) only for other layouts,
+        # and then only on the declared rows, never on whatever follows them
+        fast, end = _ply_ascii(data, body_offset, n_vertices, n_faces, max_faces)
+        if fast is not None:
+            return fast
+        data = data[:end]
 
     kwargs = trimesh.exchange.ply.load_ply(
         io.BytesIO(data),

@@ -320,8 +320,8 @@ def test_triangle_soup_descriptors_never_500(client: TestClient) -> None:
     for model in ("hks", "wks", "gps"):
         r = client.post("/descriptors", files={"file": ("soup.stl", stl)}, data={"model": model})
         assert r.status_code in (200, 422), r.text
-        if r.status_code == 422:
-            assert r.json()["error"] == "degenerate_shape"
+        if r.status_code == 422:  # all components refused, or the largest one kept (too small)
+            assert r.json()["error"] in ("degenerate_shape", "too_few_vertices"), r.text
 
 
 # ---------------------------------------------------------------------------

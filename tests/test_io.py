@@ -1093,3 +1093,30 @@ def test_vectorised_readers_match_the_line_by_line_ones() -> None:
     slow_v, slow_f = _parse_obj_slow(obj, None)
     np.testing.assert_array_equal(fast.vertices, slow_v)
     np.testing.assert_array_equal(fast.faces, slow_f)
+
+
+def test_ascii_ply_reads_only_its_declared_rows() -> None:
+    """numpy over the declared rows: 10M lines after them cost nothing (trimesh's reader
+    made one array per line of the whole file), and the result is trimesh's."""
+    header = (
+        b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+        b"property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+    )
+    data = header + b"0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n" + b"0 0 0\n" * 10_000_000
+    start = time.perf_counter()
+    shape = load_shape(data, "ply")
+    assert time.perf_counter() - start < 1.0
+    assert shape.faces is not None and shape.faces.tolist() == [[0, 1, 2]]
+    m = trimesh.creation.icosphere(subdivisions=2)
+    m.visual.vertex_colors = np.random.default_rng(0).integers(0, 255, (len(m.vertices), 4))
+    ascii_ply = m.export(file_type="ply", encoding="ascii")
+    got = load_shape(ascii_ply, "ply")
+    np.testing.assert_allclose(got.vertices, m.vertices, atol=1e-6)
+    np.testing.assert_array_equal(got.faces, m.faces)
+    mixed = (
+        b"ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+        b"property float z\nproperty uchar red\nelement face 2\n"
+        b"property list uchar int vertex_indices\nproperty uchar flags\nend_header\n"
+        b"0 0 0 1\n1 0 0 2\n1 1 0 3\n0 1 0 4\n4 0 1 2 3 7\n3 1 2 3 9\n"
+    )
+    assert load_shape(mixed, "ply").faces.tolist() == [[0, 1, 2], [0, 2, 3], [1, 2, 3]]
