@@ -456,16 +456,16 @@ class Clean:
     t2v: NDArray[np.int64]
 
 
-def load_set(name: str) -> list[Clean]:
-    """The 20 test shapes of a set, read with ``trimesh.load(process=False)`` (the
-    data README's reader; no spectra are needed here)."""
+def load_set(name: str, split_name: str = "test") -> list[Clean]:
+    """The test (or validation) shapes of a set, read with ``trimesh.load(process=False)``
+    (the data README's reader; no spectra are needed here)."""
     import trimesh
 
     from lscnn.groundtruth import read_vts
     from training.data import split
 
     out = []
-    for ref in split(name, "test"):
+    for ref in split(name, split_name):
         m = trimesh.load(ref.path, process=False)
         assert isinstance(m, trimesh.Trimesh) and ref.vts is not None
         out.append(
@@ -842,6 +842,12 @@ def main(argv: Sequence[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--sets", nargs="+", choices=SETS, default=list(SETS))
     parser.add_argument("--pairs", type=int, default=40)
+    parser.add_argument(
+        "--split",
+        choices=["test", "val"],
+        default="test",
+        help="val: the validation shapes (FAUST_r 070-079, SCAPE_r mesh046-050), for tuning",
+    )
     parser.add_argument("--points", type=int, default=1000)
     parser.add_argument("--variants", nargs="+", choices=VARIANTS, default=list(VARIANTS))
     parser.add_argument("--methods", nargs="+", choices=MODELS, default=list(MODELS))
@@ -871,10 +877,10 @@ def main(argv: Sequence[str] | None = None) -> None:
     if args.fresh and jsonl.exists():
         jsonl.replace(jsonl.with_suffix(".jsonl.old"))
     done = {k: r for k, r in read_jsonl(jsonl).items() if r["status"] not in RETRY_STATUSES}
-    pairs = chosen_pairs(args.pairs)
     labels = method_labels(args.methods, args.pyfm_pairs > 0)
     pts = template_points(5000, args.points)
     names: dict[str, list[str]] = {}
+    pair_lists: dict[str, list[tuple[int, int]]] = {}
     env = {"LSCNN_REQUEST_TIMEOUT_S": "600"}
     log_path = args.out.with_name(args.out.stem + "_server.log")
     import httpx
@@ -886,7 +892,8 @@ def main(argv: Sequence[str] | None = None) -> None:
     ):
         models_info = client.get("/models").json()
         for set_name in args.sets:
-            shapes = load_set(set_name)
+            shapes = load_set(set_name, args.split)
+            pairs = pair_lists[set_name] = chosen_pairs(args.pairs, len(shapes))
             names[set_name] = [s.name for s in shapes]
             for variant in args.variants:
                 t_var = time.perf_counter()
@@ -951,7 +958,7 @@ def main(argv: Sequence[str] | None = None) -> None:
         record_key(s, v, m, p, args.points)
         for s in args.sets
         for v in args.variants
-        for pi, p in enumerate(pairs)
+        for pi, p in enumerate(pair_lists[s])
         for m in labels
         if applies(m, v, pi, args.pyfm_pairs)
     }
@@ -960,7 +967,8 @@ def main(argv: Sequence[str] | None = None) -> None:
     report = {
         "command": _command(argv),
         "protocol": (
-            f"{', '.join(args.sets)} test sets (20 shapes each); {len(pairs)} of the 190 "
+            f"{', '.join(args.sets)} {args.split} sets; "
+            f"{', '.join(f'{k}: {len(v)}' for k, v in pair_lists.items())} of the "
             f"pairs (i < j) per set drawn with numpy default_rng(seed={SEED}) (indices into "
             "the i < j list, the same for every set), source = shape i, target = shape j; "
             f"{args.points} template points drawn with default_rng({SEED}) from the 5000 "
@@ -983,8 +991,11 @@ def main(argv: Sequence[str] | None = None) -> None:
         ),
         "seed": SEED,
         "points": args.points,
-        "pair_indices": [all_pairs().index(p) for p in pairs],
-        "pairs": {s: [[n[i], n[j]] for i, j in pairs] for s, n in names.items()},
+        "split": args.split,
+        "pair_indices": {
+            s: [all_pairs(len(n)).index(p) for p in pair_lists[s]] for s, n in names.items()
+        },
+        "pairs": {s: [[n[i], n[j]] for i, j in pair_lists[s]] for s, n in names.items()},
         "variants": {
             v: {
                 "description": SPECS[v].text,

@@ -12,6 +12,10 @@ ENV PYTHONDONTWRITEBYTECODE=1 \
     LSCNN_CACHE_DIR=/data/cache
 
 WORKDIR /app
+# libGL for pymeshlab (ball pivoting triangulates point clouds); no X server is used
+RUN apt-get update \
+    && apt-get install -y --no-install-recommends libgl1 libglx0 libgomp1 \
+    && rm -rf /var/lib/apt/lists/*
 COPY pyproject.toml README.md ./
 COPY lscnn ./lscnn
 COPY service ./service

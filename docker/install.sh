@@ -12,5 +12,7 @@ if python -c "import torch" 2>/dev/null; then
   exit 1
 fi
 python -c "import lscnn, service.app, onnxruntime; print('lscnn', lscnn.__version__, 'ok')"
+# point clouds are triangulated by pymeshlab in a child process: it must load here
+python -c "import pymeshlab"
 # the viewer's built files must be in the installed package (package data)
 python -c "import sys, importlib.resources as r; sys.exit(0 if (r.files('service') / 'static' / 'viewer.js').is_file() else 'viewer static files missing from the installed package')"

@@ -20,10 +20,13 @@ Steps, each applied only where the input needs it and listed in
     other components and unreferenced vertices read their values from the
     nearest kept vertex (Euclidean).
 ``winding_repaired``
-    Faces are re-wound consistently, component by component, by a breadth-first
-    walk over the edges shared by two faces.
-``outward``
-    All faces reversed so that they wind outward (positive signed volume).
+    Faces are re-wound consistently by a breadth-first walk over the edges
+    shared by two faces, and each patch so joined winds outward (positive
+    signed volume about the centroid).
+``holes_filled``
+    Boundary loops of at most :data:`MAX_HOLE_EDGES` edges (holes in a scan)
+    are closed by a fan of faces around a new vertex at the loop's centroid;
+    longer loops (the border of a partial scan) are kept.
 
 Conventions: ``to_work : (N,)`` gives for each of the user's N vertices the
 working vertex its values come from; ``to_user : (Nw,)`` gives for each
@@ -48,15 +51,22 @@ from scipy.spatial import cKDTree
 from lscnn.shape import Shape, face_areas
 
 __all__ = [
+    "MAX_HOLE_EDGES",
     "TRIANGULATION_TIMEOUT_S",
     "WorkingCopy",
+    "boundary_loops",
     "consistent_winding",
+    "fill_holes",
     "largest_component",
     "triangulate_point_cloud",
     "working_copy",
 ]
 
 log = logging.getLogger(__name__)
+
+#: Boundary loops of at most this many edges are closed on the working copy (holes
+#: in a scan); longer ones (the border of a partial scan) are kept.
+MAX_HOLE_EDGES = 100
 
 # pymeshlab (native MeshLab) runs in a child process of its own: it is not thread-safe and
 # was seen to corrupt the heap of the process that calls it (an abort later, in unrelated
@@ -69,7 +79,8 @@ pts = np.load(io.BytesIO(sys.stdin.buffer.read()), allow_pickle=False)
 ms = pymeshlab.MeshSet()
 ms.add_mesh(pymeshlab.Mesh(pts))
 ms.compute_normal_for_point_clouds(k=10)
-ms.generate_surface_reconstruction_ball_pivoting()
+for radius in (1.0, 2.0, 3.0):  # % of the bounding-box diagonal; each pass fills gaps
+    ms.generate_surface_reconstruction_ball_pivoting(ballradius=pymeshlab.PercentageValue(radius))
 mesh = ms.current_mesh()
 if mesh.vertex_number() != pts.shape[0]:
     sys.exit(f"ball pivoting changed the point count: {mesh.vertex_number()}")
@@ -127,6 +138,9 @@ def _identity(shape: Shape) -> WorkingCopy:
 def triangulate_point_cloud(points: NDArray[np.float64]) -> NDArray[np.int64]:
     """Faces over the given points by ball pivoting (``pymeshlab``, in a child process),
     vertices unchanged.
+
+    Three passes with ball radii of 1%, 2% and 3% of the bounding-box diagonal
+    over PCA normals (10 neighbours); each pass fills gaps the smaller ball left.
 
     Parameters
     ----------
@@ -186,17 +200,21 @@ def largest_component(
     return np.flatnonzero(label == best).astype(np.int64), int(used.size)
 
 
-def consistent_winding(faces: NDArray[np.int64]) -> NDArray[np.int64]:
+def consistent_winding(
+    faces: NDArray[np.int64], vertices: NDArray[np.float64] | None = None
+) -> NDArray[np.int64]:
     """Faces re-wound so that faces sharing an edge traverse it in opposite directions.
 
     Each connected patch (faces joined by edges that exactly two faces share)
-    keeps the winding of its first face; non-manifold edges do not propagate
-    a winding. A non-orientable patch (a Möbius strip) keeps the winding the
-    walk gives it.
+    keeps the winding of its first face, or with ``vertices`` winds outward
+    (positive signed volume about the centroid of all vertices); non-manifold
+    edges do not propagate a winding. A non-orientable patch (a Möbius strip)
+    keeps the winding the walk gives it.
 
     Parameters
     ----------
     faces : (F, 3) int
+    vertices : (N, 3) float, optional
 
     Returns
     -------
@@ -245,12 +263,91 @@ def consistent_winding(faces: NDArray[np.int64]) -> NDArray[np.int64]:
     flip = np.asarray(fl[:nf], dtype=bool)
     out = f.copy()
     out[flip] = out[flip][:, ::-1]
+    if vertices is not None:
+        p = vertices[out] - vertices.mean(axis=0)
+        vol = np.einsum("fi,fi->f", p[:, 0], np.cross(p[:, 1], p[:, 2]))
+        inward = np.bincount(patch, weights=vol) < 0
+        back = inward[patch]
+        out[back] = out[back][:, ::-1]
     return out
 
 
-def _signed_volume(vertices: NDArray[np.float64], faces: NDArray[np.int64]) -> float:
-    p = vertices[faces] - vertices.mean(axis=0)
-    return float(np.einsum("fi,fi->", p[:, 0], np.cross(p[:, 1], p[:, 2]))) / 6.0
+def boundary_loops(faces: NDArray[np.int64]) -> list[NDArray[np.int64]]:
+    """The closed boundary loops of a consistently wound mesh, each in the winding direction.
+
+    A boundary half-edge ``a -> b`` belongs to exactly one face; the loops
+    follow them from vertex to vertex. Vertices where two loops touch (more
+    than one outgoing boundary half-edge) end their loops, which are dropped.
+
+    Parameters
+    ----------
+    faces : (F, 3) int
+
+    Returns
+    -------
+    list of (L,) int64
+        Vertex ids of each loop, ``loop[i] -> loop[i + 1]`` a boundary half-edge.
+    """
+    a = faces.ravel()
+    b = faces[:, [1, 2, 0]].ravel()
+    n = int(faces.max()) + 1
+    key = np.minimum(a, b) * n + np.maximum(a, b)
+    _, inverse, counts = np.unique(key, return_inverse=True, return_counts=True)
+    single = counts[inverse] == 1
+    ba, bb = a[single], b[single]
+    out_count = np.bincount(ba, minlength=n)
+    nxt = np.full(n, -1, dtype=np.int64)
+    simple = out_count[ba] == 1
+    nxt[ba[simple]] = bb[simple]
+    loops: list[NDArray[np.int64]] = []
+    seen = np.zeros(n, dtype=bool)
+    nxt_list = nxt.tolist()
+    for start in ba[simple].tolist():
+        if seen[start]:
+            continue
+        loop = [start]
+        seen[start] = True
+        v = nxt_list[start]
+        while v != -1 and v != start and not seen[v] and len(loop) <= n:
+            loop.append(v)
+            seen[v] = True
+            v = nxt_list[v]
+        if v == start and len(loop) >= 3:
+            loops.append(np.asarray(loop, dtype=np.int64))
+    return loops
+
+
+def fill_holes(
+    vertices: NDArray[np.float64], faces: NDArray[np.int64], max_edges: int = MAX_HOLE_EDGES
+) -> tuple[NDArray[np.float64], NDArray[np.int64], int]:
+    """Close every boundary loop of at most ``max_edges`` edges by a fan around its centroid.
+
+    Parameters
+    ----------
+    vertices : (N, 3) float
+    faces : (F, 3) int
+        Consistently wound.
+    max_edges : int
+
+    Returns
+    -------
+    vertices : (N + H, 3) float64
+        The input vertices, then one centroid per closed hole.
+    faces : (F + added, 3) int64
+        The input faces, then the fans, wound like their neighbours.
+    holes : int
+        H, the loops closed.
+    """
+    loops = [lp for lp in boundary_loops(faces) if len(lp) <= max_edges]
+    if not loops:
+        return vertices, faces, 0
+    centres = np.stack([vertices[lp].mean(axis=0) for lp in loops])
+    fans = []
+    for h, lp in enumerate(loops):
+        c = vertices.shape[0] + h
+        # the boundary half-edge a -> b is the neighbour face's; the fan walks b -> a
+        fans.append(np.stack([np.roll(lp, -1), lp, np.full(lp.size, c)], axis=1))
+    return np.vstack([vertices, centres]), np.vstack([faces, *fans]), len(loops)
 
 
 # --------------------------------------------------------------------------- the copy
@@ -303,18 +400,21 @@ def working_copy(shape: Shape, *, triangulate: bool = True, repair: bool = True)
     fk = remap[faces]
     fk = fk[np.all(fk >= 0, axis=1)]
     vk = v[keep]
-    fixed = consistent_winding(fk)
+    fixed = consistent_winding(fk, vk)
     if not np.array_equal(fixed, fk):
         steps.append("winding_repaired")
-    if _signed_volume(vk, fixed) < 0:
-        fixed = fixed[:, ::-1].copy()
-        steps.append("outward")
+    vf, fixed, holes = fill_holes(vk, fixed)
+    if holes:
+        steps.append("holes_filled")
     if not steps:
         return _identity(shape)
     to_work = remap.copy()
     lost = to_work < 0
     if lost.any():
         to_work[lost] = cKDTree(vk).query(v[lost])[1]
-    work = Shape(np.ascontiguousarray(vk), np.ascontiguousarray(fixed))
+    to_user = keep
+    if holes:  # a hole's centre stands for the user vertex nearest it
+        to_user = np.concatenate([keep, keep[cKDTree(vk).query(vf[vk.shape[0] :])[1]]])
+    work = Shape(np.ascontiguousarray(vf), np.ascontiguousarray(fixed))
     log.info("working copy: %s (%d of %d vertices)", ", ".join(steps), keep.size, v.shape[0])
-    return WorkingCopy(work, to_work.astype(np.int64), keep, tuple(steps))
+    return WorkingCopy(work, to_work.astype(np.int64), to_user.astype(np.int64), tuple(steps))

@@ -11,7 +11,14 @@ from lscnn.matching import AUTO_MODELS, choose_model, map_energy, match
 from lscnn.orientation import orientation_sign, winding_consistent
 from lscnn.shape import Shape
 from lscnn.spectrum import SpectralSettings, SpectralShape
-from lscnn.working import consistent_winding, largest_component, working_copy
+from lscnn.working import (
+    MAX_HOLE_EDGES,
+    boundary_loops,
+    consistent_winding,
+    fill_holes,
+    largest_component,
+    working_copy,
+)
 
 
 def _flip_some(faces: np.ndarray, share: float, seed: int = 0) -> np.ndarray:
@@ -33,6 +40,8 @@ def test_consistent_winding_restores_a_closed_mesh():
     reversed_ = np.all(fixed == s.faces[:, ::-1], axis=1)
     assert np.all(same | reversed_)
     assert same.all() or reversed_.all()
+    # with the vertices, the patch winds outward: the original (outward) faces come back
+    np.testing.assert_array_equal(consistent_winding(mixed[:, ::-1].copy(), s.vertices), s.faces)
 
 
 def test_consistent_winding_handles_several_patches():
@@ -55,7 +64,7 @@ def test_working_copy_repairs_winding_and_orients_outward():
     s = bumpy(3)
     inward = Shape(s.vertices, _flip_some(s.faces[:, ::-1].copy(), 0.3, seed=1))
     wc = working_copy(inward)
-    assert "winding_repaired" in wc.steps
+    assert wc.steps == ("winding_repaired",)
     assert winding_consistent(wc.shape.faces)
     assert orientation_sign(wc.shape.vertices, wc.shape.faces) > 0
     np.testing.assert_array_equal(wc.shape.vertices, s.vertices)
@@ -92,7 +101,10 @@ def test_point_cloud_is_triangulated_on_its_own_points():
     s = bumpy(3)
     wc = working_copy(Shape(s.vertices))
     assert wc.steps[0] == "triangulated"
-    np.testing.assert_array_equal(wc.shape.vertices, s.vertices[wc.to_user])
+    # the cloud's own points first, then the centres of any holes the triangulation left
+    exact = np.all(wc.shape.vertices == s.vertices[wc.to_user], axis=1)
+    n_points = int(exact.sum())
+    assert exact[:n_points].all() and n_points >= 0.95 * s.n_vertices
     assert winding_consistent(wc.shape.faces)
     assert orientation_sign(wc.shape.vertices, wc.shape.faces) > 0
     # a closed sphere-like cloud is covered almost entirely by the main component
@@ -137,3 +149,37 @@ def test_auto_prefers_orientation_for_meshes_and_point_cloud_models_otherwise():
     plain = {"hks": True, "wks": True}
     for task, kind in AUTO_MODELS:
         assert choose_model(plain, task, meshes=kind == "mesh", point_clouds_ok=plain) in plain
+
+
+def test_small_holes_are_filled_and_long_borders_kept():
+    s = bumpy(3)
+    # a hole: drop the faces around one vertex (its one-ring), keep every vertex
+    ring = np.any(s.faces == 0, axis=1)
+    holed = Shape(s.vertices, s.faces[~ring])
+    wc = working_copy(holed)
+    # vertex 0 is left without faces (dropped), the hole's centre is added
+    assert wc.steps == ("largest_component", "holes_filled")
+    assert wc.shape.n_vertices == s.n_vertices
+    assert winding_consistent(wc.shape.faces)
+    assert len(boundary_loops(wc.shape.faces)) == 0
+    # the centre stands for a user vertex on the hole's border
+    centre_user = wc.to_user[-1]
+    assert np.any(s.faces[ring] == centre_user)
+    # the user's vertex 0 (left without faces) reads from the vertex nearest it
+    assert wc.to_user[wc.to_work[0]] != 0
+    # a cut through the middle leaves a border longer than MAX_HOLE_EDGES: not closed
+    big = trimesh.creation.icosphere(5)
+    top = big.vertices[big.faces].mean(axis=1)[:, 2] > 0.0
+    half = Shape(np.asarray(big.vertices), np.asarray(big.faces)[top])
+    (loop,) = boundary_loops(half.faces)
+    assert len(loop) > MAX_HOLE_EDGES
+    assert "holes_filled" not in working_copy(half).steps
+
+
+def test_fill_holes_winds_the_fan_like_its_neighbours():
+    s = bumpy(2)
+    ring = np.any(s.faces == 5, axis=1)
+    v, f, holes = fill_holes(s.vertices, s.faces[~ring])
+    assert holes == 1 and v.shape[0] == s.n_vertices + 1
+    assert winding_consistent(f)
+    assert orientation_sign(v, f) > 0
