@@ -207,6 +207,42 @@ def test_correspond_nn_and_fmap_on_a_permuted_copy(client):
     assert r.status_code == 422 and r.json()["error"] == "bad_method"
 
 
+def test_correspond_on_a_damaged_copy_is_indexed_by_the_vertices_sent(client):
+    """Target: the source with 30% of its faces wound the wrong way, a floating fragment
+    first in the file and a loose vertex; the map still covers every source vertex, points
+    at the target's own vertex ids and finds the copy."""
+    s = bumpy(3)
+    rng = np.random.default_rng(1)
+    faces = s.faces.copy()
+    flip = rng.random(len(faces)) < 0.3
+    faces[flip] = faces[flip][:, ::-1]
+    frag = trimesh.creation.icosphere(1, radius=0.05)
+    frag_v = np.asarray(frag.vertices) + np.array([2.0, 0.0, 0.0])
+    nf = len(frag_v)
+    v = np.vstack([frag_v, s.vertices, [[0.0, 0.0, 3.0]]])
+    f = np.vstack([frag.faces, faces + nf])
+    tgt = trimesh.Trimesh(v, f, process=False).export(file_type="ply")
+    for method in ("fmap", "nn"):
+        r = client.post(
+            "/correspond",
+            files={"source": ("a.ply", _ply(s)), "target": ("b.ply", tgt)},
+            data={"method": method, "model": "wks"},
+        )
+        assert r.status_code == 200, r.text
+        body = r.json()
+        assert body["source_working_copy"] == []
+        assert body["target_working_copy"] == ["largest_component", "winding_repaired"]
+        assert body["init"] == ("descriptors" if method == "nn" else "wks")
+        p2p = np.array(body["map"])
+        assert p2p.shape == (642,) and p2p.min() >= 0 and p2p.max() < len(v)
+        assert np.mean(p2p == np.arange(642) + nf) > 0.9, method
+    # auto: the fmap default is lscnn2, named in the answer
+    r = client.post("/correspond", files={"source": ("a.ply", _ply(s)), "target": ("b.ply", tgt)})
+    assert r.status_code == 200, r.text
+    assert r.json()["model"] == "lscnn2" and r.json()["method"] == "fmap"
+    assert r.json()["init"] in ("model+wks", "wks")
+
+
 def test_correspond_parses_both_uploads_and_names_the_bad_one(client, mesh_bytes):
     """The two uploads are parsed side by side; a bad source is reported first, a bad
     target alone is reported as such."""
