@@ -787,6 +787,38 @@ def aggregate(records: Iterable[dict[str, Any]]) -> dict[str, Any]:
     return res
 
 
+def table(report: dict[str, Any]) -> str:
+    """Markdown: per set, one row per variant, mean geodesic error (acc@0.05) per method."""
+    lines = []
+    for set_name, by_variant in report["results"].items():
+        methods = sorted({m for v in by_variant.values() for m in v}, key=_method_order)
+        lines.append(f"**{set_name}** (mean geodesic error / sqrt(area), acc@0.05 in brackets)")
+        lines.append("")
+        lines.append("| variant | " + " | ".join(methods) + " |")
+        lines.append("|---" * (len(methods) + 1) + "|")
+        for variant in VARIANTS:
+            if variant not in by_variant:
+                continue
+            cells = []
+            for m in methods:
+                e = by_variant[variant].get(m)
+                if e is None or e["mean_geodesic_error"] is None:
+                    cells.append("n/a" if e is None else f"failed {e['failures']}")
+                    continue
+                fail = f", {e['failed']} failed" if e["failed"] else ""
+                cells.append(f"{e['mean_geodesic_error']:.3f} ({e['acc_0.05']:.2f}{fail})")
+            lines.append(f"| {variant} | " + " | ".join(cells) + " |")
+        lines.append("")
+    return "\n".join(lines)
+
+
+def _method_order(label: str) -> tuple[int, int, str]:
+    model, _, method = label.partition("/")
+    models = ("default", "hks", "wks", "lscnn2_oriented", "pyfm")
+    return (0 if method == "fmap" or model == "pyfm" else 1,
+            models.index(model) if model in models else 9, label)  # fmt: skip
+
+
 def plot(report: dict[str, Any], path: Path) -> None:
     """Grouped bars of mean geodesic error: a row per set, fmap (with pyFM) | nn."""
     import matplotlib
@@ -854,6 +886,7 @@ def main(argv: Sequence[str] | None = None) -> None:
     parser.add_argument("--pyfm-pairs", type=int, default=10)
     parser.add_argument("--out", type=Path, default=DEFAULT_OUT)
     parser.add_argument("--plot-only", action="store_true")
+    parser.add_argument("--table", action="store_true", help="print the JSON as markdown")
     parser.add_argument(
         "--fresh",
         action="store_true",
@@ -862,6 +895,9 @@ def main(argv: Sequence[str] | None = None) -> None:
     argv = list(sys.argv[1:] if argv is None else argv)
     args = parser.parse_args(argv)
     png = args.out.with_suffix(".png")
+    if args.table:
+        print(table(json.loads(args.out.read_text())))
+        return
     if args.plot_only:
         plot(json.loads(args.out.read_text()), png)
         print(f"wrote {png}")
