@@ -87,6 +87,7 @@ async function loadModels() {
   const { default: def, models } = await json('/models');
   for (const select of document.querySelectorAll('select.model')) {
     select.innerHTML = '';
+    if (def === 'auto') select.add(new Option('auto (best for the input)', 'auto', true, true));
     for (const m of models) {
       const label = [m.name, 'spectral'].includes(m.kind) ? m.name : `${m.name} (${m.kind})`;
       select.add(new Option(label, m.name, m.name === def, m.name === def));
