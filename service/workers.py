@@ -34,7 +34,7 @@ import os
 import threading
 import time
 from collections.abc import Callable
-from concurrent.futures import Executor, Future
+from concurrent.futures import Executor, Future, ProcessPoolExecutor
 from multiprocessing.connection import Connection
 from typing import Any, TypeVar, cast
 
@@ -68,6 +68,27 @@ def _init_worker(blas_threads: int | None, server_pid: int) -> None:
 
         threadpool_limits(limits=blas_threads)
     threading.Thread(target=_watch, args=(server_pid,), daemon=True).start()
+
+
+def _ready() -> bool:
+    return True
+
+
+def spectrum_pool(processes: int, blas_threads: int | None = 1) -> ProcessPoolExecutor:
+    """A plain process pool like the service's workers, started now (a fork server with
+    the numerical stack imported, ``blas_threads`` BLAS threads each, gone with this
+    process): the ``executor=`` of :func:`lscnn.eigen.eigenbasis` in benchmarks."""
+    ctx = multiprocessing.get_context("forkserver")
+    ctx.set_forkserver_preload(["lscnn.spectrum", "scipy.sparse.linalg", "scipy.linalg"])
+    pool = ProcessPoolExecutor(
+        max_workers=processes,
+        mp_context=ctx,
+        initializer=_init_worker,
+        initargs=(blas_threads, os.getpid()),
+    )
+    for fut in [pool.submit(_ready) for _ in range(processes)]:
+        fut.result(timeout=_START_TIMEOUT_S)  # start them now, not on first use
+    return pool
 
 
 class _ViaParent(Executor):
