@@ -13,9 +13,11 @@ from lscnn.errors import (
     EmptyShapeError,
     FaceIndexError,
     NonFiniteCoordinatesError,
+    OrientationError,
     ShapeError,
     ShapeFormatError,
     TooFewVerticesError,
+    TooManyFacesError,
     TooManyVerticesError,
 )
 from lscnn.laplacian import laplacian
@@ -37,6 +39,7 @@ __all__ = [
     "EmptyShapeError",
     "FaceIndexError",
     "NonFiniteCoordinatesError",
+    "OrientationError",
     "Shape",
     "ShapeError",
     "ShapeFormatError",
@@ -45,6 +48,7 @@ __all__ = [
     "Spectrum",
     "SpectrumCache",
     "TooFewVerticesError",
+    "TooManyFacesError",
     "TooManyVerticesError",
     "compute_spectrum",
     "eigenbasis",

@@ -76,6 +76,11 @@ class WorkingCopies:
         self._lock = threading.Lock()
         self._key_locks: dict[str, threading.Lock] = {}
 
+    def forget(self, key: str) -> None:
+        """Drop the working copy of a deleted shape."""
+        with self._lock:
+            self._items.pop(key, None)
+
     def get(self, key: str, shape: Shape) -> tuple[str, WorkingCopy]:
         """The working copy of a stored shape and its own id (the shape's id when unchanged)."""
         with self._lock:
@@ -144,6 +149,7 @@ class Core:
         """The working copy a stored shape's spectrum and descriptors are computed on."""
         t0 = time.perf_counter()
         entry = self.working.get(key, shape)
+        self.store.add_derived(key, entry[0])  # DELETE of the shape deletes the copy's data
         self.stage("working_copy", t0)
         return entry
 
@@ -478,6 +484,7 @@ async def delete_shape(core: Annotated[Core, Depends()], shape_id: str) -> Respo
         )
     if not core.store.delete(shape_id):
         raise ApiError(404, "shape_not_found", f"no stored shape with id {shape_id!r}")
+    core.working.forget(shape_id)
     return Response(status_code=204)
 
 

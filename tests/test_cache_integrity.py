@@ -432,3 +432,25 @@ def test_delete_removes_everything_derived_from_the_shape(tmp_path: Path) -> Non
         assert r.status_code == 404 and r.json()["error"] == "shape_not_found", r.text
         assert "32 hex digits" in r.json()["detail"]
         assert decoy.exists()
+
+
+def test_delete_removes_the_working_copys_spectrum_too(tmp_path: Path) -> None:
+    """A shape whose spectrum is computed on a repaired working copy (its own id):
+    DELETE of the user's shape removes that spectrum as well."""
+    st = Settings(model_dir=tmp_path / "m", cache_dir=tmp_path / "cache")
+    s = bumpy(3, seed=1)
+    faces = s.faces.copy()
+    faces[::3] = faces[::3][:, ::-1]  # a third of the faces wound the wrong way
+    with TestClient(create_app(st)) as client:
+        r = client.post(
+            "/descriptors",
+            files={"file": ("s.ply", _ply(Shape(s.vertices, faces)))},
+            data={"model": "hks"},
+        )
+        assert r.status_code == 200, r.text
+        assert r.json()["working_copy"] == ["winding_repaired"]
+        spectra = tmp_path / "cache" / "spectra"
+        (entry,) = spectra.glob("*.npz")
+        assert not entry.name.startswith(r.json()["shape_id"])  # filed under the copy's id
+        assert client.delete(f"/shapes/{r.json()['shape_id']}").status_code == 204
+        assert list(spectra.glob("*.npz")) == []
