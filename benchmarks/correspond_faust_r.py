@@ -1,6 +1,8 @@
 """``/correspond`` quality on FAUST_r (or SCAPE_r) test pairs: ``nn`` against ``fmap``.
 
-Runs the code path of the route (registry model -> descriptors -> ``lscnn.fmap``)
+Runs the code path of the route on clean meshes (registry model -> descriptors ->
+``lscnn.matching.match``, whose fmap fits the model's descriptors with 20 WKS bands and the
+WKS bands alone and keeps the map of lower energy)
 on all 190 pairs of the 20 FAUST_r (``--test scape_r``: SCAPE_r) test shapes, 1000
 fixed template points per pair, heat-method geodesic errors on the unit-area target (units of
 sqrt(area)), and the share of left/right flips (error > 0.05 but within 0.05
@@ -26,6 +28,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def main() -> None:
     from lscnn import fmap
+    from lscnn.matching import match
     from lscnn.registry import ModelRegistry
     from lscnn.spectrum import SpectralShape, SpectrumCache
     from training.data import CACHE_DIR, load_items, split
@@ -61,18 +64,13 @@ def main() -> None:
                 t0 = time.perf_counter()
                 if method == "nn":
                     p2p = fmap.nn_correspondence(desc[i], desc[j])
-                else:
+                else:  # the service's matching stage: two initialisations, the lower energy
                     si, sj = shapes[i].spectrum, shapes[j].spectrum
-                    p2p = fmap.fmap_correspondence(
-                        si,
-                        fmap.fmap_descriptors(si.evals, si.evecs, desc[i]),
-                        sj,
-                        fmap.fmap_descriptors(sj.evals, sj.evecs, desc[j]),
-                        vertices1=items[i].shape.vertices,
-                        faces1=items[i].shape.faces,
-                        vertices2=items[j].shape.vertices,
-                        faces2=items[j].shape.faces,
-                    )
+                    p2p = match(
+                        si, desc[i], sj, desc[j],
+                        vertices1=items[i].shape.vertices, faces1=items[i].shape.faces,
+                        vertices2=items[j].shape.vertices, faces2=items[j].shape.faces,
+                    ).p2p_12  # fmt: skip
                 times.append(time.perf_counter() - t0)
                 hit = p2p[items[i].t2v[pts]]
                 e = geo[j][np.arange(args.points), hit]

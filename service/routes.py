@@ -407,7 +407,6 @@ async def correspond(
             sp2 = core.store.spectral(pk2, on2, m.settings).spectrum
             found = match(
                 sp1, d1, sp2, d2, method="fmap",
-                candidates=("wks",) if m.name == "wks" else ("model+wks", "wks"),
                 vertices1=on1.vertices, faces1=None if on1.is_point_cloud else on1.faces,
                 vertices2=on2.vertices, faces2=None if on2.is_point_cloud else on2.faces,
             )  # fmt: skip
