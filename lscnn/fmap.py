@@ -71,7 +71,6 @@ __all__ = [
     "descriptor_coefficients",
     "fit_functional_map",
     "fmap_correspondence",
-    "fmap_descriptors",
     "fmap_from_p2p",
     "functional_map_energy",
     "multiplication_operators",
@@ -79,6 +78,7 @@ __all__ = [
     "normalize_descriptors",
     "orientation_operators",
     "p2p_from_fmap",
+    "wks_bands",
     "zoomout",
 ]
 
@@ -1042,29 +1042,24 @@ def fmap_correspondence(
     return p2p_12
 
 
-def fmap_descriptors(evals: ArrayLike, evecs: ArrayLike, desc: ArrayLike) -> NDArray[np.float64]:
-    """The descriptors a functional map is fitted on: ``desc`` plus 20 WKS bands.
+def wks_bands(evals: ArrayLike, evecs: ArrayLike) -> NDArray[np.float64]:
+    """20 WKS bands to fit a functional map on, beside (or instead of) a descriptor.
 
     A 16-dimensional descriptor constrains a 30 × 30 map weakly; like pyFM we
-    add wave kernel signatures (100 log-energies over the first 200 eigenpairs,
-    every 5th kept). Measured on 38 FAUST_r test pairs with LSCNN2: mean
-    geodesic error 0.062 with LSCNN2 alone, 0.034 with these WKS bands alone,
-    0.036 with both (``benchmarks/correspond_faust_r.py`` for all 190 pairs).
+    add wave kernel signatures: 100 log-energies over the first 200
+    eigenpairs, every 5th kept.
 
     Parameters
     ----------
     evals : (K,) float
     evecs : (N, K) float
-    desc : (N, Q) float
 
     Returns
     -------
-    fit_desc : (N, Q + 20) float64
+    bands : (N, 20) float64
     """
     from lscnn.descriptors import wks
 
     ev = np.asarray(evals, dtype=np.float64)
-    phi = np.asarray(evecs, dtype=np.float64)
     k = min(200, ev.shape[0])
-    bands = wks(ev[:k], phi[:, :k], q=100)[:, ::5]
-    return np.hstack([np.asarray(desc, dtype=np.float64), bands])
+    return wks(ev[:k], np.asarray(evecs, dtype=np.float64)[:, :k], q=100)[:, ::5]

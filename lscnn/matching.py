@@ -27,7 +27,6 @@ import numpy as np
 from numpy.typing import NDArray
 
 from lscnn import fmap
-from lscnn.descriptors import wks
 from lscnn.registry import AUTO
 
 __all__ = [
@@ -149,12 +148,6 @@ def map_energy(
     return orth + comm
 
 
-def _wks_bands(evals: NDArray, evecs: NDArray) -> NDArray[np.float64]:
-    ev = np.asarray(evals, dtype=np.float64)
-    k = min(200, ev.shape[0])
-    return wks(ev[:k], np.asarray(evecs, dtype=np.float64)[:, :k], q=100)[:, ::5]
-
-
 def match(
     spec1: fmap.SpectralBasis,
     desc1: NDArray,
@@ -191,8 +184,8 @@ def match(
         raise ValueError(f"expected method in {METHODS}, got {method!r}")
     if method == "nn":
         return Match(fmap.nn_correspondence(desc1, desc2), "descriptors")
-    bands1 = _wks_bands(spec1.evals, spec1.evecs)
-    bands2 = _wks_bands(spec2.evals, spec2.evecs)
+    bands1 = fmap.wks_bands(spec1.evals, spec1.evecs)
+    bands2 = fmap.wks_bands(spec2.evals, spec2.evecs)
     fits = {
         "model+wks": (np.hstack([np.asarray(desc1, np.float64), bands1]),
                       np.hstack([np.asarray(desc2, np.float64), bands2])),
