@@ -6,9 +6,10 @@ neighbours in descriptor space (``method="nn"``) or through a functional map
 (``method="fmap"``, :func:`lscnn.fmap.fmap_correspondence` on the descriptors
 plus 20 WKS bands, with the orientation term on triangle meshes and ZoomOut).
 
-For ``fmap`` several initialisations are fitted — the model's descriptors
-with the WKS bands, and the WKS bands alone — and the one whose refined map
-has the lowest :func:`map_energy` is returned; :class:`Match` names it. The
+For ``fmap`` up to two initialisations are fitted — the model's descriptors
+with the WKS bands, then the WKS bands alone unless the first map's energy is
+already below :data:`ACCEPT_ENERGY` — and the one whose refined map has the
+lowest :func:`map_energy` is returned; :class:`Match` names it. The
 energy needs no ground truth: an isometric correspondence between two shapes
 of equal area has an orthogonal functional map that commutes with the
 Laplacians, and a map that folds or tears (a failed initialisation) has not.
@@ -30,6 +31,7 @@ from lscnn import fmap
 from lscnn.registry import AUTO
 
 __all__ = [
+    "ACCEPT_ENERGY",
     "AUTO",
     "AUTO_MODELS",
     "METHODS",
@@ -57,6 +59,10 @@ AUTO_MODELS: Mapping[tuple[str, str], tuple[str, ...]] = {
 
 #: Basis size at which :func:`map_energy` compares candidate maps.
 ENERGY_K = 50
+#: A candidate whose refined map has a lower energy than this is taken without fitting
+#: the others. On FAUST_r validation pairs maps that land right have 0.04-0.07 (noisy
+#: meshes up to 0.11), maps that land a side or a limb wrong 0.11-0.23.
+ACCEPT_ENERGY = 0.06
 
 
 def choose_model(
@@ -160,6 +166,7 @@ def match(
     vertices2: NDArray | None = None,
     faces2: NDArray | None = None,
     candidates: tuple[str, ...] = ("model+wks", "wks"),
+    accept: float = ACCEPT_ENERGY,
 ) -> Match:
     """Vertex map from shape 1 to shape 2.
 
@@ -173,8 +180,10 @@ def match(
     vertices1, faces1, vertices2, faces2 : arrays, optional
         Triangle meshes for the orientation term (skipped when either has no faces).
     candidates : tuple of str
-        fmap initialisations to try: ``"model+wks"`` (the descriptors and 20 WKS
-        bands) and ``"wks"`` (the WKS bands alone).
+        fmap initialisations to try, in order: ``"model+wks"`` (the descriptors and
+        20 WKS bands) and ``"wks"`` (the WKS bands alone).
+    accept : float
+        Stop at the first candidate whose map energy is below this (0: fit all).
 
     Returns
     -------
@@ -207,6 +216,8 @@ def match(
         )
         if best is None or energies[name] < energies[best.init]:
             best = Match(p2p, name)
+        if energies[name] < accept:
+            break
     assert best is not None
     log.info("fmap candidates %s: %s wins", energies, best.init)
     return Match(best.p2p_12, best.init, energies)

@@ -111,11 +111,15 @@ def _mesh_proxy(shape: Shape, n_target: int) -> Proxy:
     _, replay_faces, mapping = fast_simplification.replay_simplification(
         shape.vertices, shape.faces, collapses
     )
-    if not np.array_equal(np.asarray(replay_faces), np.asarray(faces)):
-        raise RuntimeError("fast-simplification's replay disagrees with its simplification")
     points = np.asarray(points, dtype=np.float64)
-    faces = np.asarray(faces, dtype=np.int64)
     mapping = np.asarray(mapping, dtype=np.int64)
+    if not np.array_equal(np.asarray(replay_faces), np.asarray(faces)):
+        # the replay took other collapses (it happens on some meshes): every original
+        # vertex then belongs to the proxy vertex nearest it
+        log.warning("fast-simplification's replay disagrees with its simplification: "
+                    "original vertices go to their nearest proxy vertex")  # fmt: skip
+        mapping = cKDTree(points).query(shape.vertices)[1].astype(np.int64)
+    faces = np.asarray(faces, dtype=np.int64)
     good = (
         (faces[:, 0] != faces[:, 1]) & (faces[:, 1] != faces[:, 2]) & (faces[:, 0] != faces[:, 2])
     )

@@ -128,9 +128,13 @@ def test_match_recovers_the_identity_and_names_the_winner():
     s = bumpy(3)
     sh = SpectralShape(s, SpectralSettings(k=60))
     d = sh.hks()
-    found = match(sh.spectrum, d, sh.spectrum, d, method="fmap")
+    found = match(sh.spectrum, d, sh.spectrum, d, method="fmap", accept=0.0)
     assert found.init in ("model+wks", "wks")
     assert set(found.energies) == {"model+wks", "wks"}
+    assert found.energies[found.init] == min(found.energies.values())
+    # a map as good as this one is taken at once
+    quick = match(sh.spectrum, d, sh.spectrum, d, method="fmap")
+    assert list(quick.energies) == ["model+wks"] and quick.init == "model+wks"
     assert np.mean(found.p2p_12 == np.arange(s.n_vertices)) > 0.9
     nn = match(sh.spectrum, d, sh.spectrum, d, method="nn")
     assert nn.init == "descriptors"
