@@ -25,13 +25,14 @@ written back to the original arrays.
 from __future__ import annotations
 
 import logging
+import threading
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 from scipy.spatial import cKDTree
 
-from lscnn.shape import Shape
+from lscnn.shape import Shape, face_areas
 
 __all__ = ["PROXY_VERTICES", "Proxy", "make_proxy"]
 
@@ -44,6 +45,13 @@ vertices (``benchmarks/big_mesh.py``): LSCNN2 correspondence accuracy at r = 0.0
 vertices, against 0.469 at the original resolution; K = 300 needs the detail."""
 
 _NEIGHBOURS = 8  # candidate proxy vertices per original vertex
+
+#: Proxy faces with less than this share of the median face area are dropped.
+SLIVER_AREA = 1e-4
+
+# fast-simplification keeps the mesh being simplified in process-global arrays: two
+# threads simplifying at once corrupt each other's result
+_SIMPLIFY_LOCK = threading.Lock()
 
 
 @dataclass(frozen=True)
@@ -103,19 +111,20 @@ def _mesh_proxy(shape: Shape, n_target: int) -> Proxy:
         raise ValueError("expected a mesh, got a point cloud")
     n_faces = int(shape.faces.shape[0])
     target_faces = min(n_faces - 1, max(4, round(n_faces * n_target / shape.n_vertices)))
-    points, faces, collapses = fast_simplification.simplify(
-        shape.vertices, shape.faces, target_count=target_faces, return_collapses=True
-    )
-    # the replay gives the original -> proxy vertex map (same faces, same vertex order);
-    # the positions are simplify's own (quadric-optimal: no slivers the replay may leave)
-    _, replay_faces, mapping = fast_simplification.replay_simplification(
-        shape.vertices, shape.faces, collapses
-    )
+    with _SIMPLIFY_LOCK:
+        points, faces, collapses = fast_simplification.simplify(
+            shape.vertices, shape.faces, target_count=target_faces, return_collapses=True
+        )
+        # the replay gives the original -> proxy vertex map (same faces, same vertex order);
+        # the positions are simplify's own (quadric-optimal: no slivers the replay may leave)
+        _, replay_faces, mapping = fast_simplification.replay_simplification(
+            shape.vertices, shape.faces, collapses
+        )
     points = np.asarray(points, dtype=np.float64)
     mapping = np.asarray(mapping, dtype=np.int64)
     if not np.array_equal(np.asarray(replay_faces), np.asarray(faces)):
-        # the replay took other collapses (it happens on some meshes): every original
-        # vertex then belongs to the proxy vertex nearest it
+        # not seen since the calls hold _SIMPLIFY_LOCK; should the replay take other
+        # collapses, every original vertex belongs to the proxy vertex nearest it
         log.warning("fast-simplification's replay disagrees with its simplification: "
                     "original vertices go to their nearest proxy vertex")  # fmt: skip
         mapping = cKDTree(points).query(shape.vertices)[1].astype(np.int64)
@@ -124,6 +133,10 @@ def _mesh_proxy(shape: Shape, n_target: int) -> Proxy:
         (faces[:, 0] != faces[:, 1]) & (faces[:, 1] != faces[:, 2]) & (faces[:, 0] != faces[:, 2])
     )
     faces = faces[good]  # drop faces collapsed to edges or points
+    # and those collapsed (nearly) flat: decimating a finely subdivided mesh leaves
+    # thousands of slivers, whose cotangent weights swamp the operator
+    areas = face_areas(points, faces)
+    faces = faces[areas > SLIVER_AREA * float(np.median(areas))]
     tree = cKDTree(points)
     lost = (mapping < 0) | (mapping >= points.shape[0])
     if np.any(lost):  # vertices in no face of the original (isolated) map to the nearest

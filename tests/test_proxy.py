@@ -121,3 +121,28 @@ def test_proxy_settings_are_consistent():
 
     with pytest.raises(ValidationError, match="expected proxy_vertices below proxy_above"):
         Settings(proxy_above=1000, proxy_vertices=2000)
+
+
+def test_proxy_of_a_finely_subdivided_mesh_has_no_slivers(monkeypatch):
+    """Decimating a twice-subdivided mesh (coplanar vertices, float32-rounded as a PLY
+    upload is) leaves slivers; the proxy drops them and keeps a usable spectrum."""
+    import trimesh
+
+    from lscnn import proxy as proxy_mod
+    from lscnn.shape import face_areas
+    from lscnn.spectrum import SpectralSettings, SpectralShape
+
+    s = bumpy(3)
+    v, f = s.vertices, s.faces
+    for _ in range(2):
+        v, f = trimesh.remesh.subdivide(v, f)
+    fine = Shape(v.astype(np.float32).astype(np.float64), np.asarray(f, dtype=np.int64))
+    p = make_proxy(fine, 2000)
+    areas = face_areas(p.shape.vertices, p.shape.faces)
+    assert areas.min() > 0.5 * proxy_mod.SLIVER_AREA * np.median(areas)
+    evals = SpectralShape(p.shape, SpectralSettings(k=20)).evals
+    assert evals[0] < 1e-6 < evals[1]
+    monkeypatch.setattr(proxy_mod, "SLIVER_AREA", 0.0)
+    raw = make_proxy(fine, 2000)
+    raw_areas = face_areas(raw.shape.vertices, raw.shape.faces)
+    assert raw_areas.min() < 1e-4 * np.median(raw_areas)  # the slivers the filter removes
