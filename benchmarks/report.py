@@ -1,7 +1,7 @@
 """The performance table, made from the benchmark JSON files.
 
 Reads ``benchmarks/results/{spectral,onnx_stage,service_latency,correspond_speed,
-big_mesh,load_4clients,load_16clients}.json`` and writes the table between the
+big_mesh,big_pair,load_4clients,load_16clients}.json`` and writes the table between the
 ``<!-- performance:start -->`` and ``<!-- performance:end -->`` markers of
 ``README.md`` (and the same table to ``benchmarks/results/performance.md``).
 
@@ -170,6 +170,20 @@ def rows() -> list[tuple[str, str, str, str]]:
                 f"{cor['ours_mean_geodesic_error']:.4f} √area" + ref_txt,
                 _ok(cor["ours_cold"]["p50_s"] <= 1.5),
                 cor["command"],
+            )
+        )
+    pair = _load("big_pair")
+    if pair is not None:
+        res = pair["result"]
+        ok = res["status"] == 200 and res["cold_seconds"] <= 60
+        out.append(
+            (
+                "`/correspond` on two ~80K-vertex meshes well inside the 120 s request timeout",
+                f"status {res['status']}, cold {res['cold_seconds']:.1f} s, warm "
+                f"{res.get('warm_seconds', float('nan')):.1f} s (both on 20K proxies), server "
+                f"peak RSS {res['server_peak_rss_bytes'] / 2**30:.2f} GiB",
+                _ok(ok),
+                pair["command"],
             )
         )
     for clients in (4, 16):
