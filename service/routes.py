@@ -309,7 +309,8 @@ async def similarity(
     format: FormatField = None,
     accept: AcceptHeader = None,
 ) -> Response:
-    m = core.registry.get(model)
+    if model is not None and model != AUTO:
+        core.registry.get(model)  # an unknown name is refused before the upload is parsed
     key, shape = await core.shape(file, shape_id, format)
     n = shape.n_vertices
     bad = [v for v in vertex if not 0 <= v < n]
@@ -328,6 +329,7 @@ async def similarity(
         )
 
     def work() -> Response:
+        m = core.model(model, "describe", (key, shape))
         desc = core.describe(key, shape, m)
         t0 = time.perf_counter()
         d64 = desc.astype(np.float64)
