@@ -3,9 +3,7 @@
 from __future__ import annotations
 
 import asyncio
-import threading
 import time
-from collections import OrderedDict
 from concurrent.futures import ThreadPoolExecutor
 from typing import Annotated, Any
 
@@ -22,7 +20,7 @@ from lscnn.matching import AUTO_MODELS, Match, choose_model, match
 from lscnn.proxy import Proxy
 from lscnn.registry import AUTO, Descriptor, ModelRegistry
 from lscnn.shape import Shape
-from lscnn.working import WorkingCopy, working_copy
+from lscnn.working import WorkingCopy
 from service.app import ApiError
 from service.encoding import JSON, NPY, PLY, json_bytes, npy_bytes, ply_bytes, wants
 from service.metrics import Metrics
@@ -38,7 +36,7 @@ from service.schemas import (
     SimilarityOut,
 )
 from service.settings import Settings, get_settings
-from service.store import ShapeStore, shape_id, valid_id
+from service.store import ShapeStore, valid_id
 
 router = APIRouter()
 
@@ -67,55 +65,6 @@ def get_metrics(request: Request) -> Metrics:
     return request.app.state.metrics
 
 
-class WorkingCopies:
-    """Memory LRU of working copies (:mod:`lscnn.working`) by shape id, each built once."""
-
-    def __init__(self, max_entries: int):
-        self.max_entries = max_entries
-        self._items: OrderedDict[str, tuple[str, WorkingCopy]] = OrderedDict()
-        self._lock = threading.Lock()
-        self._key_locks: dict[str, threading.Lock] = {}
-
-    def forget(self, key: str) -> None:
-        """Drop the working copy of a deleted shape."""
-        with self._lock:
-            self._items.pop(key, None)
-
-    def get(self, key: str, shape: Shape) -> tuple[str, WorkingCopy]:
-        """The working copy of a stored shape and its own id (the shape's id when unchanged)."""
-        with self._lock:
-            hit = self._items.get(key)
-            if hit is not None:
-                self._items.move_to_end(key)
-                return hit
-            lock = self._key_locks.setdefault(key, threading.Lock())
-        with lock:
-            with self._lock:
-                hit = self._items.get(key)
-                if hit is not None:
-                    return hit
-            wc = working_copy(shape)
-            entry = (key if wc.identity else shape_id(wc.shape), wc)
-            with self._lock:
-                self._items[key] = entry
-                while len(self._items) > self.max_entries:
-                    self._items.popitem(last=False)
-                self._key_locks.pop(key, None)
-        return entry
-
-
-_WORKING_LOCK = threading.Lock()
-
-
-def get_working(request: Request) -> WorkingCopies:
-    with _WORKING_LOCK:
-        working = getattr(request.app.state, "working", None)
-        if working is None:
-            working = WorkingCopies(4 * request.app.state.store.max_entries)
-            request.app.state.working = working
-    return working
-
-
 class Core:
     """What a route needs, gathered by dependencies."""
 
@@ -126,10 +75,9 @@ class Core:
         store: Annotated[ShapeStore, Depends(get_store)],
         pool: Annotated[ComputePool, Depends(get_pool)],
         metrics: Annotated[Metrics, Depends(get_metrics)],
-        working: Annotated[WorkingCopies, Depends(get_working)],
     ):
         self.settings, self.registry, self.store = settings, registry, store
-        self.pool, self.metrics, self.working = pool, metrics, working
+        self.pool, self.metrics = pool, metrics
 
     def stage(self, name: str, t0: float) -> float:
         t1 = time.perf_counter()
@@ -148,8 +96,7 @@ class Core:
     def work(self, key: str, shape: Shape) -> tuple[str, WorkingCopy]:
         """The working copy a stored shape's spectrum and descriptors are computed on."""
         t0 = time.perf_counter()
-        entry = self.working.get(key, shape)
-        self.store.add_derived(key, entry[0])  # DELETE of the shape deletes the copy's data
+        entry = self.store.working(key, shape)
         self.stage("working_copy", t0)
         return entry
 
@@ -485,7 +432,6 @@ async def delete_shape(core: Annotated[Core, Depends()], shape_id: str) -> Respo
         )
     if not core.store.delete(shape_id):
         raise ApiError(404, "shape_not_found", f"no stored shape with id {shape_id!r}")
-    core.working.forget(shape_id)
     return Response(status_code=204)
 
 

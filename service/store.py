@@ -40,6 +40,7 @@ from lscnn.limits import compute_checked
 from lscnn.proxy import Proxy, make_proxy
 from lscnn.shape import Shape
 from lscnn.spectrum import SpectralSettings, SpectralShape, Spectrum, SpectrumCache, hash_shape
+from lscnn.working import WorkingCopy, working_copy
 
 log = logging.getLogger(__name__)
 
@@ -112,6 +113,7 @@ class ShapeStore:
         self._spectral: OrderedDict[tuple[str, str], SpectralShape] = OrderedDict()
         self._desc: OrderedDict[tuple[str, str, str], NDArray[np.float32]] = OrderedDict()
         self._proxies: OrderedDict[tuple[str, str, str], tuple[str, Proxy]] = OrderedDict()
+        self._working: OrderedDict[str, tuple[str, WorkingCopy]] = OrderedDict()
         self._derived: dict[str, set[str]] = {}  # shape id -> ids of shapes made from it
         # how a missing spectrum is computed (the service may set a worker-process pool)
         self.compute: Callable[[Shape, SpectralSettings, str], Spectrum] | None = None
@@ -148,7 +150,7 @@ class ShapeStore:
 
     def delete(self, key: str) -> bool:
         """Forget the shape and everything derived from it: its file, its spectra (memory
-        and disk), descriptors and proxies, and theirs. False for an unknown or
+        and disk), descriptors, working copy and proxies, and theirs. False for an unknown or
         malformed id (nothing is touched)."""
         if not valid_id(key):
             return False
@@ -157,6 +159,9 @@ class ShapeStore:
             ids = {key, *self._derived.pop(key, set())}
             for pk in [k for k in self._proxies if k[0] == key]:
                 ids.add(self._proxies.pop(pk)[0])
+            working = self._working.pop(key, None)
+            if working is not None:
+                ids.add(working[0])
             for sk in [k for k in self._spectral if k[0] in ids]:
                 del self._spectral[sk]
             for dk in [k for k in self._desc if k[0] in ids]:
@@ -171,13 +176,6 @@ class ShapeStore:
         atomic_savez(
             path, vertices=shape.vertices, faces=faces, has_faces=np.array(shape.faces is not None)
         )
-
-    def add_derived(self, key: str, derived_id: str) -> None:
-        """Record that the shape ``derived_id`` was made from shape ``key`` (a proxy, a
-        working copy), so that deleting ``key`` deletes its derived data too."""
-        if derived_id != key:
-            with self._lock:
-                self._derived.setdefault(key, set()).add(derived_id)
 
     def disk_bytes(self) -> int:
         """Bytes the cache folder's entries take now."""
@@ -215,6 +213,33 @@ class ShapeStore:
                 while len(self._spectral) > self.max_entries:
                     self._spectral.popitem(last=False)
         return sshape
+
+    def working(self, key: str, shape: Shape) -> tuple[str, WorkingCopy]:
+        """The working copy of a stored shape (:mod:`lscnn.working`) and its own id (the
+        shape's id when unchanged); built once, kept in a memory LRU of
+        ``4 * max_entries``."""
+        wkey = (key, "working")
+        with self._lock:
+            hit = self._working.get(key)
+            if hit is not None:
+                self._working.move_to_end(key)
+                return hit
+            lock = self._key_locks.setdefault(wkey, threading.Lock())
+        with lock:
+            with self._lock:
+                hit = self._working.get(key)
+                if hit is not None:
+                    return hit
+            wc = working_copy(shape)
+            entry = (key if wc.identity else shape_id(wc.shape), wc)
+            with self._lock:
+                if entry[0] != key:
+                    self._derived.setdefault(key, set()).add(entry[0])
+                self._working[key] = entry
+                while len(self._working) > 4 * self.max_entries:
+                    self._working.popitem(last=False)
+                self._key_locks.pop(wkey, None)
+        return entry
 
     def proxy(self, key: str, shape: Shape, n_vertices: int) -> tuple[str, Proxy]:
         """The simplified proxy of a big stored shape and the proxy's own id (memory LRU)."""
