@@ -99,13 +99,9 @@ def mesh_area(vertices: Vertices, faces: Faces) -> float:
 
 def n_components(faces: Faces, n_vertices: int) -> int:
     """Connected components of the vertices that faces reference."""
-    from scipy.sparse import coo_matrix
-    from scipy.sparse.csgraph import connected_components
+    from lscnn.limits import count_components
 
-    e = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
-    g = coo_matrix((np.ones(len(e)), (e[:, 0], e[:, 1])), shape=(n_vertices, n_vertices))
-    _, labels = connected_components(g, directed=False)
-    return len(np.unique(labels[np.unique(faces)]))
+    return count_components(n_vertices, faces)
 
 
 def _identity(n: int) -> NDArray[np.int64]:

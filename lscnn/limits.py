@@ -24,12 +24,10 @@ from __future__ import annotations
 from concurrent.futures import Executor
 
 import numpy as np
-import scipy.sparse as sp
 from numpy.typing import NDArray
-from scipy.sparse.csgraph import connected_components
 
 from lscnn.errors import DegenerateShapeError
-from lscnn.shape import Shape
+from lscnn.shape import Shape, component_labels
 from lscnn.spectrum import SpectralSettings, Spectrum, compute_validated
 
 __all__ = [
@@ -104,14 +102,7 @@ def count_components(n_vertices: int, faces: NDArray[np.int64]) -> int:
     f = np.asarray(faces, dtype=np.int64)
     if f.shape[0] == 0:
         return 0
-    rows = np.concatenate([f[:, 0], f[:, 1]])
-    cols = np.concatenate([f[:, 1], f[:, 2]])
-    graph = sp.coo_matrix(
-        (np.ones(rows.size, dtype=np.int8), (rows, cols)), shape=(n_vertices, n_vertices)
-    ).tocsr()
-    n, _ = connected_components(graph, directed=False)
-    isolated = n_vertices - int(np.count_nonzero(np.bincount(f.ravel(), minlength=n_vertices)))
-    return int(n) - isolated
+    return int(np.unique(component_labels(n_vertices, f)[f[:, 0]]).size)
 
 
 def check_components(shape: Shape, k: int) -> None:

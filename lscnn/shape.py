@@ -23,7 +23,14 @@ from lscnn.errors import (
     TooManyVerticesError,
 )
 
-__all__ = ["MAX_COORDINATE", "MIN_EXTENT", "Shape", "face_areas", "validate_shape"]
+__all__ = [
+    "MAX_COORDINATE",
+    "MIN_EXTENT",
+    "Shape",
+    "component_labels",
+    "face_areas",
+    "validate_shape",
+]
 
 #: Largest accepted coordinate magnitude: squared areas (4th powers) stay finite.
 MAX_COORDINATE = 1e50
@@ -71,6 +78,31 @@ def face_areas(vertices: NDArray[np.float64], faces: NDArray[np.int64]) -> NDArr
     e1 = v[faces[:, 1]] - v[faces[:, 0]]
     e2 = v[faces[:, 2]] - v[faces[:, 0]]
     return 0.5 * np.linalg.norm(np.cross(e1, e2), axis=1)
+
+
+def component_labels(n_vertices: int, faces: NDArray[np.int64]) -> NDArray[np.int64]:
+    """Connected-component label of every vertex, joined by the faces' edges.
+
+    Parameters
+    ----------
+    n_vertices : int
+    faces : (F, 3) int
+
+    Returns
+    -------
+    labels : (N,) int64
+        Vertices no face uses are components of their own.
+    """
+    import scipy.sparse as sp
+    from scipy.sparse.csgraph import connected_components
+
+    f = np.asarray(faces, dtype=np.int64)
+    rows = np.concatenate([f[:, 0], f[:, 1]])
+    cols = np.concatenate([f[:, 1], f[:, 2]])
+    graph = sp.coo_matrix(
+        (np.ones(rows.size, dtype=np.int8), (rows, cols)), shape=(n_vertices, n_vertices)
+    ).tocsr()
+    return np.asarray(connected_components(graph, directed=False)[1], dtype=np.int64)
 
 
 def validate_shape(

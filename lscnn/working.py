@@ -48,7 +48,7 @@ from numpy.typing import NDArray
 from scipy.sparse.csgraph import breadth_first_order, connected_components
 from scipy.spatial import cKDTree
 
-from lscnn.shape import Shape, face_areas
+from lscnn.shape import Shape, component_labels, face_areas
 
 __all__ = [
     "MAX_HOLE_EDGES",
@@ -188,11 +188,7 @@ def largest_component(
     n_components : int
         Components that have faces (unreferenced vertices are not counted).
     """
-    n = vertices.shape[0]
-    i = faces[:, [0, 1, 2]].ravel()
-    j = faces[:, [1, 2, 0]].ravel()
-    graph = sp.coo_matrix((np.ones(i.size), (i, j)), shape=(n, n)).tocsr()
-    _, label = connected_components(graph, directed=False)
+    label = component_labels(vertices.shape[0], faces)
     face_label = label[faces[:, 0]]
     used = np.unique(face_label)
     area = np.bincount(face_label, weights=face_areas(vertices, faces), minlength=label.max() + 1)
