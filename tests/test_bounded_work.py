@@ -19,35 +19,9 @@ import trimesh
 from conftest import bumpy, icosphere
 from live_server import LiveServer
 
+from benchmarks.abuse import grid, ply, soup
+
 TIMEOUT_S = 4.0
-
-
-def _ply(vertices: np.ndarray, faces: np.ndarray) -> bytes:
-    """Binary PLY written with numpy (a million faces in milliseconds)."""
-    header = (
-        "ply\nformat binary_little_endian 1.0\n"
-        f"element vertex {len(vertices)}\nproperty float x\nproperty float y\nproperty float z\n"
-        f"element face {len(faces)}\nproperty list uchar int vertex_indices\nend_header\n"
-    ).encode()
-    rec = np.empty(len(faces), dtype=[("n", "u1"), ("v", "<i4", (3,))])
-    rec["n"], rec["v"] = 3, faces
-    return header + vertices.astype("<f4").tobytes() + rec.tobytes()
-
-
-def _soup(n: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
-    rng = np.random.default_rng(seed)
-    v = (rng.normal(size=(n, 1, 3)) * 5 + rng.normal(size=(n, 3, 3))).reshape(-1, 3)
-    return v, np.arange(3 * n).reshape(n, 3)
-
-
-def _grid(side: int = 20) -> tuple[np.ndarray, np.ndarray]:
-    x, y = np.meshgrid(np.arange(side), np.arange(side))
-    v = np.stack([x.ravel(), y.ravel(), np.zeros(side * side)], axis=1).astype(float)
-    i = (np.arange(side - 1)[:, None] * side + np.arange(side - 1)).ravel()
-    f = np.concatenate(
-        [np.stack([i, i + 1, i + side], 1), np.stack([i + 1, i + side + 1, i + side], 1)]
-    )
-    return v, f
 
 
 def _split_corners(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -56,7 +30,7 @@ def _split_corners(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray,
 
 
 def _cases() -> dict[str, bytes]:
-    grid_v, grid_f = _grid()
+    grid_v, grid_f = grid()
     copies = np.vstack([grid_f, np.repeat(grid_f[:1], 1_000_000, axis=0)])
     tri = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]])
     rng = np.random.default_rng(1)
@@ -64,10 +38,10 @@ def _cases() -> dict[str, bytes]:
     b = bumpy(4)
     assert b.faces is not None
     return {
-        "5000 disjoint triangles": _ply(*_soup(5000)),
-        "mesh with every face corner split": _ply(*_split_corners(b.vertices, b.faces)),
-        "400-vertex grid + 1e6 copies of a face": _ply(grid_v, copies),
-        "1e6 faces on 3 vertices": _ply(tri, on_three),
+        "5000 disjoint triangles": ply(*soup(5000)),
+        "mesh with every face corner split": ply(*_split_corners(b.vertices, b.faces)),
+        "400-vertex grid + 1e6 copies of a face": ply(grid_v, copies),
+        "1e6 faces on 3 vertices": ply(tri, on_three),
     }
 
 
@@ -125,7 +99,7 @@ def test_a_spectrum_past_the_time_limit_is_stopped(server: LiveServer, tmp_path:
     the only compute slot is free again at once (the worker process was killed)."""
     big = bumpy(6, seed=3)  # 40962 vertices: its proxy's K = 300 spectrum takes long here
     assert big.faces is not None
-    data = _ply(big.vertices, big.faces)
+    data = ply(big.vertices, big.faces)
     t0 = time.perf_counter()
     r = httpx.post(
         f"{server.url}/descriptors", files={"file": ("big.ply", data)}, data={"model": "hks"}
