@@ -22,7 +22,6 @@ from __future__ import annotations
 import logging
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -65,21 +64,18 @@ ENERGY_K = 50
 ACCEPT_ENERGY = 0.06
 
 
-def choose_model(
-    available: Mapping[str, Any], task: str, *, meshes: bool, point_clouds_ok: Mapping[str, bool]
-) -> str:
+def choose_model(models: Mapping[str, bool], task: str, *, meshes: bool) -> str:
     """The model ``model="auto"`` stands for.
 
     Parameters
     ----------
-    available : mapping
-        Registered model names.
+    models : mapping
+        Registered model name -> whether it serves point clouds
+        (:meth:`lscnn.registry.ModelRegistry.point_cloud_support`).
     task : str
         ``"nn"``, ``"fmap"`` or ``"describe"``.
     meshes : bool
         Every shape involved is a triangle mesh (after its working copy).
-    point_clouds_ok : mapping
-        Model name -> whether it serves point clouds.
 
     Returns
     -------
@@ -87,7 +83,7 @@ def choose_model(
     """
     kind = "mesh" if meshes else "cloud"
     for name in AUTO_MODELS[(task, kind)]:
-        if name in available and (meshes or point_clouds_ok.get(name, False)):
+        if name in models and (meshes or models[name]):
             return name
     return "hks"
 

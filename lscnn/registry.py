@@ -353,6 +353,10 @@ class ModelRegistry:
     def names(self) -> list[str]:
         return list(self.models)
 
+    def point_cloud_support(self) -> dict[str, bool]:
+        """Model name -> whether it serves point clouds (no orientation channels)."""
+        return {n: bool(m.info().get("point_clouds")) for n, m in self.models.items()}
+
     def get(self, name: str | None = None) -> Descriptor:
         key = self.default if name is None else name
         if key == AUTO:

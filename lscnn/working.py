@@ -349,18 +349,13 @@ def fill_holes(
 # --------------------------------------------------------------------------- the copy
 
 
-def working_copy(shape: Shape, *, triangulate: bool = True, repair: bool = True) -> WorkingCopy:
+def working_copy(shape: Shape) -> WorkingCopy:
     """The shape the spectral pipeline runs on, and the vertex maps back to ``shape``.
 
     Parameters
     ----------
     shape : Shape
         The user's shape (a validated mesh or point cloud); never modified.
-    triangulate : bool
-        Triangulate point clouds (ball pivoting). Without it a point cloud is
-        returned as is.
-    repair : bool
-        Keep the largest component, repair and orient the winding.
 
     Returns
     -------
@@ -369,8 +364,6 @@ def working_copy(shape: Shape, *, triangulate: bool = True, repair: bool = True)
     v = np.asarray(shape.vertices, dtype=np.float64)
     steps: list[str] = []
     if shape.is_point_cloud:
-        if not triangulate:
-            return _identity(shape)
         try:
             faces = triangulate_point_cloud(v)
         except RuntimeError as exc:
@@ -383,11 +376,6 @@ def working_copy(shape: Shape, *, triangulate: bool = True, repair: bool = True)
     else:
         assert shape.faces is not None
         faces = shape.faces
-    if not repair:
-        if not steps:
-            return _identity(shape)
-        ids = np.arange(shape.n_vertices, dtype=np.int64)
-        return WorkingCopy(Shape(v, faces), ids, ids, tuple(steps))
     keep, n_comp = largest_component(v, faces)
     if n_comp > 1 or keep.size < v.shape[0]:
         steps.append("largest_component")

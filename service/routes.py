@@ -151,10 +151,8 @@ class Core:
         if name is None and self.registry.default != AUTO:
             return self.registry.get(None)
         meshes = all(not self.work(k, s)[1].shape.is_point_cloud for k, s in shapes)
-        ok = {
-            n: bool(self.registry.get(n).info().get("point_clouds")) for n in self.registry.names()
-        }
-        return self.registry.get(choose_model(ok, task, meshes=meshes, point_clouds_ok=ok))
+        support = self.registry.point_cloud_support()
+        return self.registry.get(choose_model(support, task, meshes=meshes))
 
     async def shape(
         self, file: UploadFile | None, shape_id: str | None, fmt: str | None, what: str = "file"
@@ -437,10 +435,10 @@ async def delete_shape(core: Annotated[Core, Depends()], shape_id: str) -> Respo
 
 @router.get("/models", response_model=ModelsOut)
 async def models(registry: Annotated[ModelRegistry, Depends(get_registry)]) -> ModelsOut:
-    ok = {n: bool(registry.get(n).info().get("point_clouds")) for n in registry.names()}
+    support = registry.point_cloud_support()
     picks: dict[str, list[str]] = {}
     for task, kind in AUTO_MODELS:
-        name = choose_model(ok, task, meshes=kind == "mesh", point_clouds_ok=ok)
+        name = choose_model(support, task, meshes=kind == "mesh")
         picks.setdefault(name, []).append(f"{task}/{kind}")
     out = []
     for name in registry.names():

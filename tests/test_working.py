@@ -146,13 +146,13 @@ def test_match_recovers_the_identity_and_names_the_winner():
 
 def test_auto_prefers_orientation_for_meshes_and_point_cloud_models_otherwise():
     ok = {"hks": True, "wks": True, "lscnn2": True, "lscnn2_oriented": False}
-    assert choose_model(ok, "nn", meshes=True, point_clouds_ok=ok) == "lscnn2_oriented"
-    assert choose_model(ok, "nn", meshes=False, point_clouds_ok=ok) == "lscnn2"
-    assert choose_model(ok, "fmap", meshes=False, point_clouds_ok=ok) == "lscnn2"
+    assert choose_model(ok, "nn", meshes=True) == "lscnn2_oriented"
+    assert choose_model(ok, "nn", meshes=False) == "lscnn2"
+    assert choose_model(ok, "fmap", meshes=False) == "lscnn2"
     # without learned models auto falls back to the spectral ones
     plain = {"hks": True, "wks": True}
     for task, kind in AUTO_MODELS:
-        assert choose_model(plain, task, meshes=kind == "mesh", point_clouds_ok=plain) in plain
+        assert choose_model(plain, task, meshes=kind == "mesh") in plain
 
 
 def test_small_holes_are_filled_and_long_borders_kept():
