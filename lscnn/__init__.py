@@ -2,9 +2,11 @@
 
 The core (this package) is pure numpy/scipy: shapes in, Laplace–Beltrami
 operator, eigenbasis, HKS/WKS/GPS, geometry vectors and the windowed Fourier
-transform out.
+transform out. :func:`describe` and :func:`correspond` are the service's
+pipeline (working copy, proxy, spectrum, descriptors, matching) in one call.
 """
 
+from lscnn.api import Correspondence, correspond, describe
 from lscnn.descriptors import geometry_vectors, gps, hks, wks
 from lscnn.eigen import eigenbasis
 from lscnn.errors import (
@@ -34,6 +36,7 @@ from lscnn.wft import wft
 __version__ = "0.1.0"
 
 __all__ = [
+    "Correspondence",
     "DegenerateShapeError",
     "EigensolverError",
     "EmptyShapeError",
@@ -51,6 +54,8 @@ __all__ = [
     "TooManyFacesError",
     "TooManyVerticesError",
     "compute_spectrum",
+    "correspond",
+    "describe",
     "eigenbasis",
     "geometry_vectors",
     "gps",

@@ -4,23 +4,19 @@ from __future__ import annotations
 
 import asyncio
 import time
-from concurrent.futures import ThreadPoolExecutor
 from typing import Annotated, Any
 
 import numpy as np
 from fastapi import APIRouter, Depends, File, Form, Header, Request, UploadFile
 from fastapi.responses import JSONResponse, PlainTextResponse, Response
 from numpy.typing import NDArray
-from scipy.spatial import cKDTree
 
-from lscnn import fmap
+from lscnn.api import Pipeline
 from lscnn.errors import ShapeError
 from lscnn.io import SUPPORTED_FORMATS, load_shape, sniff_format
-from lscnn.matching import AUTO_MODELS, Match, choose_model, match
-from lscnn.proxy import Proxy
+from lscnn.matching import AUTO_MODELS, choose_model
 from lscnn.registry import AUTO, Descriptor, ModelRegistry
 from lscnn.shape import Shape
-from lscnn.working import WorkingCopy
 from service.app import ApiError
 from service.encoding import JSON, NPY, PLY, json_bytes, npy_bytes, ply_bytes, wants
 from service.metrics import Metrics
@@ -66,7 +62,8 @@ def get_metrics(request: Request) -> Metrics:
 
 
 class Core:
-    """What a route needs, gathered by dependencies."""
+    """What a route needs, gathered by dependencies; the maths is :class:`lscnn.api.Pipeline`
+    over the service's :class:`~service.store.ShapeStore`."""
 
     def __init__(
         self,
@@ -78,6 +75,13 @@ class Core:
     ):
         self.settings, self.registry, self.store = settings, registry, store
         self.pool, self.metrics = pool, metrics
+        self.pipeline = Pipeline(
+            registry,
+            store,
+            proxy_above=settings.proxy_above,
+            proxy_vertices=settings.proxy_vertices,
+            on_stage=lambda name, s: metrics.observe("lscnn_stage_seconds", name, s),
+        )
 
     def stage(self, name: str, t0: float) -> float:
         t1 = time.perf_counter()
@@ -93,66 +97,11 @@ class Core:
         self.stage("parse", t0)
         return key, shape
 
-    def work(self, key: str, shape: Shape) -> tuple[str, WorkingCopy]:
-        """The working copy a stored shape's spectrum and descriptors are computed on."""
-        t0 = time.perf_counter()
-        entry = self.store.working(key, shape)
-        self.stage("working_copy", t0)
-        return entry
-
-    def on(self, key: str, shape: Shape) -> tuple[str, Shape, Proxy | None]:
-        """What a working shape's spectrum is computed on: itself, or its simplified proxy
-        (with the proxy's own id) when it has more than ``settings.proxy_above`` vertices."""
-        if shape.n_vertices <= self.settings.proxy_above:
-            return key, shape, None
-        t0 = time.perf_counter()
-        pkey, proxy = self.store.proxy(key, shape, self.settings.proxy_vertices)
-        self.stage("proxy", t0)
-        return pkey, proxy.shape, proxy
-
     def describe(self, key: str, shape: Shape, model: Descriptor) -> NDArray[np.float32]:
         """Descriptors ``(N, Q)`` of a stored shape, one row per vertex the user sent."""
-        cached = self.store.descriptors(key, model.name)
-        if cached is not None:
-            self.metrics.inc("lscnn_descriptor_cache_hits_total")
-            return cached
-        self.metrics.inc("lscnn_descriptor_cache_misses_total")
-        wkey, wc = self.work(key, shape)
-        desc = wc.values_to_user(self.describe_working(wkey, wc.shape, model))
-        self.store.put_descriptors(key, model.name, desc)
-        return desc
-
-    def describe_working(self, key: str, shape: Shape, model: Descriptor) -> NDArray[np.float32]:
-        """Descriptors of a working shape (on its proxy when it is big)."""
-        cached = self.store.descriptors(key, model.name)
-        if cached is not None:
-            return cached
-        pkey, pshape, proxy = self.on(key, shape)
-        if proxy is not None:  # the proxy's own descriptors are cached under its id
-            desc = proxy.transfer(self.describe_working(pkey, pshape, model)).astype(np.float32)
-        else:
-            t0 = time.perf_counter()
-            sshape = self.store.spectral(key, shape, model.settings)
-            _ = sshape.spectrum
-            t0 = self.stage("spectrum", t0)
-            desc = model.describe(sshape)
-            self.stage("descriptor", t0)
-        self.store.put_descriptors(key, model.name, desc)
-        return desc
-
-    def computed_on(self, key: str, shape: Shape) -> int:
-        wkey, wc = self.work(key, shape)
-        return self.on(wkey, wc.shape)[1].n_vertices
-
-    def model(self, name: str | None, task: str, *shapes: tuple[str, Shape]) -> Descriptor:
-        """The named model, or the one ``auto`` (the default) stands for on these shapes."""
-        if name is not None and name != AUTO:
-            return self.registry.get(name)
-        if name is None and self.registry.default != AUTO:
-            return self.registry.get(None)
-        meshes = all(not self.work(k, s)[1].shape.is_point_cloud for k, s in shapes)
-        support = self.registry.point_cloud_support()
-        return self.registry.get(choose_model(support, task, meshes=meshes))
+        hit = self.store.descriptors(key, model.name) is not None
+        self.metrics.inc(f"lscnn_descriptor_cache_{'hits' if hit else 'misses'}_total")
+        return self.pipeline.describe(key, shape, model)
 
     async def shape(
         self, file: UploadFile | None, shape_id: str | None, fmt: str | None, what: str = "file"
@@ -223,14 +172,14 @@ async def descriptors(
     key, shape = await core.shape(file, shape_id, format)
 
     def work() -> Response:
-        m = core.model(model, "describe", (key, shape))
+        m = core.pipeline.model(model, "describe", (key, shape))
         desc = core.describe(key, shape, m)
         payload = {
             "model": m.name,
             "shape_id": key,
             "n_vertices": shape.n_vertices,
-            "computed_on": core.computed_on(key, shape),
-            "working_copy": list(core.work(key, shape)[1].steps),
+            "computed_on": core.pipeline.computed_on(key, shape),
+            "working_copy": list(core.pipeline.work(key, shape)[1].steps),
             "dim": int(desc.shape[1]),
             "descriptors": desc.tolist() if not wants(accept, NPY) else [],
         }
@@ -274,7 +223,7 @@ async def similarity(
         )
 
     def work() -> Response:
-        m = core.model(model, "describe", (key, shape))
+        m = core.pipeline.model(model, "describe", (key, shape))
         desc = core.describe(key, shape, m)
         t0 = time.perf_counter()
         d64 = desc.astype(np.float64)
@@ -330,59 +279,23 @@ async def correspond(
     (k1, s1), (k2, s2) = got  # type: ignore[misc]
 
     def work() -> Response:
-        with ThreadPoolExecutor(2, thread_name_prefix="lscnn-pair") as pair:
-            w1, w2 = pair.submit(core.work, k1, s1), pair.submit(core.work, k2, s2)
-            (wk1, wc1), (wk2, wc2) = w1.result(), w2.result()
-        m = core.model(model, method, (k1, s1), (k2, s2))
-        if wk1 == wk2:
-            e1 = e2 = core.describe_working(wk1, wc1.shape, m)
-        else:  # both at once: with worker processes the two eigenbases run in parallel
-            with ThreadPoolExecutor(2, thread_name_prefix="lscnn-pair") as pair:
-                f1 = pair.submit(core.describe_working, wk1, wc1.shape, m)
-                f2 = pair.submit(core.describe_working, wk2, wc2.shape, m)
-                e1, e2 = f1.result(), f2.result()
-        t0 = time.perf_counter()
-        # on a big shape's proxy: its spectrum and descriptors are already cached
-        pk1, on1, proxy1 = core.on(wk1, wc1.shape)
-        pk2, on2, proxy2 = core.on(wk2, wc2.shape)
-        if method == "nn":
-            found = Match(fmap.nn_correspondence(e1, e2), "descriptors")
-            p2p_w = found.p2p_12
-        else:
-            d1, d2 = core.describe_working(pk1, on1, m), core.describe_working(pk2, on2, m)
-            sp1 = core.store.spectral(pk1, on1, m.settings).spectrum
-            sp2 = core.store.spectral(pk2, on2, m.settings).spectrum
-            found = match(
-                sp1, d1, sp2, d2, method="fmap",
-                vertices1=on1.vertices, faces1=None if on1.is_point_cloud else on1.faces,
-                vertices2=on2.vertices, faces2=None if on2.is_point_cloud else on2.faces,
-            )  # fmt: skip
-            p2p_w = found.p2p_12
-            if proxy2 is not None:  # proxy target vertex -> nearest working target vertex
-                p2p_w = cKDTree(wc2.shape.vertices).query(on2.vertices)[1][p2p_w]
-            if proxy1 is not None:  # every working source vertex takes its proxy's match
-                p2p_w = p2p_w[proxy1.nearest]
-        # working ids -> the user's: each source vertex reads its working vertex's match
-        p2p_12 = wc2.map_to_user(wc1.values_to_user(p2p_w))
-        d1u, d2u = wc1.values_to_user(e1), wc2.values_to_user(e2)
-        dist = np.linalg.norm(d1u.astype(np.float64) - d2u[p2p_12], axis=1)
-        core.stage("match", t0)
+        found = core.pipeline.correspond((k1, s1), (k2, s2), model, method)
         payload = {
-            "model": m.name,
+            "model": found.model,
             "method": method,
             "init": found.init,
             "source_id": k1,
             "target_id": k2,
             "n_source": s1.n_vertices,
             "n_target": s2.n_vertices,
-            "source_computed_on": on1.n_vertices,
-            "target_computed_on": on2.n_vertices,
-            "source_working_copy": list(wc1.steps),
-            "target_working_copy": list(wc2.steps),
-            "map": p2p_12.tolist() if not wants(accept, NPY) else [],
-            "distance": dist.astype(np.float32).tolist() if not wants(accept, NPY) else [],
+            "source_computed_on": found.source_computed_on,
+            "target_computed_on": found.target_computed_on,
+            "source_working_copy": list(found.source_steps),
+            "target_working_copy": list(found.target_steps),
+            "map": found.p2p_12.tolist() if not wants(accept, NPY) else [],
+            "distance": found.distance.tolist() if not wants(accept, NPY) else [],
         }
-        return _respond(accept, payload, p2p_12.astype(np.int64))
+        return _respond(accept, payload, found.p2p_12.astype(np.int64))
 
     return await core.pool.run(work)
 

@@ -1,0 +1,594 @@
+"""One call per task: :func:`describe` and :func:`correspond`.
+
+These are the service's pipeline as a library: the ``/descriptors``,
+``/similarity`` and ``/correspond`` routes call the same :class:`Pipeline`
+with the service's caches (:class:`service.store.ShapeStore`), so a map
+computed here is the map the service returns for the same pair.
+
+The pipeline, for each shape:
+
+1. the **working copy** (:func:`lscnn.working.working_copy`: point clouds
+   triangulated, the largest component kept, winding repaired, small holes
+   filled);
+2. on a working shape with more than ``proxy_above`` vertices, a simplified
+   **proxy** of ``proxy_vertices`` vertices (:func:`lscnn.proxy.make_proxy`)
+   on which the spectrum is computed;
+3. the **spectrum** (cached by content hash, :class:`lscnn.spectrum.SpectrumCache`)
+   and the model's **descriptors**, carried back to the user's vertices;
+4. for :func:`correspond`, the matching stage :func:`lscnn.matching.match`
+   (``method="fmap"``: functional map with WKS bands, orientation term and
+   ZoomOut; ``"nn"``: nearest neighbours in descriptor space), and the map
+   carried back to the user's vertex ids on both sides.
+
+Shapes may be given as a path, a :class:`lscnn.Shape`, a ``trimesh.Trimesh``
+(or ``trimesh.PointCloud``), a ``(vertices, faces)`` tuple, or a bare
+``(N, 3)`` array (a point cloud).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import logging
+import os
+import threading
+import time
+from collections import OrderedDict
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, field
+from functools import lru_cache
+from pathlib import Path
+from typing import Any, Protocol
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy.spatial import cKDTree
+
+from lscnn import fmap
+from lscnn.io import load_shape
+from lscnn.limits import compute_checked
+from lscnn.matching import METHODS, Match, choose_model, match
+from lscnn.proxy import PROXY_VERTICES, Proxy, make_proxy
+from lscnn.registry import AUTO, Descriptor, ModelRegistry
+from lscnn.shape import Shape, validate_shape
+from lscnn.spectrum import SpectralSettings, SpectralShape, Spectrum, SpectrumCache, hash_shape
+from lscnn.working import WorkingCopy, working_copy
+
+__all__ = [
+    "PROXY_ABOVE",
+    "Cache",
+    "Correspondence",
+    "Pipeline",
+    "PipelineStore",
+    "ShapeLike",
+    "as_shape",
+    "correspond",
+    "default_registry",
+    "describe",
+    "shape_key",
+]
+
+log = logging.getLogger(__name__)
+
+#: Working shapes with more vertices get their spectrum on a proxy (the service's default).
+PROXY_ABOVE = 30_000
+#: Basis size of the returned functional map (the final ZoomOut size of the fmap stage).
+FMAP_K = 100
+
+ShapeLike = Any  # str | os.PathLike | Shape | trimesh.Trimesh | (V, F) tuple | (N, 3) array
+
+
+def shape_key(shape: Shape) -> str:
+    """Content hash of a shape's arrays (the service's shape id)."""
+    h = hashlib.sha256(b"lscnn-shape-v1")
+    hash_shape(h, shape)
+    return h.hexdigest()[:32]
+
+
+def as_shape(obj: ShapeLike, *, max_vertices: int | None = None, what: str = "shape") -> Shape:
+    """A :class:`Shape` from any accepted input.
+
+    Parameters
+    ----------
+    obj : path, Shape, trimesh.Trimesh, trimesh.PointCloud, (vertices, faces) or (N, 3) array
+        A path is read with :func:`lscnn.io.load_shape`; a trimesh object's
+        ``vertices`` and ``faces`` are used as they are (no processing); an
+        array of shape ``(N, 3)`` is a point cloud.
+    max_vertices : int, optional
+        Largest accepted vertex count.
+    what : str
+        How the input is named in error messages.
+
+    Returns
+    -------
+    Shape
+
+    Raises
+    ------
+    ValueError
+        For an object of another type (a :class:`lscnn.errors.ShapeError` for bad arrays).
+    """
+    if isinstance(obj, Shape):
+        return obj
+    if isinstance(obj, str | os.PathLike):
+        return load_shape(obj, max_vertices=max_vertices)
+    if type(obj).__module__.split(".")[0] == "trimesh":  # trimesh is only touched if given
+        vertices = np.asarray(obj.vertices)
+        faces = getattr(obj, "faces", None)
+        faces = None if faces is None or len(faces) == 0 else np.asarray(faces)
+        return validate_shape(vertices, faces, max_vertices=max_vertices)
+    if isinstance(obj, tuple) and len(obj) == 2:
+        vertices, faces = obj
+        return validate_shape(vertices, faces, max_vertices=max_vertices)
+    if isinstance(obj, np.ndarray) or isinstance(obj, list):
+        arr = np.asarray(obj)
+        if arr.ndim != 2 or arr.shape[1] != 3:
+            raise ValueError(f"{what}: expected an (N, 3) array of points, got shape {arr.shape}")
+        return validate_shape(arr, None, max_vertices=max_vertices)
+    raise ValueError(
+        f"{what}: expected a path, lscnn.Shape, trimesh.Trimesh, (vertices, faces) tuple or "
+        f"(N, 3) array, got {type(obj).__name__}"
+    )
+
+
+class PipelineStore(Protocol):
+    """What :class:`Pipeline` caches derived data in (:class:`Cache` here, the service's
+    :class:`service.store.ShapeStore` there). Keys are shape ids (:func:`shape_key`)."""
+
+    def put(self, shape: Shape) -> str: ...
+
+    def working(self, key: str, shape: Shape) -> tuple[str, WorkingCopy]: ...
+
+    def proxy(self, key: str, shape: Shape, n_vertices: int) -> tuple[str, Proxy]: ...
+
+    def spectral(self, key: str, shape: Shape, settings: SpectralSettings) -> SpectralShape: ...
+
+    def descriptors(self, key: str, model: str) -> NDArray[np.float32] | None: ...
+
+    def put_descriptors(self, key: str, model: str, desc: NDArray[np.float32]) -> None: ...
+
+
+class Cache:
+    """In-memory LRU caches of working copies, proxies, spectra and descriptors.
+
+    Spectra go through a :class:`lscnn.spectrum.SpectrumCache` (content hash of the
+    working shape and the spectral settings), optionally on disk, so that a batch run
+    computes one shape's spectrum once for all the pairs it is in, and a rerun reads it.
+
+    Parameters
+    ----------
+    max_entries : int
+        Entries kept in memory per kind (descriptors and working copies: 4x).
+    directory : path, optional
+        Folder for the spectra (``None``: memory only).
+    compute : callable, optional
+        ``compute(shape, settings, key) -> Spectrum``; default
+        :func:`lscnn.limits.compute_checked` in the calling thread.
+    """
+
+    def __init__(
+        self,
+        max_entries: int = 16,
+        directory: str | os.PathLike | None = None,
+        compute: Callable[[Shape, SpectralSettings, str], Spectrum] | None = None,
+    ):
+        self.max_entries = int(max_entries)
+        self.spectra = SpectrumCache(max_entries, directory)
+        self.compute = compute or compute_checked
+        self._lock = threading.Lock()
+        self._working: OrderedDict[str, tuple[str, WorkingCopy]] = OrderedDict()
+        self._proxies: OrderedDict[tuple[str, int], tuple[str, Proxy]] = OrderedDict()
+        self._spectral: OrderedDict[tuple[str, str], SpectralShape] = OrderedDict()
+        self._desc: OrderedDict[tuple[str, str], NDArray[np.float32]] = OrderedDict()
+
+    def _remember(self, table: OrderedDict[Any, Any], key: Any, value: Any, n: int) -> None:
+        with self._lock:
+            table[key] = value
+            table.move_to_end(key)
+            while len(table) > n:
+                table.popitem(last=False)
+
+    def _lookup(self, table: OrderedDict[Any, Any], key: Any) -> Any:
+        with self._lock:
+            hit = table.get(key)
+            if hit is not None:
+                table.move_to_end(key)
+            return hit
+
+    def put(self, shape: Shape) -> str:
+        return shape_key(shape)
+
+    def working(self, key: str, shape: Shape) -> tuple[str, WorkingCopy]:
+        hit = self._lookup(self._working, key)
+        if hit is None:
+            wc = working_copy(shape)
+            hit = (key if wc.identity else shape_key(wc.shape), wc)
+            self._remember(self._working, key, hit, 4 * self.max_entries)
+        return hit
+
+    def proxy(self, key: str, shape: Shape, n_vertices: int) -> tuple[str, Proxy]:
+        hit = self._lookup(self._proxies, (key, n_vertices))
+        if hit is None:
+            proxy = make_proxy(shape, n_vertices)
+            hit = (shape_key(proxy.shape), proxy)
+            self._remember(self._proxies, (key, n_vertices), hit, self.max_entries)
+        return hit
+
+    def spectral(self, key: str, shape: Shape, settings: SpectralSettings) -> SpectralShape:
+        skey = (key, repr(sorted(settings.spectrum_dict().items())))
+        hit = self._lookup(self._spectral, skey)
+        if hit is None:
+            hit = SpectralShape(shape, settings, self.spectra, compute=self.compute)
+            _ = hit.spectrum
+            self._remember(self._spectral, skey, hit, self.max_entries)
+        return hit
+
+    def descriptors(self, key: str, model: str) -> NDArray[np.float32] | None:
+        return self._lookup(self._desc, (key, model))
+
+    def put_descriptors(self, key: str, model: str, desc: NDArray[np.float32]) -> None:
+        self._remember(self._desc, (key, model), desc, 4 * self.max_entries)
+
+
+@lru_cache(maxsize=4)
+def _registry(model_dir: str | None) -> ModelRegistry:
+    return ModelRegistry.discover(model_dir)
+
+
+def default_registry(model_dir: str | os.PathLike | None = None) -> ModelRegistry:
+    """The registry of ``model_dir`` (default :func:`lscnn.registry.default_model_dir`),
+    discovered once per process."""
+    return _registry(None if model_dir is None else str(Path(model_dir)))
+
+
+@dataclass(frozen=True)
+class Correspondence:
+    """A dense map from a source shape to a target shape and how it was found.
+
+    Attributes
+    ----------
+    p2p_12 : (N1,) int64
+        ``p2p_12[i]`` is the target vertex matched to source vertex ``i`` (user vertex ids
+        on both sides).
+    C_21 : (k, k) float64
+        Functional map from the target to the source, ``C_21 = Φ1⁺ Π_12 Φ2``: it takes the
+        coefficients of a function on the target to those of its pull-back on the source,
+        in the eigenbases the map was computed on (each shape's working copy, or its proxy
+        when it has more than ``proxy_above`` vertices); ``k = min(100, K1, K2)``.
+    desc1 : (N1, Q) float32
+        Source descriptors, one row per source vertex.
+    desc2 : (N2, Q) float32
+        Target descriptors, one row per target vertex.
+    distance : (N1,) float32
+        ``||desc1[i] - desc2[p2p_12[i]]||``.
+    model : str
+        The model used (``"auto"`` resolved).
+    method : str
+        ``"fmap"`` or ``"nn"``.
+    init : str
+        ``"descriptors"`` for ``nn``; the winning fmap initialisation (``"model+wks"`` or
+        ``"wks"``) for ``fmap``.
+    seconds : dict
+        Seconds per stage: ``working_copy``, ``proxy``, ``spectrum``, ``descriptor``,
+        ``match`` (only the stages that ran; cache hits take ~0).
+    source_steps, target_steps : tuple of str
+        Working-copy steps of each shape (:mod:`lscnn.working`).
+    source_computed_on, target_computed_on : int
+        Vertices the spectrum of each was computed on.
+    """
+
+    p2p_12: NDArray[np.int64]
+    C_21: NDArray[np.float64]
+    desc1: NDArray[np.float32]
+    desc2: NDArray[np.float32]
+    distance: NDArray[np.float32]
+    model: str
+    method: str
+    init: str
+    seconds: dict[str, float] = field(default_factory=dict)
+    source_steps: tuple[str, ...] = ()
+    target_steps: tuple[str, ...] = ()
+    source_computed_on: int = 0
+    target_computed_on: int = 0
+
+
+class Pipeline:
+    """The describe / correspond pipeline over a store of derived data.
+
+    Parameters
+    ----------
+    registry : ModelRegistry, optional
+        Default :func:`default_registry`.
+    store : PipelineStore, optional
+        Default a fresh :class:`Cache`.
+    proxy_above, proxy_vertices : int
+        Working shapes with more than ``proxy_above`` vertices get their spectrum on a
+        proxy of ``proxy_vertices`` vertices.
+    on_stage : callable, optional
+        ``on_stage(name, seconds)`` after each stage (the service records metrics).
+    """
+
+    def __init__(
+        self,
+        registry: ModelRegistry | None = None,
+        store: PipelineStore | None = None,
+        *,
+        proxy_above: int = PROXY_ABOVE,
+        proxy_vertices: int = PROXY_VERTICES,
+        on_stage: Callable[[str, float], None] | None = None,
+    ):
+        if proxy_vertices >= proxy_above:
+            raise ValueError(
+                f"expected proxy_vertices below proxy_above ({proxy_above}), got {proxy_vertices}"
+            )
+        self.registry = registry if registry is not None else default_registry()
+        self.store: PipelineStore = store if store is not None else Cache()
+        self.proxy_above, self.proxy_vertices = int(proxy_above), int(proxy_vertices)
+        self.on_stage = on_stage
+        self._local = threading.local()
+
+    # -- timing -------------------------------------------------------------
+    def _stage(self, name: str, t0: float) -> float:
+        t1 = time.perf_counter()
+        seconds: dict[str, float] | None = getattr(self._local, "seconds", None)
+        if seconds is not None:
+            seconds[name] = seconds.get(name, 0.0) + (t1 - t0)
+        if self.on_stage is not None:
+            self.on_stage(name, t1 - t0)
+        return t1
+
+    def _timed(self, seconds: dict[str, float], fn: Callable[..., Any], *args: Any) -> Any:
+        """``fn(*args)`` with this thread's stage seconds added to ``seconds``."""
+        self._local.seconds = seconds
+        try:
+            return fn(*args)
+        finally:
+            self._local.seconds = None
+
+    # -- stages -------------------------------------------------------------
+    def key(self, shape: Shape) -> str:
+        """The id the store files ``shape`` under."""
+        return self.store.put(shape)
+
+    def work(self, key: str, shape: Shape) -> tuple[str, WorkingCopy]:
+        """The working copy of a shape and its id."""
+        t0 = time.perf_counter()
+        entry = self.store.working(key, shape)
+        self._stage("working_copy", t0)
+        return entry
+
+    def on(self, key: str, shape: Shape) -> tuple[str, Shape, Proxy | None]:
+        """What a working shape's spectrum is computed on: itself, or its proxy (with the
+        proxy's own id) when it has more than ``proxy_above`` vertices."""
+        if shape.n_vertices <= self.proxy_above:
+            return key, shape, None
+        t0 = time.perf_counter()
+        pkey, proxy = self.store.proxy(key, shape, self.proxy_vertices)
+        self._stage("proxy", t0)
+        return pkey, proxy.shape, proxy
+
+    def computed_on(self, key: str, shape: Shape) -> int:
+        """Vertices a user shape's spectrum is computed on."""
+        wkey, wc = self.work(key, shape)
+        return self.on(wkey, wc.shape)[1].n_vertices
+
+    def model(self, name: str | None, task: str, *shapes: tuple[str, Shape]) -> Descriptor:
+        """The named model, or the one ``"auto"`` stands for on these (user) shapes;
+        ``None`` is the registry's default."""
+        if name is not None and name != AUTO:
+            return self.registry.get(name)
+        if name is None and self.registry.default != AUTO:
+            return self.registry.get(None)
+        meshes = all(not self.work(k, s)[1].shape.is_point_cloud for k, s in shapes)
+        support = self.registry.point_cloud_support()
+        return self.registry.get(choose_model(support, task, meshes=meshes))
+
+    def describe(self, key: str, shape: Shape, model: Descriptor) -> NDArray[np.float32]:
+        """Descriptors ``(N, Q)`` of a user shape, one row per vertex of ``shape``."""
+        cached = self.store.descriptors(key, model.name)
+        if cached is not None:
+            return cached
+        wkey, wc = self.work(key, shape)
+        desc = wc.values_to_user(self.describe_working(wkey, wc.shape, model))
+        self.store.put_descriptors(key, model.name, desc)
+        return desc
+
+    def describe_working(self, key: str, shape: Shape, model: Descriptor) -> NDArray[np.float32]:
+        """Descriptors ``(Nw, Q)`` of a working shape (computed on its proxy when big)."""
+        cached = self.store.descriptors(key, model.name)
+        if cached is not None:
+            return cached
+        pkey, pshape, proxy = self.on(key, shape)
+        if proxy is not None:  # the proxy's own descriptors are cached under its id
+            desc = proxy.transfer(self.describe_working(pkey, pshape, model)).astype(np.float32)
+        else:
+            t0 = time.perf_counter()
+            sshape = self.store.spectral(key, shape, model.settings)
+            _ = sshape.spectrum
+            t0 = self._stage("spectrum", t0)
+            desc = model.describe(sshape)
+            self._stage("descriptor", t0)
+        self.store.put_descriptors(key, model.name, desc)
+        return desc
+
+    def correspond(
+        self,
+        source: tuple[str, Shape],
+        target: tuple[str, Shape],
+        model: str | None = AUTO,
+        method: str = "fmap",
+    ) -> Correspondence:
+        """Dense map from ``source`` to ``target``, each ``(id, user shape)``.
+
+        Raises
+        ------
+        ValueError
+            For a method other than ``"nn"`` or ``"fmap"``.
+        """
+        if method not in METHODS:
+            raise ValueError(f"expected method in {METHODS}, got {method!r}")
+        (k1, s1), (k2, s2) = source, target
+        sec1: dict[str, float] = {}
+        sec2: dict[str, float] = {}
+        seconds: dict[str, float] = {}
+        with ThreadPoolExecutor(2, thread_name_prefix="lscnn-pair") as pair:
+            w1 = pair.submit(self._timed, sec1, self.work, k1, s1)
+            w2 = pair.submit(self._timed, sec2, self.work, k2, s2)
+            (wk1, wc1), (wk2, wc2) = w1.result(), w2.result()
+        m = self.model(model, method, (k1, s1), (k2, s2))
+        if wk1 == wk2:
+            e1 = e2 = self._timed(sec1, self.describe_working, wk1, wc1.shape, m)
+        else:  # both at once: with worker processes the two eigenbases run in parallel
+            with ThreadPoolExecutor(2, thread_name_prefix="lscnn-pair") as pair:
+                f1 = pair.submit(self._timed, sec1, self.describe_working, wk1, wc1.shape, m)
+                f2 = pair.submit(self._timed, sec2, self.describe_working, wk2, wc2.shape, m)
+                e1, e2 = f1.result(), f2.result()
+        for name in set(sec1) | set(sec2):  # the two ran side by side: the longer counts
+            seconds[name] = max(sec1.get(name, 0.0), sec2.get(name, 0.0))
+        self._local.seconds = seconds
+        try:
+            t0 = time.perf_counter()
+            # on a big shape's proxy: its spectrum and descriptors are already cached
+            pk1, on1, proxy1 = self.on(wk1, wc1.shape)
+            pk2, on2, proxy2 = self.on(wk2, wc2.shape)
+            d1, d2 = self.describe_working(pk1, on1, m), self.describe_working(pk2, on2, m)
+            sp1 = self.store.spectral(pk1, on1, m.settings).spectrum
+            sp2 = self.store.spectral(pk2, on2, m.settings).spectrum
+            if method == "nn":
+                found = Match(fmap.nn_correspondence(e1, e2), "descriptors")
+                p2p_w = found.p2p_12
+                # the map on what the spectra were computed on, for C_21
+                p2p_on = p2p_w if proxy1 is None else p2p_w[_nearest(on1, wc1.shape)]
+                if proxy2 is not None:
+                    p2p_on = _nearest(wc2.shape, on2)[p2p_on]
+            else:
+                found = match(
+                    sp1, d1, sp2, d2, method="fmap",
+                    vertices1=on1.vertices, faces1=None if on1.is_point_cloud else on1.faces,
+                    vertices2=on2.vertices, faces2=None if on2.is_point_cloud else on2.faces,
+                )  # fmt: skip
+                p2p_on = p2p_w = found.p2p_12
+                if proxy2 is not None:  # proxy target vertex -> nearest working target vertex
+                    p2p_w = cKDTree(wc2.shape.vertices).query(on2.vertices)[1][p2p_w]
+                if proxy1 is not None:  # every working source vertex takes its proxy's match
+                    p2p_w = p2p_w[proxy1.nearest]
+            k = min(FMAP_K, sp1.k, sp2.k)
+            c_21 = fmap.fmap_from_p2p(p2p_on, sp2.evecs, sp1.evecs, sp1.mass, k)
+            # working ids -> the user's: each source vertex reads its working vertex's match
+            p2p_12 = np.asarray(wc2.map_to_user(wc1.values_to_user(p2p_w)), dtype=np.int64)
+            d1u, d2u = wc1.values_to_user(e1), wc2.values_to_user(e2)
+            dist = np.linalg.norm(d1u.astype(np.float64) - d2u[p2p_12], axis=1)
+            self._stage("match", t0)
+        finally:
+            self._local.seconds = None
+        return Correspondence(
+            p2p_12=p2p_12,
+            C_21=c_21,
+            desc1=np.asarray(d1u, dtype=np.float32),
+            desc2=np.asarray(d2u, dtype=np.float32),
+            distance=dist.astype(np.float32),
+            model=m.name,
+            method=method,
+            init=found.init,
+            seconds=seconds,
+            source_steps=tuple(wc1.steps),
+            target_steps=tuple(wc2.steps),
+            source_computed_on=on1.n_vertices,
+            target_computed_on=on2.n_vertices,
+        )
+
+
+def _nearest(points_of: Shape, onto: Shape) -> NDArray[np.int64]:
+    """For each vertex of ``points_of``, the nearest vertex of ``onto``."""
+    return np.asarray(cKDTree(onto.vertices).query(points_of.vertices)[1], dtype=np.int64)
+
+
+def _pipeline(
+    pipeline: Pipeline | None, model_dir: str | os.PathLike | None, cache: PipelineStore | None
+) -> Pipeline:
+    if pipeline is not None:
+        return pipeline
+    return Pipeline(default_registry(model_dir), cache)
+
+
+def describe(
+    shape: ShapeLike,
+    model: str = AUTO,
+    *,
+    model_dir: str | os.PathLike | None = None,
+    cache: PipelineStore | None = None,
+    pipeline: Pipeline | None = None,
+    max_vertices: int | None = None,
+) -> NDArray[np.float32]:
+    """Dense descriptors of one shape, as the service's ``/descriptors`` computes them.
+
+    Parameters
+    ----------
+    shape : path, Shape, trimesh.Trimesh, (vertices, faces) or (N, 3) array
+    model : str
+        A registered model (``lscnn2``, ``hks``, ...) or ``"auto"``: the best one for the
+        input (:func:`lscnn.matching.choose_model`).
+    model_dir : path, optional
+        Folder of ``.onnx`` models (default ``$LSCNN_MODEL_DIR`` or ``models/``).
+    cache : PipelineStore, optional
+        Where working copies, spectra and descriptors are kept (default: a fresh
+        :class:`Cache` per call).
+    pipeline : Pipeline, optional
+        A configured pipeline (registry, store, proxy sizes); overrides ``model_dir`` and
+        ``cache``.
+    max_vertices : int, optional
+
+    Returns
+    -------
+    desc : (N, Q) float32
+        One row per vertex of the input, in its order.
+    """
+    p = _pipeline(pipeline, model_dir, cache)
+    s = as_shape(shape, max_vertices=max_vertices)
+    key = p.key(s)
+    m = p.model(model, "describe", (key, s))
+    return p.describe(key, s, m)
+
+
+def correspond(
+    source: ShapeLike,
+    target: ShapeLike,
+    model: str = AUTO,
+    method: str = "fmap",
+    *,
+    model_dir: str | os.PathLike | None = None,
+    cache: PipelineStore | None = None,
+    pipeline: Pipeline | None = None,
+    max_vertices: int | None = None,
+) -> Correspondence:
+    """Dense correspondence from ``source`` to ``target``: the service's ``/correspond``.
+
+    Parameters
+    ----------
+    source, target : path, Shape, trimesh.Trimesh, (vertices, faces) or (N, 3) array
+    model : str
+        A registered model or ``"auto"`` (:func:`lscnn.matching.choose_model` for the method
+        and whether both shapes are meshes).
+    method : {"fmap", "nn"}
+        Functional map (with WKS bands, orientation term and ZoomOut) or nearest neighbours
+        in descriptor space.
+    model_dir, cache, pipeline, max_vertices
+        As for :func:`describe`.
+
+    Returns
+    -------
+    Correspondence
+        ``p2p_12 : (N1,) int64`` source vertex -> target vertex, ``C_21``, both descriptor
+        arrays, the model, per-stage seconds.
+
+    Raises
+    ------
+    ValueError
+        For an unknown method or an input of an unsupported type.
+    """
+    if method not in METHODS:
+        raise ValueError(f"expected method in {METHODS}, got {method!r}")
+    p = _pipeline(pipeline, model_dir, cache)
+    s1 = as_shape(source, max_vertices=max_vertices, what="source")
+    s2 = as_shape(target, max_vertices=max_vertices, what="target")
+    return p.correspond((p.key(s1), s1), (p.key(s2), s2), model, method)

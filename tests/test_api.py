@@ -1,0 +1,146 @@
+"""``lscnn.describe`` / ``lscnn.correspond``: the service's pipeline in one call."""
+
+from __future__ import annotations
+
+import io
+
+import numpy as np
+import pytest
+import trimesh
+from conftest import bumpy
+from fastapi.testclient import TestClient
+
+import lscnn
+from lscnn.api import Cache, Pipeline, as_shape, default_registry
+from lscnn.shape import Shape
+from service.app import create_app
+from service.settings import Settings
+
+
+def _ply(v, f) -> bytes:
+    return trimesh.Trimesh(v, f, process=False).export(file_type="ply")
+
+
+@pytest.fixture(scope="module")
+def pair():
+    """A bumpy sphere and a damaged copy of it: 30% of faces flipped, a floating fragment
+    first in the file and a loose vertex (so the target's working copy differs)."""
+    s = bumpy(3)
+    rng = np.random.default_rng(1)
+    faces = s.faces.copy()
+    flip = rng.random(len(faces)) < 0.3
+    faces[flip] = faces[flip][:, ::-1]
+    frag = trimesh.creation.icosphere(1, radius=0.05)
+    frag_v = np.asarray(frag.vertices) + np.array([2.0, 0.0, 0.0])
+    v = np.vstack([frag_v, s.vertices, [[0.0, 0.0, 3.0]]])
+    f = np.vstack([frag.faces, faces + len(frag_v)])
+    return s, Shape(v, f), len(frag_v)
+
+
+@pytest.fixture(scope="module")
+def no_models(tmp_path_factory):
+    return tmp_path_factory.mktemp("no-models")
+
+
+@pytest.fixture(scope="module")
+def client(tmp_path_factory, no_models):
+    settings = Settings(
+        model_dir=no_models, cache_dir=tmp_path_factory.mktemp("cache"), workers=2, queue_size=4
+    )
+    with TestClient(create_app(settings)) as c:
+        yield c
+
+
+@pytest.mark.parametrize("method", ["fmap", "nn"])
+def test_route_map_is_the_library_map(client, pair, no_models, method):
+    s, t, _ = pair
+    files = {
+        "source": ("a.ply", _ply(s.vertices, s.faces)),
+        "target": ("b.ply", _ply(t.vertices, t.faces)),
+    }
+    r = client.post("/correspond", files=files, data={"method": method, "model": "wks"})
+    assert r.status_code == 200, r.text
+    body = r.json()
+    got = lscnn.correspond(s, t, model="wks", method=method, model_dir=no_models)
+    assert isinstance(got, lscnn.Correspondence)
+    assert np.array_equal(got.p2p_12, np.array(body["map"]))
+    np.testing.assert_allclose(got.distance, body["distance"], rtol=1e-6)
+    assert got.init == body["init"] and got.model == body["model"] == "wks"
+    assert list(got.target_steps) == body["target_working_copy"]
+    assert got.target_steps == ("largest_component", "winding_repaired")
+    assert got.p2p_12.dtype == np.int64 and got.p2p_12.shape == (s.n_vertices,)
+    assert got.desc1.shape == (s.n_vertices, 16) and got.desc2.shape == (t.n_vertices, 16)
+    assert {"working_copy", "spectrum", "descriptor", "match"} <= set(got.seconds)
+
+
+def test_descriptors_route_is_the_library_describe(client, pair, no_models):
+    _, t, _ = pair
+    r = client.post(
+        "/descriptors",
+        files={"file": ("b.ply", _ply(t.vertices, t.faces))},
+        data={"model": "hks"},
+        headers={"Accept": "application/x-npy"},
+    )
+    assert r.status_code == 200, r.text
+    served = np.load(io.BytesIO(r.content), allow_pickle=False)
+    mine = lscnn.describe(t, model="hks", model_dir=no_models)
+    assert mine.dtype == np.float32 and mine.shape == (t.n_vertices, 16)
+    # the service computes the spectrum in a worker process (its eigensolver helped by a
+    # second one): the same eigenbasis to rounding, so equal descriptors to rounding
+    np.testing.assert_allclose(served, mine, rtol=1e-5, atol=1e-6)
+
+
+def test_every_input_kind_gives_the_same_map(pair, no_models, tmp_path):
+    s, t, nf = pair
+    pipe = Pipeline(default_registry(no_models), Cache())
+    ref = lscnn.correspond(s, t, model="hks", method="nn", pipeline=pipe)
+    # the copy is found: source vertex i is target vertex i + nf
+    assert np.mean(ref.p2p_12 == np.arange(s.n_vertices) + nf) > 0.9
+    path = tmp_path / "b.ply"
+    path.write_bytes(_ply(t.vertices, t.faces))
+    mesh = trimesh.Trimesh(s.vertices, s.faces, process=False)
+    for src, tgt in (
+        (mesh, str(path)),
+        ((s.vertices, s.faces), path),
+        (s, trimesh.Trimesh(t.vertices, t.faces, process=False)),
+    ):
+        got = lscnn.correspond(src, tgt, model="hks", method="nn", pipeline=pipe)
+        assert np.array_equal(got.p2p_12, ref.p2p_12)
+
+
+def test_functional_map_direction_and_orthogonality(pair, no_models):
+    """On an isometric copy ``C_21`` is close to orthogonal, and it is the map that takes
+    the target's eigenfunctions to the source's through ``p2p_12``."""
+    s, _, _ = pair
+    perm = np.random.default_rng(0).permutation(s.n_vertices)
+    inv = np.argsort(perm)
+    t = Shape(s.vertices[perm], inv[s.faces])
+    got = lscnn.correspond(s, t, model="wks", model_dir=no_models)
+    assert np.mean(got.p2p_12 == inv) > 0.9
+    k = got.C_21.shape[0]
+    assert got.C_21.shape == (k, k) and k == 100
+    c = got.C_21[:20, :20]
+    assert np.linalg.norm(c.T @ c - np.eye(20)) / np.sqrt(20) < 0.2
+    # C_21 is the A1-projection of the target basis pulled back through p2p_12
+    from lscnn.spectrum import SpectralShape
+
+    sp1 = SpectralShape(s, default_registry(no_models).get("wks").settings)
+    sp2 = SpectralShape(t, sp1.settings)
+    phi1, phi2 = sp1.evecs[:, :k].astype(np.float64), sp2.evecs[:, :k].astype(np.float64)
+    proj = phi1.T @ (sp1.mass[:, None] * phi2[got.p2p_12])
+    np.testing.assert_allclose(got.C_21, proj, atol=1e-3)
+
+
+def test_point_clouds_and_bad_inputs(pair, no_models):
+    s, _, _ = pair
+    cloud = as_shape(s.vertices)
+    assert cloud.is_point_cloud and cloud.n_vertices == s.n_vertices
+    assert as_shape(trimesh.PointCloud(s.vertices)).is_point_cloud
+    with pytest.raises(ValueError, match=r"expected an \(N, 3\) array"):
+        as_shape(np.zeros((4, 2)))
+    with pytest.raises(ValueError, match="got dict"):
+        lscnn.describe({"v": 1}, model_dir=no_models)
+    with pytest.raises(ValueError, match="expected method"):
+        lscnn.correspond(s, s, method="magic", model_dir=no_models)
+    with pytest.raises(FileNotFoundError):
+        lscnn.describe("/nonexistent/shape.off", model_dir=no_models)
