@@ -57,6 +57,7 @@ from lscnn.working import WorkingCopy, working_copy
 __all__ = [
     "PROXY_ABOVE",
     "Cache",
+    "CacheSnapshot",
     "Correspondence",
     "Pipeline",
     "PipelineStore",
@@ -148,6 +149,25 @@ class PipelineStore(Protocol):
     def put_descriptors(self, key: str, model: str, desc: NDArray[np.float32]) -> None: ...
 
 
+@dataclass(frozen=True)
+class CacheSnapshot:
+    """What a :class:`Cache` derived, to start another process's cache from
+    (:meth:`Cache.seed`): working copies and proxies by shape id, spectra by content hash.
+
+    Attributes
+    ----------
+    working : dict
+        User shape id -> ``(working id, WorkingCopy)``.
+    proxies : dict
+        ``(working id, proxy vertices)`` -> ``(proxy id, Proxy)``.
+    spectra : tuple of Spectrum
+    """
+
+    working: dict[str, tuple[str, WorkingCopy]]
+    proxies: dict[tuple[str, int], tuple[str, Proxy]]
+    spectra: tuple[Spectrum, ...]
+
+
 class Cache:
     """In-memory LRU caches of working copies, proxies, spectra and descriptors.
 
@@ -197,6 +217,24 @@ class Cache:
 
     def put(self, shape: Shape) -> str:
         return shape_key(shape)
+
+    def snapshot(self) -> CacheSnapshot:
+        """The working copies, proxies and spectra held now."""
+        with self._lock:
+            spectral = list(self._spectral.values())
+            return CacheSnapshot(
+                dict(self._working), dict(self._proxies), tuple(s.spectrum for s in spectral)
+            )
+
+    def seed(self, snap: CacheSnapshot) -> None:
+        """Take what another cache derived (a spectrum is only used for the shape and
+        settings whose content hash it carries)."""
+        for key, entry in snap.working.items():
+            self._remember(self._working, key, entry, 4 * self.max_entries)
+        for pkey, pentry in snap.proxies.items():
+            self._remember(self._proxies, pkey, pentry, self.max_entries)
+        for spec in snap.spectra:
+            self.spectra.put(spec)
 
     def working(self, key: str, shape: Shape) -> tuple[str, WorkingCopy]:
         hit = self._lookup(self._working, key)
