@@ -85,3 +85,100 @@ def test_console_script_runs_as_module(mesh_file, tmp_path):
     )
     assert proc.returncode == 0, proc.stderr
     assert np.load(out).shape == (shape.n_vertices, 16)
+
+
+# --------------------------------------------------------------------------- issue 25
+
+
+def _off(shape, path):
+    path.write_text(
+        trimesh.Trimesh(shape.vertices, shape.faces, process=False).export(file_type="off")
+    )
+    return path
+
+
+@pytest.fixture(scope="module")
+def pair_files(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("pair")
+    s = bumpy(3, seed=0)
+    perm = np.random.default_rng(0).permutation(s.n_vertices)
+    inv = np.argsort(perm)
+    t = type(s)(s.vertices[perm] * 1.01, inv[s.faces])
+    return _off(s, folder / "a.off"), _off(t, folder / "b.off"), inv
+
+
+@pytest.fixture(scope="module")
+def no_models(tmp_path_factory):
+    return tmp_path_factory.mktemp("no-models")
+
+
+def test_correspond_equals_the_service_answer(pair_files, no_models, tmp_path):
+    from fastapi.testclient import TestClient
+
+    from service.app import create_app
+    from service.settings import Settings
+
+    a, b, inv = pair_files
+    settings = Settings(model_dir=no_models, cache_dir=tmp_path / "cache", workers=2)
+    with TestClient(create_app(settings)) as client:
+        files = {"source": ("a.off", a.read_bytes()), "target": ("b.off", b.read_bytes())}
+        r = client.post("/correspond", files=files, data={"model": "wks"})
+    assert r.status_code == 200, r.text
+    served = np.array(r.json()["map"])
+    argv = ["correspond", str(a), str(b), "--model", "wks", "--model-dir", str(no_models)]
+    txt, vts, npy = tmp_path / "m.txt", tmp_path / "m.vts", tmp_path / "m.npy"
+    c, ply = tmp_path / "C.npy", tmp_path / "t.ply"
+    assert main([*argv, "-o", str(txt), "--fmap", str(c), "--ply", str(ply)]) == 0
+    got = np.loadtxt(txt, dtype=np.int64)
+    assert np.array_equal(got, served)
+    assert np.mean(got == inv) > 0.9  # the permuted copy is found
+    assert main([*argv, "-o", str(vts)]) == 0
+    assert np.array_equal(np.loadtxt(vts, dtype=np.int64), served + 1)
+    assert main([*argv, "-o", str(npy)]) == 0
+    assert np.array_equal(np.load(npy), served) and np.load(npy).dtype == np.int64
+    assert np.load(c).shape == (100, 100)
+    # the target, coloured by the source's positions through the map target -> source
+    from lscnn.cli import position_colors
+
+    mesh = trimesh.load(ply, process=False)
+    src = trimesh.load(a, process=False)
+    rgb = np.asarray(mesh.visual.vertex_colors)[:, :3]
+    assert rgb.shape == (len(inv), 3) and len(mesh.faces) == len(src.faces)
+    src_rgb = position_colors(np.asarray(src.vertices))
+    perm = np.argsort(inv)  # target vertex j is source vertex perm[j]
+    assert np.mean(np.all(rgb == src_rgb[perm], axis=1)) > 0.9
+
+
+def test_correspond_refuses_unknown_extensions(pair_files, tmp_path, capsys):
+    a, b, _ = pair_files
+    assert main(["correspond", str(a), str(b), "-o", str(tmp_path / "m.csv")]) == 2
+    assert "expected a file name ending in .txt, .vts, .npy" in capsys.readouterr().err
+    assert main(["correspond", str(a), str(b), "-o", "m.txt", "--fmap", "C.txt"]) == 2
+    assert not (tmp_path / "m.csv").exists()
+
+
+def test_describe_txt_output_and_refused_extension(mesh_file, tmp_path, capsys):
+    path, _ = mesh_file
+    npy, txt = tmp_path / "d.npy", tmp_path / "d.txt"
+    assert main(["describe", str(path), "--k", "40", "-o", str(npy)]) == 0
+    assert main(["describe", str(path), "--k", "40", "-o", str(txt)]) == 0
+    assert not (tmp_path / "d.txt.npy").exists()
+    np.testing.assert_array_equal(np.loadtxt(txt, dtype=np.float32), np.load(npy))
+    assert main(["describe", str(path), "--k", "40", "-o", str(tmp_path / "d.csv")]) == 2
+    err = capsys.readouterr().err
+    assert "expected a file name ending in .npy, .txt" in err and "d.csv" in err
+    assert not list(tmp_path.glob("d.csv*"))
+
+
+def test_version_and_raw_help(capsys):
+    from lscnn import __version__
+
+    with pytest.raises(SystemExit) as exc:
+        main(["--version"])
+    assert exc.value.code == 0 and capsys.readouterr().out.strip() == f"lscnn {__version__}"
+    with pytest.raises(SystemExit):
+        main(["--help"])
+    out = capsys.readouterr().out
+    # the description's lines and indentation are kept
+    assert "\n    lscnn correspond SOURCE TARGET -o map.txt" in out
+    assert "\n    lscnn batch describe INPUTS... -o DIR" in out
