@@ -177,7 +177,8 @@ def match(
         Triangle meshes for the orientation term (skipped when either has no faces).
     candidates : tuple of str
         fmap initialisations to try, in order: ``"model+wks"`` (the descriptors and
-        20 WKS bands) and ``"wks"`` (the WKS bands alone).
+        20 WKS bands), ``"model"`` (the descriptors alone) and ``"wks"`` (the WKS
+        bands alone).
     accept : float
         Stop at the first candidate whose map energy is below this (0: fit all).
 
@@ -191,11 +192,12 @@ def match(
         return Match(fmap.nn_correspondence(desc1, desc2), "descriptors")
     bands1 = fmap.wks_bands(spec1.evals, spec1.evecs)
     bands2 = fmap.wks_bands(spec2.evals, spec2.evecs)
+    d1, d2 = np.asarray(desc1, np.float64), np.asarray(desc2, np.float64)
     fits = {
-        "model+wks": (np.hstack([np.asarray(desc1, np.float64), bands1]),
-                      np.hstack([np.asarray(desc2, np.float64), bands2])),
+        "model+wks": (np.hstack([d1, bands1]), np.hstack([d2, bands2])),
+        "model": (d1, d2),
         "wks": (bands1, bands2),
-    }  # fmt: skip
+    }
     unknown = [c for c in candidates if c not in fits]
     if unknown or not candidates:
         raise ValueError(f"expected candidates among {tuple(fits)}, got {candidates}")

@@ -134,7 +134,9 @@ from typing import Any
 from lscnn.orientation import orientation_channels
 from lscnn.spectrum import SpectralSettings
 
-__all__ = ["NAMED_CONFIGS", "TrainConfig", "named_config"]
+__all__ = ["LOSSES", "NAMED_CONFIGS", "TrainConfig", "named_config"]
+
+LOSSES = ("siamese", "fmap_supervised", "fmap_unsupervised")
 
 
 @dataclass(frozen=True)
@@ -221,7 +223,30 @@ class TrainConfig:
     seed : int
     init_from : str or None
         Checkpoint whose weights start the run (a fine-tune; same model
-        fields); None starts from the seed's random weights.
+        fields); None starts from the seed's random weights. The
+        functional-map trainer loads every tensor whose name and shape match
+        (so a wider filter bank starts fresh on pretrained windows).
+    loss : {"siamese", "fmap_supervised", "fmap_unsupervised"}
+        ``siamese``: the paper's eq. 24–25 (``training.train``). The ``fmap_*``
+        losses train through the functional-map layer
+        (``training.fmap_layer``, ``training.train_fmap``): supervised, the
+        distance to the ground-truth map; unsupervised, bijectivity,
+        orthogonality and the coupling with the soft point map.
+    fmap_k : int
+        Eigenpairs of the functional-map layer.
+    fmap_lambda : float
+        Weight of its Laplacian-commutativity (resolvent) mask.
+    w_bij, w_orth, w_couple : float
+        Weights of the unsupervised terms.
+    coupling_tau : float
+        Softmax temperature of the soft point map (unit-normalised features).
+    coupling_rows : int
+        Vertices of shape 2 sampled per update for the coupling term.
+    augment_copies : int
+        Robustness variants of every training shape
+        (``training.augment``: decimation to 2K–4.5K vertices, noise, holes,
+        plane cuts, each with the source's ground truth); 0 = none.
+    optimizer : {"adadelta", "adam"}
     """
 
     model: str = "lscnn2"
@@ -254,6 +279,16 @@ class TrainConfig:
     val_points: int = 1000
     seed: int = 0
     init_from: str | None = None
+    loss: str = "siamese"
+    fmap_k: int = 50
+    fmap_lambda: float = 1e-3
+    w_bij: float = 1.0
+    w_orth: float = 1.0
+    w_couple: float = 1.0
+    coupling_tau: float = 0.07
+    coupling_rows: int = 1000
+    augment_copies: int = 0
+    optimizer: str = "adadelta"
     name: str = "fast"
 
     def __post_init__(self) -> None:
@@ -267,6 +302,12 @@ class TrainConfig:
                 f"stretch={self.stretch}, stretch_copies={self.stretch_copies}"
             )
 
+        if self.loss not in LOSSES:
+            raise ValueError(f"expected loss in {LOSSES}, got {self.loss!r}")
+        if self.optimizer not in ("adadelta", "adam"):
+            raise ValueError(f"expected optimizer adadelta or adam, got {self.optimizer!r}")
+        if self.loss != "siamese" and not 2 <= self.fmap_k <= self.spectral.k:
+            raise ValueError(f"expected 2 <= fmap_k <= K = {self.spectral.k}, got {self.fmap_k}")
         orientation_channels(self.orientation_scales)  # raises on 1 or < 0
         if self.orientation_scales and not 1 <= self.orientation_smooth <= self.spectral.k:
             raise ValueError(
@@ -332,6 +373,30 @@ def _stretch36k(name: str, **change: Any) -> TrainConfig:
     )
 
 
+def _fmap(name: str, **change: Any) -> TrainConfig:
+    """The LSCNN2 of ``lscnn2_oriented`` (σ = 1600, six orientation scales) with a
+    64-channel filter bank, trained through the functional-map layer on FAUST_r and
+    SCAPE_r with one robustness variant per shape, Adam, starting from the shipped
+    model's input layer and windows."""
+    base: dict[str, Any] = dict(
+        name=name,
+        q=64,
+        window_sigma=1600.0,
+        orientation_scales=6,
+        train_collections=("faust_r", "scape_r"),
+        val_collection="faust_r",
+        fmap_k=50,
+        optimizer="adam",
+        lr=1e-3,
+        updates=6000,
+        val_every=250,
+        augment_copies=1,
+        init_from="models/checkpoints/lscnn2_oriented.pt",
+    )
+    base.update(change)
+    return TrainConfig(**base)
+
+
 NAMED_CONFIGS: dict[str, TrainConfig] = {
     "paper": TrainConfig(name="paper", k_out=300, n_pairs=None, updates=25000, val_every=1000),
     "fast": TrainConfig(name="fast"),
@@ -365,6 +430,32 @@ NAMED_CONFIGS: dict[str, TrainConfig] = {
         "fast_ms400-1600_mu0.98_24k_anneal16k", window_sigma=400.0, window_sigma_max=1600.0
     ),
     "fast_pw_mu0.98_24k_anneal16k": _anneal16k("fast_pw_mu0.98_24k_anneal16k", pointwise=True),
+    "fmap_supervised": _fmap(
+        "fmap_supervised", loss="fmap_supervised", updates=7000, lr_anneal_start=4500
+    ),
+    "fmap_unsupervised": _fmap(
+        "fmap_unsupervised", loss="fmap_unsupervised", updates=4000, lr_anneal_start=2500
+    ),
+    "fmap_supervised_faust_r": _fmap(
+        "fmap_supervised_faust_r",
+        loss="fmap_supervised",
+        updates=7000,
+        lr_anneal_start=4500,
+        train_collections=("faust_r",),
+    ),
+    "fmap_tiny": _fmap(
+        "fmap_tiny",
+        loss="fmap_supervised",
+        q=8,
+        k_out=8,
+        fmap_k=10,
+        updates=4,
+        val_every=2,
+        init_from=None,
+        augment_copies=0,
+        orientation_scales=3,
+        orientation_smooth=30,
+    ),
     "tiny": TrainConfig(name="tiny", k_out=8, n_pairs=256, updates=6, val_every=3, val_points=100),
 }
 

@@ -1,0 +1,96 @@
+"""Robustness variants of training shapes, with their ground truth.
+
+Each variant is built by the robustness benchmark's builders
+(``benchmarks.robustness``), which carry a vertex map from the source shape;
+the variant's template map is ``t2v' = vertex_map[t2v]`` (-1 where the
+template point's vertex was removed). A variant is a decimation to a random
+2000–4500 vertices (other connectivity and resolution), then, each with its
+own probability, Gaussian noise of σ = 0.1–0.5% of √area, 5 holes, and a cut
+by a random plane keeping 80–95% of the vertices. Everything depends only on
+the source's name, the copy index and the seed, so a rerun hits the
+spectrum cache.
+"""
+
+from __future__ import annotations
+
+import zlib
+from collections.abc import Sequence
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+from lscnn.shape import Shape
+from lscnn.spectrum import SpectralSettings, SpectralShape, SpectrumCache
+from training.data import CACHE_DIR, Item, _run_jobs, _spectrum_one
+
+__all__ = ["variant", "variant_items"]
+
+P_NOISE, P_HOLES, P_CUT = 0.5, 0.3, 0.3
+
+
+def variant(item: Item, copy: int, seed: int) -> tuple[Shape, np.ndarray]:
+    """One variant of ``item``: the shape and its vertex map ``(N,) int`` (-1 = removed)."""
+    from benchmarks.robustness import add_noise, cut_plane, decimate, punch_holes
+
+    tag = zlib.crc32(f"{item.ref.collection}/{item.ref.name}".encode())
+    rng = np.random.default_rng([seed, copy, tag, 7])
+    v, f = item.shape.vertices, item.shape.faces
+    if f is None:
+        raise ValueError(f"expected a triangle mesh, got a point cloud ({item.ref.name})")
+    built = decimate(v, f, rng, n_vertices=int(rng.integers(2000, 4500)))
+    vmap = built.vertex_map
+    steps = []
+    if rng.random() < P_NOISE:
+        steps.append(lambda b: add_noise(b.vertices, b.faces, rng, float(rng.uniform(0.1, 0.5))))
+    if rng.random() < P_HOLES:
+        steps.append(lambda b: punch_holes(b.vertices, b.faces, rng, holes=5))
+    if rng.random() < P_CUT:
+        steps.append(lambda b: cut_plane(b.vertices, b.faces, rng, float(rng.uniform(0.8, 0.95))))
+    for step in steps:
+        nxt = step(built)
+        vmap = np.where(vmap >= 0, nxt.vertex_map[np.maximum(vmap, 0)], -1)
+        built = nxt
+    assert built.faces is not None
+    return Shape(built.vertices, built.faces), vmap
+
+
+def variant_items(
+    items: Sequence[Item],
+    copies: int,
+    settings: SpectralSettings,
+    *,
+    seed: int = 0,
+    cache_dir: Path = CACHE_DIR,
+    workers: int = 1,
+    progress: bool = True,
+) -> list[Item]:
+    """``copies`` variants of each item (:func:`variant`), spectra cached.
+
+    A variant is named ``<name>~v<copy>``; its ``t2v`` is -1 at template
+    points whose vertex was removed (:func:`training.data.correspondence`
+    callers must drop those).
+    """
+    if copies < 1:
+        raise ValueError(f"expected copies >= 1, got {copies}")
+    cache = SpectrumCache(4, cache_dir)
+    built = []
+    for it in items:
+        for c in range(copies):
+            shape, vmap = variant(it, c, seed)
+            built.append((it, c, SpectralShape(shape, settings, cache), vmap))
+    todo = [
+        (s.shape, settings, str(cache_dir), "auto") for _, _, s, _ in built if s.key not in cache
+    ]
+    _run_jobs(_spectrum_one, todo, "variants", workers, progress)
+    return [
+        Item(
+            ref=replace(src.ref, name=f"{src.ref.name}~v{c}"),
+            shape=s.shape,
+            spectrum=s.spectrum,
+            geovec=s.geometry_vectors,
+            t2v=vmap[src.t2v],
+            t2v_sym=None,
+        )
+        for src, c, s, vmap in built
+    ]
