@@ -409,7 +409,13 @@ class DaskEngine(Engine):
         workers: int = 2,
         memory_limit: str = DEFAULT_MEMORY_LIMIT,
     ):
-        from dask.distributed import Client, LocalCluster
+        try:
+            from dask.distributed import Client, LocalCluster
+        except ImportError as exc:
+            raise ValueError(
+                f"expected dask.distributed for --engine dask / --scheduler "
+                f"(pip install 'lscnn[batch]'), got {exc}"
+            ) from exc
 
         self.cluster = None
         if scheduler is None:
@@ -480,9 +486,23 @@ def make_engine(
 # --------------------------------------------------------------------------- runs
 
 
-def _progress(total: int, desc: str) -> Any:
-    from tqdm import tqdm
+class _NoBar:
+    def __enter__(self) -> _NoBar:
+        return self
 
+    def __exit__(self, *exc: object) -> None:
+        return None
+
+    def update(self, n: int) -> None:
+        return None
+
+
+def _progress(total: int, desc: str) -> Any:
+    """A tqdm bar on stderr when it is a terminal (``pip install lscnn[batch]``)."""
+    try:
+        from tqdm import tqdm
+    except ImportError:
+        return _NoBar()
     return tqdm(total=total, desc=desc, unit="item", disable=not sys.stderr.isatty())
 
 
