@@ -39,3 +39,17 @@ def test_static_checks_are_clean(tool, args):
         pytest.skip(f"{tool} is not installed (it is in the [dev] extra)")
     proc = subprocess.run([exe, *args], cwd=ROOT, capture_output=True, text=True, check=False)
     assert proc.returncode == 0, proc.stdout + proc.stderr
+
+
+def test_readme_python_example_runs(tmp_path, monkeypatch):
+    """The Python section's library example, as written (it makes its own shapes)."""
+    text = (ROOT / "README.md").read_text()
+    m = re.search(r"<!-- python-example -->\s*```python\n(.+?)\n```", text, re.S)
+    assert m, "README must mark its Python example with <!-- python-example -->"
+    monkeypatch.chdir(tmp_path)
+    scope: dict[str, object] = {}
+    exec(compile(m.group(1), "README.md", "exec"), scope)
+    found = scope["found"]
+    p2p = found.p2p_12  # type: ignore[attr-defined]
+    assert p2p.shape == (642,) and found.C_21.shape == (100, 100)  # type: ignore[attr-defined]
+    assert (tmp_path / "map.txt").read_text().split() == [str(i) for i in p2p]
