@@ -6,7 +6,8 @@ transform out. :func:`describe` and :func:`correspond` are the service's
 pipeline (working copy, proxy, spectrum, descriptors, matching) in one call.
 """
 
-from lscnn.api import Correspondence, correspond, describe
+from typing import TYPE_CHECKING, Any
+
 from lscnn.descriptors import geometry_vectors, gps, hks, wks
 from lscnn.eigen import eigenbasis
 from lscnn.errors import (
@@ -34,6 +35,21 @@ from lscnn.spectrum import (
 from lscnn.wft import wft
 
 __version__ = "0.1.0"
+
+if TYPE_CHECKING:
+    from lscnn.api import Correspondence, correspond, describe
+
+
+def __getattr__(name: str) -> Any:
+    """``lscnn.describe``, ``lscnn.correspond`` and ``lscnn.Correspondence`` from
+    :mod:`lscnn.api`, imported on first use (it loads the file readers and the registry,
+    which ``import lscnn`` alone does not need)."""
+    if name in ("Correspondence", "correspond", "describe"):
+        from lscnn import api
+
+        return getattr(api, name)
+    raise AttributeError(f"module 'lscnn' has no attribute {name!r}")
+
 
 __all__ = [
     "Correspondence",
