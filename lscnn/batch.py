@@ -301,7 +301,10 @@ def describe_task(
 def _prepare_one(
     path: str, model: str, model_dir: str | None, max_vertices: int | None
 ) -> CacheSnapshot:
-    pipe = Pipeline(ModelRegistry.discover(model_dir, threads=1), Cache(WORKER_CACHE_ENTRIES))
+    # the worker's registry (loaded once per process), a fresh cache: the snapshot holds
+    # this shape's derived data only
+    registry = _worker_pipeline(model_dir, WORKER_CACHE_ENTRIES).registry
+    pipe = Pipeline(registry, Cache(WORKER_CACHE_ENTRIES))
     shape = as_shape(Path(path), max_vertices=max_vertices)
     key = pipe.key(shape)
     # the spectrum the model that "auto" picks for this shape alone needs (a pair that
@@ -410,33 +413,44 @@ class DaskEngine(Engine):
         memory_limit: str = DEFAULT_MEMORY_LIMIT,
     ):
         try:
-            from dask.distributed import Client, LocalCluster
+            import dask.distributed  # noqa: F401
         except ImportError as exc:
             raise ValueError(
                 f"expected dask.distributed for --engine dask / --scheduler "
                 f"(pip install 'lscnn[batch]'), got {exc}"
             ) from exc
+        self.scheduler, self.workers, self.memory_limit = scheduler, workers, memory_limit
+        self.cluster: Any = None
+        self._client: Any = None
+        self.name = f"dask-local-{workers}" if scheduler is None else f"dask {scheduler}"
 
-        self.cluster = None
-        if scheduler is None:
-            self.cluster = LocalCluster(
-                n_workers=workers,
-                threads_per_worker=1,
-                processes=True,
-                memory_limit=memory_limit,
-                dashboard_address=None,
-            )
-            self.client = Client(self.cluster)
-            self.name = f"dask-local-{workers}"
-        else:
-            self.client = Client(scheduler)
-            self.name = f"dask {scheduler}"
+    @property
+    def client(self) -> Any:
+        """The ``dask.distributed.Client``, connected (and the LocalCluster started) on first
+        use: a rerun with nothing left to do starts no cluster."""
+        if self._client is None:
+            from dask.distributed import Client, LocalCluster
+
+            if self.scheduler is None:
+                self.cluster = LocalCluster(
+                    n_workers=self.workers,
+                    threads_per_worker=1,
+                    processes=True,
+                    memory_limit=self.memory_limit,
+                    dashboard_address=None,
+                )
+                self._client = Client(self.cluster)
+            else:
+                self._client = Client(self.scheduler)
+        return self._client
 
     def run(
         self, fn: Callable[..., dict[str, Any]], calls: Sequence[tuple[Any, ...]]
     ) -> Iterator[tuple[int, dict[str, Any]]]:
         from dask.distributed import as_completed as dask_completed
 
+        if not calls:
+            return
         # shared inputs (a template's snapshot) travel to each worker once, not once per task
         scattered: dict[int, Any] = {}
 
@@ -462,7 +476,8 @@ class DaskEngine(Engine):
             fut.release()
 
     def close(self) -> None:
-        self.client.close()
+        if self._client is not None:
+            self._client.close()
         if self.cluster is not None:
             self.cluster.close()
 

@@ -172,6 +172,7 @@ def test_dask_local_cluster_writes_the_bytes_of_the_local_run(shapes, bad, no_mo
     assert main(["batch", "describe", *map(str, inputs), "-o", str(local), *_argv(no_models)]) == 1
     run_correspond(pairs, local / "maps", model="hks", model_dir=no_models)
     engine = DaskEngine(None, workers=2, memory_limit="2GiB")
+    assert engine.cluster is None  # started on first use, not for a run with nothing to do
     try:
         info = engine.client.scheduler_info()
         assert len(info["workers"]) == 2
