@@ -38,8 +38,12 @@ most :data:`WORKER_CACHE_ENTRIES` shapes' derived data, and refuses shapes over
 built. On Dask the worker's memory is bounded by ``memory_limit`` (``--memory-limit``,
 default 4 GiB per worker on a ``LocalCluster``; pass ``--memory-limit`` to
 ``dask worker`` on a cluster): the nanny pauses a worker at 80 % and restarts it at 95 %,
-and a task whose worker died is reported as failed, never retried on another worker
-(``allowed_failures=0``-like: each item is submitted once).
+and a task whose worker died is rescheduled by Dask at most
+``distributed.scheduler.allowed-failures`` times (default 3) and then reported as failed
+(``KilledWorker``); an exception inside a task is never retried (``retries=0``): it is that
+item's error in the report. Locally there is no hard cap: a worker process that dies (the
+kernel's OOM killer) breaks the pool, the items not finished by then are reported as failed
+(``worker lost``), and a rerun redoes only them.
 
 Determinism: BLAS and ONNX Runtime use one thread in every task, in every engine, so a
 local run and a Dask run write the same bytes.
