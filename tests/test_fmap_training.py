@@ -34,12 +34,12 @@ def _orthogonal(k: int, seed: int) -> np.ndarray:
 
 
 def test_layer_recovers_a_map_that_its_descriptors_determine():
-    """λ = 0 and Q ≥ k descriptors with A_2 = C A_1: the layer returns C."""
+    """λ = ε = 0 and Q ≥ k descriptors with A_2 = C A_1: the layer returns C."""
     k, q = 12, 40
     c = _orthogonal(k, 0)
     a1 = np.random.default_rng(1).normal(size=(k, q))
     ev = torch.linspace(0, 5, k, dtype=T)
-    got = fmap_layer(torch.tensor(a1), torch.tensor(c @ a1), ev, ev, lam=0.0)
+    got = fmap_layer(torch.tensor(a1), torch.tensor(c @ a1), ev, ev, lam=0.0, eps=0.0)
     np.testing.assert_allclose(got.numpy(), c, atol=1e-8)
 
 
@@ -122,3 +122,16 @@ def test_configs_refuse_unknown_losses():
         named_config("fmap_tiny", loss="triplet")
     with pytest.raises(ValueError, match="fmap_k"):
         named_config("fmap_tiny", fmap_k=1000)
+
+
+def test_gt_fmap_stays_bounded_when_shape_1_is_partial():
+    """Half of shape 1 cut away: shape 2's functions on the missing half have no
+    correspondence; the cut singular values keep the map's entries O(1)."""
+    s = SpectralShape(bumpy(3), SpectralSettings(k=40))
+    keep = np.flatnonzero(s.shape.vertices[:, 0] > 0)
+    c_12 = gt_fmap(s.evecs, s.evecs, keep, keep, 30)
+    assert np.abs(c_12).max() < 1.5
+    full = gt_fmap(
+        s.evecs, s.evecs, np.arange(s.shape.n_vertices), np.arange(s.shape.n_vertices), 30
+    )
+    np.testing.assert_allclose(full, np.eye(30), atol=1e-5)

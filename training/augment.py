@@ -6,7 +6,9 @@ the variant's template map is ``t2v' = vertex_map[t2v]`` (-1 where the
 template point's vertex was removed). A variant is a decimation to a random
 2000–4500 vertices (other connectivity and resolution), then, each with its
 own probability, Gaussian noise of σ = 0.1–0.5% of √area, 5 holes, and a cut
-by a random plane keeping 80–95% of the vertices. Everything depends only on
+by a random plane keeping 80–95% of the vertices; last, the service's working
+copy (:func:`lscnn.working.working_copy`: windings made consistent, small
+holes closed), which is what descriptors are computed on. Everything depends only on
 the source's name, the copy index and the seed, so a rerun hits the
 spectrum cache.
 """
@@ -22,6 +24,7 @@ import numpy as np
 
 from lscnn.shape import Shape
 from lscnn.spectrum import SpectralSettings, SpectralShape, SpectrumCache
+from lscnn.working import working_copy
 from training.data import CACHE_DIR, Item, _run_jobs, _spectrum_one
 
 __all__ = ["variant", "variant_items"]
@@ -52,7 +55,9 @@ def variant(item: Item, copy: int, seed: int) -> tuple[Shape, np.ndarray]:
         vmap = np.where(vmap >= 0, nxt.vertex_map[np.maximum(vmap, 0)], -1)
         built = nxt
     assert built.faces is not None
-    return Shape(built.vertices, built.faces), vmap
+    # what the service computes on: windings repaired, holes closed (lscnn.working)
+    work = working_copy(Shape(built.vertices, built.faces))
+    return work.shape, np.where(vmap >= 0, work.to_work[np.maximum(vmap, 0)], -1)
 
 
 def variant_items(

@@ -431,10 +431,10 @@ NAMED_CONFIGS: dict[str, TrainConfig] = {
     ),
     "fast_pw_mu0.98_24k_anneal16k": _anneal16k("fast_pw_mu0.98_24k_anneal16k", pointwise=True),
     "fmap_supervised": _fmap(
-        "fmap_supervised", loss="fmap_supervised", updates=7000, lr_anneal_start=4500
+        "fmap_supervised", loss="fmap_supervised", updates=5000, lr_anneal_start=3000
     ),
     "fmap_unsupervised": _fmap(
-        "fmap_unsupervised", loss="fmap_unsupervised", updates=4000, lr_anneal_start=2500
+        "fmap_unsupervised", loss="fmap_unsupervised", updates=2500, lr_anneal_start=1500
     ),
     "fmap_supervised_faust_r": _fmap(
         "fmap_supervised_faust_r",

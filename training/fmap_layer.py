@@ -75,8 +75,14 @@ def resolvent_mask(evals1: Tensor, evals2: Tensor, gamma: float = 0.5) -> Tensor
     return (r2.unsqueeze(1) - r1.unsqueeze(0)) ** 2 + (i2.unsqueeze(1) - i1.unsqueeze(0)) ** 2
 
 
-def fmap_layer(a1: Tensor, a2: Tensor, evals1: Tensor, evals2: Tensor, lam: float) -> Tensor:
-    """``C_12`` minimising ``||C A_1 - A_2||² + λ Σ C_ij² D_ij``, row by row.
+#: Tikhonov weight of :func:`fmap_layer`, relative to the unit mean diagonal of ``A_1 A_1ᵀ``.
+TIKHONOV = 1e-2
+
+
+def fmap_layer(
+    a1: Tensor, a2: Tensor, evals1: Tensor, evals2: Tensor, lam: float, eps: float = TIKHONOV
+) -> Tensor:
+    """``C_12`` minimising ``||C A_1 - A_2||² + λ Σ C_ij² D_ij + ε ||C||²``, row by row.
 
     Parameters
     ----------
@@ -87,18 +93,22 @@ def fmap_layer(a1: Tensor, a2: Tensor, evals1: Tensor, evals2: Tensor, lam: floa
         Weight of the commutativity mask; descriptors are scaled so that
         ``A_1 A_1ᵀ`` has unit mean diagonal first, which makes ``lam``
         independent of the descriptors' magnitude.
+    eps : float
+        Tikhonov weight: keeps the solve well posed when the descriptors leave
+        some basis functions unconstrained (rank-deficient ``A_1``), where the
+        mask alone (zero on the diagonal) would not.
 
     Returns
     -------
     C_12 : (k, k)
-        Row i: ``c_i = (A_1 A_1ᵀ + λ diag(D_i))⁻¹ A_1 a_2,i``.
+        Row i: ``c_i = (A_1 A_1ᵀ + λ diag(D_i) + ε I)⁻¹ A_1 a_2,i``.
     """
     k = a1.shape[0]
     norm = (a1 * a1).sum() / k
     a1n, a2n = a1 / norm.sqrt().clamp_min(1e-12), a2 / norm.sqrt().clamp_min(1e-12)
     gram = a1n @ a1n.transpose(0, 1)  # (k, k)
     mask = resolvent_mask(evals1, evals2)  # (k, k): row i = shape 2's basis function i
-    systems = gram.unsqueeze(0) + lam * torch.diag_embed(mask)  # (k, k, k)
+    systems = gram.unsqueeze(0) + torch.diag_embed(lam * mask + eps)  # (k, k, k)
     rhs = (a1n @ a2n.transpose(0, 1)).transpose(0, 1).unsqueeze(2)  # (k, k, 1)
     return torch.linalg.solve(systems, rhs).squeeze(2)
 
@@ -109,12 +119,17 @@ def gt_fmap(
     v1: NDArray[np.int64],
     v2: NDArray[np.int64],
     k: int,
+    rcond: float = 0.1,
 ) -> NDArray[np.float32]:
     """Ground-truth ``C_12 : (k, k)`` from corresponding vertices ``v1[t] ~ v2[t]``.
 
     Least squares ``Φ_2[v2] C_12 ≈ Φ_1[v1]``: a function on shape 1 pulled back
-    along the correspondence, expressed in shape 2's basis. Needs at least k
-    well-spread correspondences.
+    along the correspondence, expressed in shape 2's basis. Where shape 1 is
+    partial, the functions of shape 2 that live on the part without
+    correspondences are unconstrained: singular values of ``Φ_2[v2]`` below
+    ``rcond`` times the largest are cut (the pseudo-inverse maps those
+    directions to zero rather than to arbitrarily large coefficients). On
+    complete shapes no singular value is that small.
     """
     if len(v1) != len(v2) or len(v1) < k:
         raise ValueError(
@@ -123,7 +138,7 @@ def gt_fmap(
         )
     phi1 = np.asarray(evecs1[v1, :k], dtype=np.float64)
     phi2 = np.asarray(evecs2[v2, :k], dtype=np.float64)
-    c, *_ = np.linalg.lstsq(phi2, phi1, rcond=None)
+    c, *_ = np.linalg.lstsq(phi2, phi1, rcond=rcond)
     return c.astype(np.float32)
 
 

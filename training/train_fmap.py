@@ -34,6 +34,7 @@ import numpy as np
 import torch
 from scipy.spatial import cKDTree
 
+from lscnn.errors import OrientationError
 from training.augment import variant_items
 from training.config import NAMED_CONFIGS, TrainConfig, named_config
 from training.data import CACHE_DIR, Item, correspondence, load_items, model_inputs, split
@@ -143,9 +144,17 @@ def _init_weights(model: torch.nn.Module, path: str) -> list[str]:
 
 
 def _prepare(cfg: TrainConfig, items: list[Item]) -> list[Item]:
+    """Model inputs (orientation channels); a shape whose winding cannot carry
+    them is left out with a warning."""
     if not cfg.orientation_scales:
         return items
-    return [model_inputs(it, cfg.orientation_scales, cfg.orientation_smooth) for it in items]
+    out = []
+    for it in items:
+        try:
+            out.append(model_inputs(it, cfg.orientation_scales, cfg.orientation_smooth))
+        except OrientationError as exc:
+            log.warning("left out %s/%s: %s", it.ref.collection, it.ref.name, exc)
+    return out
 
 
 def train_fmap(
