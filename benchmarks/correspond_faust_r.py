@@ -10,6 +10,13 @@ of the mirrored ground truth). Writes ``benchmarks/results/correspond_<test>.jso
 The models come from the registry (``LSCNN_MODEL_DIR`` picks another folder).
 
     python benchmarks/correspond_faust_r.py [--models lscnn2 wks] [--pairs 190] [--test scape_r]
+        [--split val] [--fits service model wks] [--no-refine]
+
+``--fits`` names the fmap initialisations: ``service`` (what ``/correspond`` does, the
+default), or one fixed candidate of :func:`lscnn.matching.match` (``model+wks``, ``model``,
+``wks``); each is reported as ``<model>/fmap[<fit>]`` (``service``: ``<model>/fmap``).
+``--no-refine`` skips ZoomOut (``.../raw``). ``--split val`` scores the validation shapes
+(all their pairs), for choosing models and settings; test pairs are for reporting.
 """
 
 from __future__ import annotations
@@ -39,11 +46,16 @@ def main() -> None:
     parser.add_argument("--pairs", type=int, default=190)
     parser.add_argument("--points", type=int, default=1000)
     parser.add_argument("--test", choices=["faust_r", "scape_r"], default="faust_r")
+    parser.add_argument("--split", choices=["test", "val"], default="test")
+    parser.add_argument("--fits", nargs="+", default=["service"])
+    parser.add_argument("--no-refine", action="store_true")
+    parser.add_argument("--no-nn", action="store_true", help="skip method=nn")
     parser.add_argument("--out", type=Path, default=None, help="default: correspond_<test>.json")
     args = parser.parse_args()
-    out = args.out or ROOT / f"benchmarks/results/correspond_{args.test}.json"
+    tag = args.test if args.split == "test" else f"{args.test}_val"
+    out = args.out or ROOT / f"benchmarks/results/correspond_{tag}.json"
     registry = ModelRegistry.discover()
-    items = load_items(split(args.test, "test"), registry.get(args.models[0]).settings)
+    items = load_items(split(args.test, args.split), registry.get(args.models[0]).settings)
     rng = np.random.default_rng(0)
     pts = np.sort(rng.choice(items[0].t2v.shape[0], size=args.points, replace=False))
     geo = [geodesics_from(it, it.t2v[pts]) for it in items]
@@ -58,18 +70,24 @@ def main() -> None:
         cache = SpectrumCache(len(items), CACHE_DIR)  # the preprocessing cache
         shapes = [SpectralShape(it.shape, model.settings, cache) for it in items]
         desc = [model.describe(sh) for sh in shapes]
-        for method in ("nn", "fmap"):
+        runs = [] if args.no_nn else [("nn", "nn")]
+        for fit in args.fits:
+            key = "fmap" if fit == "service" else f"fmap[{fit}]"
+            runs.append((key + ("/raw" if args.no_refine else ""), fit))
+        for method, fit in runs:
             errs, flips, times = [], [], []
             for i, j in pairs:
                 t0 = time.perf_counter()
-                if method == "nn":
+                if fit == "nn":
                     p2p = fmap.nn_correspondence(desc[i], desc[j])
-                else:  # the service's matching stage: two initialisations, the lower energy
+                else:  # the service's matching stage, or one fixed initialisation
                     si, sj = shapes[i].spectrum, shapes[j].spectrum
+                    cand = {} if fit == "service" else {"candidates": (fit,)}
                     p2p = match(
                         si, desc[i], sj, desc[j],
                         vertices1=items[i].shape.vertices, faces1=items[i].shape.faces,
                         vertices2=items[j].shape.vertices, faces2=items[j].shape.faces,
+                        refine=not args.no_refine, **cand,
                     ).p2p_12  # fmt: skip
                 times.append(time.perf_counter() - t0)
                 hit = p2p[items[i].t2v[pts]]
@@ -90,9 +108,13 @@ def main() -> None:
         "command": "python benchmarks/correspond_faust_r.py "
         + " ".join(["--models", *args.models, "--pairs", str(args.pairs)])
         + ("" if args.test == "faust_r" else f" --test {args.test}")
+        + ("" if args.split == "test" else " --split val")
+        + ("" if args.fits == ["service"] else " --fits " + " ".join(args.fits))
+        + (" --no-refine" if args.no_refine else "")
+        + (" --no-nn" if args.no_nn else "")
         + ("" if args.out is None else f" --out {args.out}"),
-        "protocol": f"{args.test} test, all pairs (i<j) of the 20 test shapes, 1000 fixed "
-        "template points, heat-method geodesics on unit-area targets",
+        "protocol": f"{args.test} {args.split}, pairs (i<j) of its {len(items)} shapes, "
+        f"{args.points} fixed template points, heat-method geodesics on unit-area targets",
         "models": {
             name: {
                 k: v

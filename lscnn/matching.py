@@ -56,6 +56,9 @@ AUTO_MODELS: Mapping[tuple[str, str], tuple[str, ...]] = {
     ("describe", "cloud"): ("lscnn2", "hks"),
 }
 
+#: Basis size of the fitted map and of ZoomOut's last step.
+FIT_K, REFINED_K = 30, 100
+
 #: Basis size at which :func:`map_energy` compares candidate maps.
 ENERGY_K = 50
 #: A candidate whose refined map has a lower energy than this is taken without fitting
@@ -163,6 +166,7 @@ def match(
     faces2: NDArray | None = None,
     candidates: tuple[str, ...] = ("model+wks", "wks"),
     accept: float = ACCEPT_ENERGY,
+    refine: bool = True,
 ) -> Match:
     """Vertex map from shape 1 to shape 2.
 
@@ -181,6 +185,8 @@ def match(
         bands alone).
     accept : float
         Stop at the first candidate whose map energy is below this (0: fit all).
+    refine : bool
+        ZoomOut after the fit (False: the point map of the fitted map itself).
 
     Returns
     -------
@@ -208,6 +214,7 @@ def match(
         p2p = fmap.fmap_correspondence(
             spec1, f1, spec2, f2,
             vertices1=vertices1, faces1=faces1, vertices2=vertices2, faces2=faces2,
+            k_final=REFINED_K if refine else FIT_K,
         )  # fmt: skip
         energies[name] = map_energy(
             p2p, spec1.evals, spec1.evecs, spec1.mass, spec2.evals, spec2.evecs

@@ -27,6 +27,7 @@ import argparse
 import json
 import logging
 import time
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -34,7 +35,9 @@ import numpy as np
 import torch
 from scipy.spatial import cKDTree
 
+from lscnn.descriptors import geometry_vectors
 from lscnn.errors import OrientationError
+from model_export.export import spectral_support
 from training.augment import variant_items
 from training.config import NAMED_CONFIGS, TrainConfig, named_config
 from training.data import CACHE_DIR, Item, correspondence, load_items, model_inputs, split
@@ -143,6 +146,23 @@ def _init_weights(model: torch.nn.Module, path: str) -> list[str]:
     return sorted(take)
 
 
+def restrict_support(item: Item, support: float, cfg: TrainConfig) -> Item:
+    """The item as the served model sees it: eigenpairs at or above ``support``
+    left out of the geometry vectors and zeroed in the eigenbasis the WFT uses
+    (:meth:`lscnn.registry.OnnxDescriptor.describe`); the orientation channels,
+    built on the first eigenpairs, are kept."""
+    inside = item.spectrum.evals < support
+    if inside.all():
+        return item
+    s, st = item.spectrum, cfg.spectral
+    geo = geometry_vectors(
+        s.evals[inside], s.evecs[:, inside], m=st.bspline_m, interval=st.bspline_interval
+    ).astype(np.float32)
+    geovec = np.concatenate([geo, item.geovec[:, st.bspline_m :]], axis=1)
+    evecs = np.where(inside[None, :], s.evecs, np.float32(0))
+    return replace(item, geovec=geovec, spectrum=replace(s, evecs=evecs))
+
+
 def _prepare(cfg: TrainConfig, items: list[Item]) -> list[Item]:
     """Model inputs (orientation channels); a shape whose winding cannot carry
     them is left out with a warning."""
@@ -205,15 +225,19 @@ def train_fmap(
     )
     names = sorted(train_sets)
     weights = np.array([len(train_sets[c]) for c in names], dtype=float)
-    tensors = {c: [Tensors.of(it) for it in train_sets[c]] for c in names}
 
     model = build_model(cfg)
+    loaded: list[str] = []
     if cfg.init_from is not None:
         loaded = _init_weights(model, cfg.init_from)
         log.info("initialised %s from %s", loaded, cfg.init_from)
-    if cfg.init_from is None or "g_mean" not in loaded:
+    if "g_mean" not in loaded:
         mean, std = input_stats([it for c in names for it in train_sets[c]])
         model.set_input_stats(mean, std)  # type: ignore[operator]
+    support = spectral_support(cfg, model)
+    train_sets = {c: [restrict_support(it, support, cfg) for it in train_sets[c]] for c in names}
+    val_sets = {c: [restrict_support(it, support, cfg) for it in v] for c, v in val_sets.items()}
+    tensors = {c: [Tensors.of(it) for it in train_sets[c]] for c in names}
     opt: torch.optim.Optimizer = (
         torch.optim.Adam(model.parameters(), lr=cfg.lr)
         if cfg.optimizer == "adam"
