@@ -82,12 +82,12 @@ def main() -> None:
                     p2p = fmap.nn_correspondence(desc[i], desc[j])
                 else:  # the service's matching stage, or one fixed initialisation
                     si, sj = shapes[i].spectrum, shapes[j].spectrum
-                    cand = {} if fit == "service" else {"candidates": (fit,)}
+                    cand = ("model+wks", "wks") if fit == "service" else (fit,)
                     p2p = match(
                         si, desc[i], sj, desc[j],
                         vertices1=items[i].shape.vertices, faces1=items[i].shape.faces,
                         vertices2=items[j].shape.vertices, faces2=items[j].shape.faces,
-                        refine=not args.no_refine, **cand,
+                        refine=not args.no_refine, candidates=cand,
                     ).p2p_12  # fmt: skip
                 times.append(time.perf_counter() - t0)
                 hit = p2p[items[i].t2v[pts]]
