@@ -434,7 +434,7 @@ NAMED_CONFIGS: dict[str, TrainConfig] = {
         "fmap_supervised", loss="fmap_supervised", updates=5000, lr_anneal_start=3000
     ),
     "fmap_unsupervised": _fmap(
-        "fmap_unsupervised", loss="fmap_unsupervised", updates=2500, lr_anneal_start=1500
+        "fmap_unsupervised", loss="fmap_unsupervised", updates=1200, lr_anneal_start=800
     ),
     "fmap_supervised_faust_r": _fmap(
         "fmap_supervised_faust_r",
