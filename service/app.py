@@ -1,4 +1,4 @@
-"""Application factory, lifespan, middleware and error mapping.
+"""Application factory, lifespan and middleware (error mapping: ``service.errors``).
 
 uvicorn --factory service.app:create_app      # or: lscnn serve
 """
@@ -13,47 +13,22 @@ from contextlib import asynccontextmanager
 from typing import Any
 
 from fastapi import FastAPI, HTTPException, Request
-from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse, Response
-from starlette.exceptions import HTTPException as StarletteHTTPException
-from starlette.routing import Match
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 import lscnn
-from lscnn import errors
-from lscnn.registry import ModelRegistry, UnknownModelError
+from lscnn.registry import ModelRegistry
+from service import security
+from service.errors import error_body
+from service.errors import install as install_error_handlers
 from service.metrics import UNMATCHED, Metrics
-from service.pool import ComputePool, ComputeTimeout, Overloaded, WorkerLost
+from service.pool import ComputePool
+from service.routes import router as api_router
 from service.settings import Settings, get_settings
 from service.store import ShapeStore
+from service.viewer import router as viewer_router
 
 log = logging.getLogger("lscnn.service")
-
-
-class ApiError(Exception):
-    """An error with its HTTP status and machine-readable code."""
-
-    def __init__(self, status: int, code: str, detail: str, headers: dict[str, str] | None = None):
-        super().__init__(detail)
-        self.status, self.code, self.detail, self.headers = status, code, detail, headers
-
-
-_SHAPE_ERRORS: dict[type[Exception], tuple[int, str]] = {
-    errors.TooManyVerticesError: (413, "too_many_vertices"),
-    errors.TooManyFacesError: (413, "too_many_faces"),
-    errors.TooFewVerticesError: (422, "too_few_vertices"),
-    errors.EmptyShapeError: (422, "empty_shape"),
-    errors.NonFiniteCoordinatesError: (422, "non_finite_coordinates"),
-    errors.FaceIndexError: (422, "face_index_out_of_range"),
-    errors.DegenerateShapeError: (422, "degenerate_shape"),
-    errors.EigensolverError: (422, "eigensolver_failed"),
-    errors.ShapeFormatError: (422, "bad_format"),
-    errors.OrientationError: (422, "unoriented_shape"),
-}
-
-
-def _body(code: str, detail: str) -> dict[str, str]:
-    return {"error": code, "detail": detail}
 
 
 class BodyLimit:
@@ -106,32 +81,9 @@ class BodyLimit:
 
     async def _refuse(self, send: Send, size: int) -> None:
         resp = JSONResponse(
-            _body("upload_too_large", f"expected at most {self.limit} bytes, got {size}"), 413
+            error_body("upload_too_large", f"expected at most {self.limit} bytes, got {size}"), 413
         )
         await resp({"type": "http"}, _no_receive, send)
-
-
-_HTTP_CODES = {
-    400: "bad_request",
-    404: "not_found",
-    405: "method_not_allowed",
-    408: "body_timeout",
-    413: "upload_too_large",
-}
-
-
-def _allowed_methods(app: FastAPI, scope: Scope) -> list[str]:
-    """Every method some route serves at this path (Starlette's 405 names only one route's).
-
-    Empty when the path is served by something that takes any method (a mount),
-    whose own ``Allow`` header then stands.
-    """
-    allowed = []
-    for method in ("GET", "HEAD", "POST", "PUT", "PATCH", "DELETE", "OPTIONS"):
-        probe = {**scope, "method": method}
-        if any(route.matches(probe)[0] is Match.FULL for route in app.router.routes):
-            allowed.append(method)
-    return [] if scope.get("method") in allowed else allowed
 
 
 async def _no_receive() -> Message:  # pragma: no cover - never awaited for a plain response
@@ -201,67 +153,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         )
         return response
 
-    @app.exception_handler(ApiError)
-    async def api_error(_: Request, exc: ApiError) -> JSONResponse:
-        return JSONResponse(_body(exc.code, exc.detail), exc.status, headers=exc.headers)
-
-    @app.exception_handler(errors.ShapeError)
-    async def shape_error(_: Request, exc: errors.ShapeError) -> JSONResponse:
-        status, code = next(
-            (v for k, v in _SHAPE_ERRORS.items() if isinstance(exc, k)), (422, "bad_shape")
-        )
-        return JSONResponse(_body(code, str(exc)), status)
-
-    @app.exception_handler(UnknownModelError)
-    async def unknown_model(_: Request, exc: UnknownModelError) -> JSONResponse:
-        return JSONResponse(_body("unknown_model", str(exc)), 422)
-
-    @app.exception_handler(Overloaded)
-    async def overloaded(_: Request, exc: Overloaded) -> JSONResponse:
-        st = app.dependency_overrides.get(get_settings, get_settings)()
-        return JSONResponse(
-            _body("overloaded", f"all workers busy and queue full ({exc})"),
-            503,
-            headers={"Retry-After": str(st.retry_after_s)},
-        )
-
-    @app.exception_handler(ComputeTimeout)
-    async def timeout(_: Request, exc: ComputeTimeout) -> JSONResponse:
-        return JSONResponse(_body("timeout", str(exc)), 503, headers={"Retry-After": "5"})
-
-    @app.exception_handler(WorkerLost)
-    async def worker_lost(_: Request, exc: WorkerLost) -> JSONResponse:
-        st = app.dependency_overrides.get(get_settings, get_settings)()
-        return JSONResponse(
-            _body("worker_lost", str(exc)), 503, headers={"Retry-After": str(st.retry_after_s)}
-        )
-
-    @app.exception_handler(StarletteHTTPException)  # also FastAPI's subclass
-    async def http_error(request: Request, exc: StarletteHTTPException) -> JSONResponse:
-        code = _HTTP_CODES.get(exc.status_code, "http_error")
-        headers = dict(exc.headers or {})
-        detail = str(exc.detail)
-        allowed = _allowed_methods(app, request.scope) if exc.status_code == 405 else []
-        if allowed:
-            headers["Allow"] = ", ".join(allowed)
-            detail = f"expected method {' or '.join(allowed)}, got {request.method}"
-        elif exc.status_code == 404 and detail == "Not Found":
-            detail = f"expected a path of the API (see /docs), got {request.url.path!r}"
-        return JSONResponse(_body(code, detail), exc.status_code, headers=headers)
-
-    @app.exception_handler(RequestValidationError)
-    async def invalid(_: Request, exc: RequestValidationError) -> JSONResponse:
-        parts = [
-            f"{'.'.join(str(x) for x in e.get('loc', ()))}: {e.get('msg')}" for e in exc.errors()
-        ]
-        return JSONResponse(_body("invalid_request", "; ".join(parts)), 422)
-
-    from service import security
-    from service.routes import router
+    install_error_handlers(app, lambda: app.dependency_overrides.get(get_settings, get_settings)())
 
     security.install(app, st)
-    app.include_router(router)
-    from service.viewer import router as viewer_router
-
+    app.include_router(api_router)
     app.include_router(viewer_router)
     return app

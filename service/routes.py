@@ -17,8 +17,8 @@ from lscnn.io import SUPPORTED_FORMATS, load_shape, sniff_format
 from lscnn.matching import AUTO_MODELS, choose_model
 from lscnn.registry import AUTO, Descriptor, ModelRegistry
 from lscnn.shape import Shape
-from service.app import ApiError
 from service.encoding import JSON, NPY, PLY, json_bytes, npy_bytes, ply_bytes, wants
+from service.errors import ApiError
 from service.metrics import Metrics
 from service.pool import ComputePool
 from service.schemas import (

@@ -16,8 +16,8 @@ from fastapi.responses import FileResponse, Response
 from pydantic import BaseModel, Field
 from starlette.concurrency import run_in_threadpool
 
-from service.app import ApiError
 from service.encoding import JSON, json_bytes
+from service.errors import ApiError
 from service.schemas import ErrorBody
 
 STATIC = Path(__file__).resolve().parent / "static"
