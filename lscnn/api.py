@@ -32,7 +32,6 @@ import logging
 import os
 import threading
 import time
-from collections import OrderedDict
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
@@ -45,6 +44,7 @@ from numpy.typing import NDArray
 from scipy.spatial import cKDTree
 
 from lscnn import fmap
+from lscnn.cache import LRU
 from lscnn.io import load_shape
 from lscnn.limits import compute_checked
 from lscnn.matching import METHODS, Match, choose_model, match
@@ -195,77 +195,63 @@ class Cache:
         self.max_entries = int(max_entries)
         self.spectra = SpectrumCache(max_entries, directory)
         self.compute = compute or compute_checked
-        self._lock = threading.Lock()
-        self._working: OrderedDict[str, tuple[str, WorkingCopy]] = OrderedDict()
-        self._proxies: OrderedDict[tuple[str, int], tuple[str, Proxy]] = OrderedDict()
-        self._spectral: OrderedDict[tuple[str, str], SpectralShape] = OrderedDict()
-        self._desc: OrderedDict[tuple[str, str], NDArray[np.float32]] = OrderedDict()
-
-    def _remember(self, table: OrderedDict[Any, Any], key: Any, value: Any, n: int) -> None:
-        with self._lock:
-            table[key] = value
-            table.move_to_end(key)
-            while len(table) > n:
-                table.popitem(last=False)
-
-    def _lookup(self, table: OrderedDict[Any, Any], key: Any) -> Any:
-        with self._lock:
-            hit = table.get(key)
-            if hit is not None:
-                table.move_to_end(key)
-            return hit
+        self._working: LRU[str, tuple[str, WorkingCopy]] = LRU(4 * self.max_entries)
+        self._proxies: LRU[tuple[str, int], tuple[str, Proxy]] = LRU(self.max_entries)
+        self._spectral: LRU[tuple[str, str], SpectralShape] = LRU(self.max_entries)
+        self._desc: LRU[tuple[str, str], NDArray[np.float32]] = LRU(4 * self.max_entries)
 
     def put(self, shape: Shape) -> str:
         return shape_key(shape)
 
     def snapshot(self) -> CacheSnapshot:
         """The working copies, proxies and spectra held now."""
-        with self._lock:
-            spectral = list(self._spectral.values())
-            return CacheSnapshot(
-                dict(self._working), dict(self._proxies), tuple(s.spectrum for s in spectral)
-            )
+        spectral = [v for _, v in self._spectral.items()]
+        return CacheSnapshot(
+            dict(self._working.items()),
+            dict(self._proxies.items()),
+            tuple(s.spectrum for s in spectral),
+        )
 
     def seed(self, snap: CacheSnapshot) -> None:
         """Take what another cache derived (a spectrum is only used for the shape and
         settings whose content hash it carries)."""
         for key, entry in snap.working.items():
-            self._remember(self._working, key, entry, 4 * self.max_entries)
+            self._working.put(key, entry)
         for pkey, pentry in snap.proxies.items():
-            self._remember(self._proxies, pkey, pentry, self.max_entries)
+            self._proxies.put(pkey, pentry)
         for spec in snap.spectra:
             self.spectra.put(spec)
 
     def working(self, key: str, shape: Shape) -> tuple[str, WorkingCopy]:
-        hit = self._lookup(self._working, key)
+        hit = self._working.get(key)
         if hit is None:
             wc = working_copy(shape)
             hit = (key if wc.identity else shape_key(wc.shape), wc)
-            self._remember(self._working, key, hit, 4 * self.max_entries)
+            self._working.put(key, hit)
         return hit
 
     def proxy(self, key: str, shape: Shape, n_vertices: int) -> tuple[str, Proxy]:
-        hit = self._lookup(self._proxies, (key, n_vertices))
+        hit = self._proxies.get((key, n_vertices))
         if hit is None:
             proxy = make_proxy(shape, n_vertices)
             hit = (shape_key(proxy.shape), proxy)
-            self._remember(self._proxies, (key, n_vertices), hit, self.max_entries)
+            self._proxies.put((key, n_vertices), hit)
         return hit
 
     def spectral(self, key: str, shape: Shape, settings: SpectralSettings) -> SpectralShape:
         skey = (key, repr(sorted(settings.spectrum_dict().items())))
-        hit = self._lookup(self._spectral, skey)
+        hit = self._spectral.get(skey)
         if hit is None:
             hit = SpectralShape(shape, settings, self.spectra, compute=self.compute)
             _ = hit.spectrum
-            self._remember(self._spectral, skey, hit, self.max_entries)
+            self._spectral.put(skey, hit)
         return hit
 
     def descriptors(self, key: str, model: str) -> NDArray[np.float32] | None:
-        return self._lookup(self._desc, (key, model))
+        return self._desc.get((key, model))
 
     def put_descriptors(self, key: str, model: str, desc: NDArray[np.float32]) -> None:
-        self._remember(self._desc, (key, model), desc, 4 * self.max_entries)
+        self._desc.put((key, model), desc)
 
 
 @lru_cache(maxsize=4)

@@ -1,4 +1,4 @@
-"""One cache: a memory LRU in front of an optional folder of ``<key>.npz`` files.
+"""One cache: a memory LRU (:class:`LRU`) in front of an optional folder of ``<key>.npz`` files.
 
 Used for spectra (:class:`lscnn.spectrum.SpectrumCache`) and for the service's
 uploaded shapes (:class:`service.store.ShapeStore`), so both get the same
@@ -29,10 +29,11 @@ from collections.abc import Callable, Iterable
 from pathlib import Path
 from typing import Generic, TypeVar
 
-__all__ = ["TEMP_PREFIX", "DiskBudget", "FileCache"]
+__all__ = ["LRU", "TEMP_PREFIX", "DiskBudget", "FileCache"]
 
 log = logging.getLogger(__name__)
 
+K = TypeVar("K")
 V = TypeVar("V")
 
 TEMP_PREFIX = ".tmp-"  # what lscnn.atomic.atomic_savez names its temporary files
@@ -54,6 +55,54 @@ def _entries(folder: Path) -> Iterable[tuple[float, int, Path]]:
             continue
         out.append((st.st_mtime, st.st_size, Path(item.path)))
     return out
+
+
+class LRU(Generic[K, V]):
+    """A thread-safe memory map of at most ``max_entries`` values; a ``put`` past that
+    evicts the least recently used (read or written) entry."""
+
+    def __init__(self, max_entries: int):
+        self.max_entries = int(max_entries)
+        self._items: OrderedDict[K, V] = OrderedDict()
+        self._lock = threading.Lock()
+
+    def __len__(self) -> int:
+        return len(self._items)
+
+    def __contains__(self, key: object) -> bool:
+        return key in self._items
+
+    def get(self, key: K) -> V | None:
+        """The value of ``key`` (now the most recently used), or None."""
+        with self._lock:
+            value = self._items.get(key)
+            if value is not None:
+                self._items.move_to_end(key)
+            return value
+
+    def put(self, key: K, value: V) -> None:
+        """Keep ``value`` as the most recently used entry, evicting beyond ``max_entries``."""
+        with self._lock:
+            self._items[key] = value
+            self._items.move_to_end(key)
+            while len(self._items) > self.max_entries:
+                self._items.popitem(last=False)
+
+    def pop(self, key: K) -> V | None:
+        """Remove ``key``; its value, or None."""
+        with self._lock:
+            return self._items.pop(key, None)
+
+    def items(self) -> list[tuple[K, V]]:
+        """A snapshot of the entries, least recently used first."""
+        with self._lock:
+            return list(self._items.items())
+
+    def pop_if(self, pred: Callable[[K], bool]) -> list[V]:
+        """Remove every entry whose key satisfies ``pred``; their values."""
+        with self._lock:
+            keys = [k for k in self._items if pred(k)]
+            return [self._items.pop(k) for k in keys]
 
 
 class DiskBudget:
@@ -156,8 +205,7 @@ class FileCache(Generic[V]):
         self._save, self._load = save, load
         self.what = what
         self._log = logger or log
-        self._mem: OrderedDict[str, V] = OrderedDict()
-        self._lock = threading.Lock()
+        self._mem: LRU[str, V] = LRU(self.max_entries)
         self.budget = budget or DiskBudget(None)
         if self.directory is not None:
             self.directory.mkdir(parents=True, exist_ok=True)
@@ -177,11 +225,9 @@ class FileCache(Generic[V]):
     def get(self, key: str) -> V | None:
         """The value: from memory, else from its file (then kept in memory); None if
         neither has it or the file is not a valid entry (then deleted)."""
-        with self._lock:
-            value = self._mem.get(key)
-            if value is not None:
-                self._mem.move_to_end(key)
-                return value
+        value = self._mem.get(key)
+        if value is not None:
+            return value
         path = self.path(key)
         if path is None or not path.exists():
             return None
@@ -200,11 +246,7 @@ class FileCache(Generic[V]):
 
     def remember(self, key: str, value: V) -> None:
         """Keep ``value`` in memory only."""
-        with self._lock:
-            self._mem[key] = value
-            self._mem.move_to_end(key)
-            while len(self._mem) > self.max_entries:
-                self._mem.popitem(last=False)
+        self._mem.put(key, value)
 
     def put(self, key: str, value: V) -> None:
         """Keep ``value`` in memory and write its file (if it has none), then apply the
@@ -230,8 +272,7 @@ class FileCache(Generic[V]):
 
     def delete(self, key: str) -> bool:
         """Forget ``key`` in memory and on disk; whether there was anything."""
-        with self._lock:
-            found = self._mem.pop(key, None) is not None
+        found = self._mem.pop(key) is not None
         path = self.path(key)
         if path is not None and path.exists():
             path.unlink(missing_ok=True)
@@ -240,9 +281,7 @@ class FileCache(Generic[V]):
 
     def delete_prefix(self, prefix: str) -> int:
         """Forget every key that starts with ``prefix``; return how many files went."""
-        with self._lock:
-            for key in [k for k in self._mem if k.startswith(prefix)]:
-                del self._mem[key]
+        self._mem.pop_if(lambda k: k.startswith(prefix))
         if self.directory is None:
             return 0
         removed = 0

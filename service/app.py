@@ -14,6 +14,7 @@ from typing import Any
 
 from fastapi import FastAPI, HTTPException, Request
 from fastapi.responses import JSONResponse, Response
+from fastapi_offline import FastAPIOffline
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 import lscnn
@@ -29,6 +30,8 @@ from service.store import ShapeStore
 from service.viewer import router as viewer_router
 
 log = logging.getLogger("lscnn.service")
+
+DOCS_ASSETS = "/static/docs"  # Swagger UI and ReDoc files of /docs and /redoc
 
 
 class BodyLimit:
@@ -129,7 +132,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         if blas is not None:
             blas.restore_original_limits()
 
-    app = FastAPI(
+    # /docs and /redoc with their Swagger UI and ReDoc assets served by the app itself
+    # (public, like the viewer's, under /static/), so the docs work without network
+    app = FastAPIOffline(
+        static_url=DOCS_ASSETS,
         title="lscnn",
         version=lscnn.__version__,
         summary="Learned intrinsic shape descriptors and correspondence (LSCNN, SGP 2015)",

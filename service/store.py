@@ -27,7 +27,6 @@ import hashlib
 import logging
 import threading
 import time
-from collections import OrderedDict
 from collections.abc import Callable
 from pathlib import Path
 
@@ -35,7 +34,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from lscnn.atomic import atomic_savez
-from lscnn.cache import TEMP_PREFIX, DiskBudget, FileCache
+from lscnn.cache import LRU, TEMP_PREFIX, DiskBudget, FileCache
 from lscnn.limits import compute_checked
 from lscnn.proxy import Proxy, make_proxy
 from lscnn.shape import Shape
@@ -110,10 +109,10 @@ class ShapeStore:
             what="shape file",
             logger=log,
         )
-        self._spectral: OrderedDict[tuple[str, str], SpectralShape] = OrderedDict()
-        self._desc: OrderedDict[tuple[str, str, str], NDArray[np.float32]] = OrderedDict()
-        self._proxies: OrderedDict[tuple[str, str, str], tuple[str, Proxy]] = OrderedDict()
-        self._working: OrderedDict[str, tuple[str, WorkingCopy]] = OrderedDict()
+        self._spectral: LRU[tuple[str, str], SpectralShape] = LRU(max_entries)
+        self._desc: LRU[tuple[str, str], NDArray[np.float32]] = LRU(4 * max_entries)
+        self._proxies: LRU[tuple[str, int], tuple[str, Proxy]] = LRU(max_entries)
+        self._working: LRU[str, tuple[str, WorkingCopy]] = LRU(4 * max_entries)
         self._derived: dict[str, set[str]] = {}  # shape id -> ids of shapes made from it
         # how a missing spectrum is computed (the service may set a worker-process pool)
         self.compute: Callable[[Shape, SpectralSettings, str], Spectrum] | None = None
@@ -157,15 +156,12 @@ class ShapeStore:
         found = self._shapes.delete(key)
         with self._lock:
             ids = {key, *self._derived.pop(key, set())}
-            for pk in [k for k in self._proxies if k[0] == key]:
-                ids.add(self._proxies.pop(pk)[0])
-            working = self._working.pop(key, None)
+            ids.update(p[0] for p in self._proxies.pop_if(lambda k: k[0] == key))
+            working = self._working.pop(key)
             if working is not None:
                 ids.add(working[0])
-            for sk in [k for k in self._spectral if k[0] in ids]:
-                del self._spectral[sk]
-            for dk in [k for k in self._desc if k[0] in ids]:
-                del self._desc[dk]
+            self._spectral.pop_if(lambda k: k[0] in ids)
+            self._desc.pop_if(lambda k: k[0] in ids)
         for derived in ids:
             found = self.spectra.delete_scope(derived) > 0 or found
         return found
@@ -185,10 +181,9 @@ class ShapeStore:
     def spectral(self, key: str, shape: Shape, settings: SpectralSettings) -> SpectralShape:
         """The precompute-once object of a stored shape (computed at most once)."""
         skey = (key, repr(sorted(settings.spectrum_dict().items())))
+        hit = self._spectral.get(skey)
         with self._lock:
-            hit = self._spectral.get(skey)
             if hit is not None:
-                self._spectral.move_to_end(skey)
                 self.hits += 1
                 return hit
             lock = self._key_locks.setdefault(skey, threading.Lock())
@@ -209,9 +204,7 @@ class ShapeStore:
                     self._key_locks.pop(skey, None)
             with self._lock:
                 self.misses += 1
-                self._spectral[skey] = sshape
-                while len(self._spectral) > self.max_entries:
-                    self._spectral.popitem(last=False)
+            self._spectral.put(skey, sshape)
         return sshape
 
     def working(self, key: str, shape: Shape) -> tuple[str, WorkingCopy]:
@@ -219,11 +212,10 @@ class ShapeStore:
         shape's id when unchanged); built once, kept in a memory LRU of
         ``4 * max_entries``."""
         wkey = (key, "working")
+        hit = self._working.get(key)
+        if hit is not None:
+            return hit
         with self._lock:
-            hit = self._working.get(key)
-            if hit is not None:
-                self._working.move_to_end(key)
-                return hit
             lock = self._key_locks.setdefault(wkey, threading.Lock())
         with lock:
             with self._lock:
@@ -235,35 +227,25 @@ class ShapeStore:
             with self._lock:
                 if entry[0] != key:
                     self._derived.setdefault(key, set()).add(entry[0])
-                self._working[key] = entry
-                while len(self._working) > 4 * self.max_entries:
-                    self._working.popitem(last=False)
+                self._working.put(key, entry)
                 self._key_locks.pop(wkey, None)
         return entry
 
     def proxy(self, key: str, shape: Shape, n_vertices: int) -> tuple[str, Proxy]:
         """The simplified proxy of a big stored shape and the proxy's own id (memory LRU)."""
-        pkey = (key, str(n_vertices), "proxy")
-        with self._lock:
-            hit = self._proxies.get(pkey)
-            if hit is not None:
-                self._proxies.move_to_end(pkey)
-                return hit
+        pkey = (key, n_vertices)
+        hit = self._proxies.get(pkey)
+        if hit is not None:
+            return hit
         proxy = make_proxy(shape, n_vertices)
         entry = (shape_id(proxy.shape), proxy)
         with self._lock:
             self._derived.setdefault(key, set()).add(entry[0])
-            self._proxies[pkey] = entry
-            while len(self._proxies) > self.max_entries:
-                self._proxies.popitem(last=False)
+        self._proxies.put(pkey, entry)
         return entry
 
     def descriptors(self, key: str, model: str) -> NDArray[np.float32] | None:
-        with self._lock:
-            return self._desc.get((key, model, ""))
+        return self._desc.get((key, model))
 
     def put_descriptors(self, key: str, model: str, desc: NDArray[np.float32]) -> None:
-        with self._lock:
-            self._desc[(key, model, "")] = desc
-            while len(self._desc) > 4 * self.max_entries:
-                self._desc.popitem(last=False)
+        self._desc.put((key, model), desc)

@@ -74,6 +74,21 @@ def test_describe_bad_input_exits_2_with_message(tmp_path, capsys):
     assert main(["describe", str(tmp_path / "missing.off"), "-o", str(tmp_path / "x.npy")]) == 2
 
 
+def test_cotangent_operator_on_a_point_cloud_exits_2_without_a_traceback(tmp_path):
+    cloud = tmp_path / "cloud.xyz"
+    np.savetxt(cloud, np.random.default_rng(0).normal(size=(200, 3)))
+    argv = ["describe", str(cloud), "--method", "hks", "--k", "40", "--operator", "cotangent"]
+    proc = subprocess.run(
+        [sys.executable, "-m", "lscnn.cli", *argv, "-o", str(tmp_path / "x.npy")],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert proc.returncode == 2, proc.stderr
+    assert "Traceback" not in proc.stderr
+    assert "expected a triangle mesh for the cotangent operator, got a point cloud" in proc.stderr
+
+
 def test_console_script_runs_as_module(mesh_file, tmp_path):
     path, shape = mesh_file
     out = tmp_path / "hks.npy"

@@ -378,3 +378,20 @@ def test_a_model_with_orientation_channels_serves_point_clouds_triangulated(tmp_
         # the side-blind descriptors serve it too
         r = client.post("/descriptors", files=_files(cloud, "c.xyz"), data={"model": "hks"})
         assert r.status_code == 200, r.text
+
+
+def test_docs_pages_load_their_assets_from_the_app_itself(settings):
+    """/docs and /redoc work offline: every script, style sheet and icon they name is a
+    path of this app, and each is served."""
+    import re
+
+    with TestClient(create_app(settings)) as c:
+        for page in ("/docs", "/redoc"):
+            r = c.get(page)
+            assert r.status_code == 200
+            urls = re.findall(r'(?:src|href)="([^"]+)"', r.text)
+            assert urls and all(u.startswith("/static/docs/") for u in urls), urls
+            assert "cdn" not in r.text.lower() and "fonts.googleapis" not in r.text
+            for u in urls:
+                asset = c.get(u)
+                assert asset.status_code == 200 and len(asset.content) > 1000, u
