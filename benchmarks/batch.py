@@ -36,8 +36,10 @@ import time
 from pathlib import Path
 from typing import Any
 
+from training.data import DATA_DIR
+
 ROOT = Path(__file__).resolve().parents[1]
-DATA = Path(os.environ.get("LSCNN_DATA", ROOT.parent / "shared" / "data"))
+DATA = DATA_DIR  # $LSCNN_DATA
 ENGINES: dict[str, list[str]] = {
     "jobs1": ["--jobs", "1"],
     "jobs2": ["--jobs", "2"],

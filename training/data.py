@@ -14,6 +14,15 @@ for two shapes X, Y the positive pairs are ``(X.t2v[t], Y.t2v[t])``.
 Preprocessing (operator, eigenbasis, geometry vectors) runs once per shape and
 lands in a :class:`lscnn.spectrum.SpectrumCache` directory, keyed by the
 content hash of the mesh and the spectral settings.
+
+Two environment variables, read here only, set the defaults of the training and
+evaluation tools (their ``--cache`` flags and ``data_dir`` arguments override them):
+
+* ``LSCNN_DATA``: the folder holding ``FAUST/``, ``FAUST_r/`` and ``SCAPE_r/``
+  (default ``../shared/data`` next to the checkout).
+* ``LSCNN_TRAINING_CACHE``: the preprocessed spectra of those collections (default
+  ``.cache/spectra`` in the checkout; ``LSCNN_CACHE`` is read when it is unset). This
+  is not the service's ``LSCNN_CACHE_DIR``, which holds uploaded shapes.
 """
 
 from __future__ import annotations
@@ -45,8 +54,12 @@ from lscnn.spectrum import (
 log = logging.getLogger(__name__)
 
 ROOT = Path(__file__).resolve().parents[1]
-DATA_DIR = Path(os.environ.get("LSCNN_DATA", ROOT.parent / "shared" / "data"))
-CACHE_DIR = Path(os.environ.get("LSCNN_CACHE", ROOT / ".cache" / "spectra"))
+DATA_DIR = Path(os.environ.get("LSCNN_DATA") or ROOT.parent / "shared" / "data")
+CACHE_DIR = Path(
+    os.environ.get("LSCNN_TRAINING_CACHE")
+    or os.environ.get("LSCNN_CACHE")  # the variable's earlier name
+    or ROOT / ".cache" / "spectra"
+)
 
 COLLECTIONS = ("faust", "faust_r", "scape_r")
 
