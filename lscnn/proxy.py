@@ -1,12 +1,12 @@
 """Big shapes: compute on a simplified proxy, carry the values back to every vertex.
 
 The eigenbasis of a 200K-vertex scan costs minutes and gigabytes, but the
-first few hundred Laplace–Beltrami eigenfunctions are smooth: a proxy of
-about 20K vertices resolves them well enough that learned descriptors lose
-nothing measurable (see :data:`PROXY_VERTICES`). :func:`make_proxy`
-simplifies the shape and records, for every original vertex, a few proxy
-vertices and interpolation weights; :meth:`Proxy.transfer` carries any
-per-vertex array back.
+first few hundred Laplace–Beltrami eigenfunctions are smooth, so a proxy of
+tens of thousands of vertices resolves them (what it costs in accuracy:
+``benchmarks/big_mesh.py`` and its results). :func:`make_proxy` simplifies
+the shape and records, for every original vertex, a few proxy vertices and
+interpolation weights; :meth:`Proxy.transfer` carries any per-vertex array
+back.
 
 * Meshes: quadric edge-collapse decimation (``fast-simplification``). Every
   original vertex knows the proxy vertex it was collapsed into; it is
@@ -39,10 +39,9 @@ __all__ = ["PROXY_VERTICES", "Proxy", "make_proxy"]
 log = logging.getLogger(__name__)
 
 PROXY_VERTICES = 20_000
-"""Default proxy size (vertices). Measured on FAUST tr_reg_080 subdivided to 198K
-vertices (``benchmarks/big_mesh.py``): LSCNN2 correspondence accuracy at r = 0.05 of
-0.267 / 0.337 / 0.405 / 0.449 / 0.470 with proxies of 5K / 7K / 10K / 15K / 20K
-vertices, against 0.469 at the original resolution; K = 300 needs the detail."""
+"""Default proxy size (vertices): well above the K = 300 eigenfunctions' resolution, and
+small enough for a spectrum in seconds; smaller proxies cost accuracy fast
+(``benchmarks/big_mesh.py``)."""
 
 _NEIGHBOURS = 8  # candidate proxy vertices per original vertex
 

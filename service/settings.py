@@ -50,10 +50,8 @@ class Settings(BaseSettings):
     )
     adaptive_blas: bool = Field(
         False,
-        description="instead, share the cores' BLAS threads among the jobs in flight (all "
-        "for a lone job); slower than the default now that a lone spectrum's eigensolver "
-        "slices use a worker process (cold /descriptors p50 0.91 s against 0.65 s, "
-        "benchmarks/results)",
+        description="instead of blas_threads, share the cores' BLAS threads among the jobs "
+        "in flight (all of them for a lone job)",
     )
     retry_after_s: int = Field(2, ge=1, description="Retry-After on 503")
     spectrum_processes: int = Field(
