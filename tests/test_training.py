@@ -75,52 +75,37 @@ def test_lscnn2_initial_windows_are_lscnn1_gaussian():
     assert torch.abs(g2 - g1).max() < 0.02
 
 
-def test_lscnn2_multiscale_initial_windows_are_log_spaced_gaussians():
-    cfg = named_config("fast", model="lscnn2", window_sigma=200.0, window_sigma_max=1600.0)
-    ev = torch.linspace(0, 4400, 300)
-    g = build_model(cfg).windows(ev).detach()
-    sigmas = np.geomspace(200.0, 1600.0, cfg.p)
-    assert sigmas[0] == 200.0 and sigmas[-1] == pytest.approx(1600.0)
-    want = torch.exp(-(ev[None, :] ** 2) / (2.0 * torch.tensor(sigmas)[:, None] ** 2))
-    assert torch.abs(g - want.float()).max() < 0.02
-    # one σ per channel: the channels differ, each one fits its own scale only
-    assert torch.abs(g[0] - g[-1]).max() > 0.5
+SHIPPED = sorted((Path(__file__).resolve().parents[1] / "models" / "checkpoints").glob("*.pt"))
+
+
+@pytest.mark.parametrize("checkpoint", SHIPPED, ids=[p.stem for p in SHIPPED])
+def test_every_shipped_checkpoint_loads_into_its_config_and_model(checkpoint):
+    """Shipped checkpoints store fields since removed (at their default values): the
+    config still loads, its name is a named config, and the weights fit the model."""
+    ck = torch.load(checkpoint, map_location="cpu", weights_only=False)
+    cfg = TrainConfig.from_dict(ck["config"])
+    assert cfg.name in NAMED_CONFIGS
+    build_model(cfg).load_state_dict(ck["state_dict"], strict=True)
+
+
+def test_a_removed_field_with_another_value_is_refused():
+    d = named_config("fast").to_dict()
+    assert TrainConfig.from_dict({**d, "pointwise": False, "mirror_weight": 0.0}) == named_config(
+        "fast"
+    )
+    with pytest.raises(ValueError, match="window_sigma_max"):
+        TrainConfig.from_dict({**d, "window_sigma_max": 1600.0})
 
 
 def test_lscnn2_single_sigma_init_is_the_one_window_fit_tiled():
-    """Bit for bit: runs made before ``window_sigma_max`` existed start from these weights."""
+    """Bit for bit the initial windows of the shipped LSCNN2 runs: one least-squares fit
+    of the Gaussian, the same in every channel."""
     cfg = named_config("fast", model="lscnn2")
     grid = np.linspace(*cfg.spectral.bspline_interval, 2000)
     beta = bspline_basis(grid, cfg.window_m, cfg.spectral.bspline_interval)
     coef = np.linalg.lstsq(beta, np.exp(-(grid**2) / (2 * cfg.window_sigma**2)), rcond=None)[0]
     want = torch.tensor(np.tile(coef, (cfg.p, 1)), dtype=torch.float32)
     assert torch.equal(build_model(cfg).window_coef.data, want)
-
-
-@pytest.mark.parametrize(("model", "sigma_max"), [("lscnn1", 1600.0), ("lscnn2", 0.0)])
-def test_window_sigma_max_is_validated(model, sigma_max):
-    with pytest.raises(ValueError, match="window_sigma_max"):
-        build_model(named_config("fast", model=model, window_sigma_max=sigma_max))
-
-
-def test_pointwise_path_feeds_the_vertex_features_to_the_filter_bank():
-    cfg = named_config("tiny", model="lscnn2", pointwise=True, spectral=SpectralSettings(k=20))
-    m = build_model(cfg)
-    rng = np.random.default_rng(0)
-    n = 50
-    evecs = torch.tensor(rng.normal(size=(n, 20)), dtype=torch.float32)
-    evals = torch.linspace(0, 400, 20)
-    mass = torch.full((n,), 1.0 / n)
-    geovec = torch.tensor(rng.normal(size=(n, cfg.m)), dtype=torch.float32)
-    points = torch.tensor([3, 7, 11])
-    with torch.no_grad():
-        m.filters.weight[:, : cfg.p * cfg.k_out] = 0.0  # keep the pointwise columns only
-        out = m(geovec, evecs, evals, mass, points)
-        h = torch.relu(m.fc(m.standardise(geovec)))[points]
-        want = h @ m.filters.weight[:, cfg.p * cfg.k_out :].T
-    torch.testing.assert_close(out, want)
-    with pytest.raises(ValueError, match="pointwise"):
-        build_model(named_config("tiny", model="nn1", pointwise=True))
 
 
 def test_named_configs_roundtrip():
@@ -252,9 +237,7 @@ def test_cli_overrides_are_typed_and_checked():
     assert got == {"k_out": 64, "n_pairs": None, "mu": 0.95, "name": "fast_mu0.95"}
     cfg = named_config("fast", **got)
     assert (cfg.k_out, cfg.n_pairs, cfg.mu, cfg.name) == (64, None, 0.95, "fast_mu0.95")
-    assert parse_overrides(["pointwise=true"]) == {"pointwise": True}
-    assert parse_overrides(["pointwise=False"]) == {"pointwise": False}
-    for bad in ("k_out", "nope=1", "spectral=x", "k_out=abc", "pointwise=1"):
+    for bad in ("k_out", "nope=1", "spectral=x", "k_out=abc"):
         with pytest.raises(ValueError):
             parse_overrides([bad])
     with pytest.raises(SystemExit):  # the CLI reports it as a usage error
@@ -291,52 +274,6 @@ def test_results_table_names_each_rows_config():
     assert "| - | faust | hks | K = 100 | 0.400 |" in lines[2]
     assert "| faust_faust_r | faust | lscnn2 | fast_mu0.98_6k | 0.400 |" in lines[3]
     assert lines[3].rstrip().endswith("| 0.600 |")  # mirror allowed = acc + flips
-
-
-def _mirrored_items(n: int, k: int) -> list[Item]:
-    """Deformed copies of a mirror-symmetric mesh, with its reflection as ``t2v_sym``."""
-    from test_fmap import mirror_symmetric, reflection_permutation
-
-    base = mirror_symmetric(3)
-    return _deformed_items(base, n, k, 200, "faust_r", reflection_permutation(base))
-
-
-def test_mirror_negatives_push_mirrored_points_apart(tmp_path):
-    from training.train import Tensors, lateral_points
-
-    cfg = named_config(
-        "tiny", model="nn1", spectral=SpectralSettings(k=40), updates=200, val_every=200, mu=0.5
-    )
-    items = _mirrored_items(4, 40)
-    data = (items[:3], items[3:] + items[:1])
-    with pytest.raises(ValueError, match="mirror negatives need a mirrored ground truth"):
-        plain = _synthetic_items(3, 40)
-        train(replace(cfg, mirror_weight=1.0), tmp_path / "x", items=(plain, plain), progress=False)
-
-    def right_side(run: str, weight: float) -> float:
-        """Share of lateral points closer in descriptor space to their match than to its mirror."""
-        summary = train(
-            replace(cfg, mirror_weight=weight), tmp_path / run, items=data, progress=False
-        )
-        assert ("mirror" in summary["history"][-1]) == (weight > 0)
-        model = build_model(replace(cfg, mirror_weight=weight))
-        model.load_state_dict(torch.load(tmp_path / run / "last.pt")["state_dict"])
-        model.eval()
-        with torch.no_grad():
-            f = [model(*Tensors.of(it).args()).numpy() for it in items[:3]]
-        lat = lateral_points(items[0], cfg.mirror_min_dist)
-        assert 0 < len(lat) < items[0].n_vertices  # points near the plane are left out
-        sigma = items[0].t2v_sym
-        assert sigma is not None
-        hits = []
-        for a, b in [(0, 1), (1, 2), (0, 2)]:
-            same = np.linalg.norm(f[a][lat] - f[b][lat], axis=1)
-            mirrored = np.linalg.norm(f[a][lat] - f[b][sigma[lat]], axis=1)
-            hits.append(np.mean(same < mirrored))
-        return float(np.mean(hits))
-
-    plain, mirror = right_side("plain", 0.0), right_side("mirror", 5.0)
-    assert mirror > plain + 0.01, (plain, mirror)  # measured: 0.887 -> 0.907
 
 
 def test_init_from_starts_from_the_checkpoints_weights(tmp_path):

@@ -178,37 +178,24 @@ class LSCNN(_Base):
 
     ``learn_windows=False`` is LSCNN1: every channel uses the fixed Gaussian
     window ``exp(-λ² / 2σ²)``. ``learn_windows=True`` is LSCNN2: channel p uses
-    ``γ_p(λ) = Σ_m b_pm β_m(λ)`` (eq. 21), initialised to that Gaussian (or, with
-    ``window_sigma_max``, to Gaussians of log-spaced σ, one per channel).
+    ``γ_p(λ) = Σ_m b_pm β_m(λ)`` (eq. 21), every channel initialised to the
+    least-squares fit of that Gaussian.
     """
 
     def __init__(self, cfg: TrainConfig, learn_windows: bool):
         super().__init__(cfg)
         self.learn_windows = learn_windows
         self.fc = nn.Linear(cfg.n_inputs, cfg.p)
-        self.filters = nn.Linear(cfg.p * (cfg.k_out + int(cfg.pointwise)), cfg.q, bias=False)
+        self.filters = nn.Linear(cfg.p * cfg.k_out, cfg.q, bias=False)
         self.basis = BSplineBasis(cfg.window_m, cfg.spectral.bspline_interval)
-        if cfg.window_sigma_max is not None and not (learn_windows and cfg.window_sigma_max > 0):
-            raise ValueError(
-                "expected window_sigma_max > 0 on lscnn2 (learned windows) or None, got "
-                f"{cfg.window_sigma_max!r} on {cfg.model}"
-            )
         if learn_windows:
             grid = np.linspace(*cfg.spectral.bspline_interval, 2000)
             beta = bspline_basis(grid, cfg.window_m, cfg.spectral.bspline_interval)
-            sigmas = np.full(cfg.p, cfg.window_sigma)
-            if cfg.window_sigma_max is not None:
-                sigmas = np.geomspace(cfg.window_sigma, cfg.window_sigma_max, cfg.p)
-            # one least-squares fit per channel: with a single σ the initial
-            # weights are bit for bit those of the runs made before window_sigma_max
-            coef = np.stack(
-                [
-                    np.linalg.lstsq(beta, np.exp(-(grid**2) / (2 * s**2)), rcond=None)[0]
-                    for s in sigmas
-                ]
+            gauss = np.exp(-(grid**2) / (2 * cfg.window_sigma**2))
+            coef = np.linalg.lstsq(beta, gauss, rcond=None)[0]
+            self.window_coef = nn.Parameter(
+                torch.tensor(np.tile(coef, (cfg.p, 1)), dtype=torch.float32)
             )
-            init = torch.tensor(coef, dtype=torch.float32)
-            self.window_coef = nn.Parameter(init)
         else:
             self.register_buffer("window_coef", torch.zeros(cfg.p, cfg.window_m))
 
@@ -229,16 +216,11 @@ class LSCNN(_Base):
     ) -> Tensor:
         h = torch.relu(self.fc(self.standardise(geovec)))  # all N: the WFT integrates over X
         s = wft_torch(h, evecs, mass, self.windows(evals), self.cfg.k_out, points)
-        feats = s.reshape(s.shape[0], -1)
-        if self.cfg.pointwise:
-            feats = torch.cat([feats, h if points is None else h[points]], dim=1)
-        return self.filters(feats)
+        return self.filters(s.reshape(s.shape[0], -1))
 
 
 def build_model(cfg: TrainConfig) -> nn.Module:
     """The model named by ``cfg.model``."""
-    if cfg.pointwise and cfg.model not in ("lscnn1", "lscnn2"):
-        raise ValueError(f"expected pointwise=False on {cfg.model} (no WFT), got True")
     if cfg.model == "osd":
         return OSD(cfg)
     if cfg.model == "nn1":

@@ -13,8 +13,7 @@ that would have been trained with the new config from the start.
 Each update samples two training shapes; the positives are their
 corresponding points (a random subset of ``n_pairs`` of them, or all), the
 negatives pair the same points of the first shape with a random permutation of
-the second shape's vertices (``mirror_weight`` > 0 adds mirror negatives, not
-in the paper: see :class:`TrainConfig`). Validation on FAUST subject 8 every
+the second shape's vertices. Validation on FAUST subject 8 every
 ``val_every`` updates selects the best checkpoint (``best.pt``); ``last.pt``
 allows resuming. Both embed the full :class:`TrainConfig`.
 """
@@ -79,40 +78,6 @@ def siamese_loss(
     pos = ((f - f_pos) ** 2).sum(dim=1).mean()
     neg = torch.relu(margin - ((f - f_neg) ** 2).sum(dim=1)).mean()
     return (1.0 - mu) * pos + mu * neg, pos, neg
-
-
-def mirror_loss(
-    f: torch.Tensor, f_true: torch.Tensor, f_mirror: torch.Tensor, margin: float
-) -> torch.Tensor:
-    """Not in the paper: ``mean max(0, M + ||f - f⁺||² - ||f - f^σ||²)``.
-
-    A triplet hinge asking each point to be closer, by the margin, to its
-    match than to its match's mirror image (``f^σ``). (A plain contrastive
-    hinge on the mirror pairs, ``max(0, M - ||f - f^σ||²)``, can be met by
-    scaling the descriptors up; on the synthetic test shapes it did not
-    tell the sides apart any better than the paper's loss alone.)
-    """
-    d_true = ((f - f_true) ** 2).sum(dim=1)
-    d_mirror = ((f - f_mirror) ** 2).sum(dim=1)
-    return torch.relu(margin + d_true - d_mirror).mean()
-
-
-def lateral_points(item: Item, min_dist: float) -> np.ndarray:
-    """Template points farther than ``min_dist`` (Euclidean, unit area) from their mirror.
-
-    Returns
-    -------
-    k : (L,) int
-        Indices into ``item.t2v`` / ``item.t2v_sym``.
-    """
-    if item.t2v_sym is None:
-        raise ValueError(
-            f"mirror negatives need a mirrored ground truth; {item.ref.collection}/"
-            f"{item.ref.name} has none"
-        )
-    v = item.scaled_vertices
-    d = np.linalg.norm(v[item.t2v] - v[item.t2v_sym], axis=1)
-    return np.flatnonzero(d > min_dist)
 
 
 def input_stats(items: list[Item]) -> tuple[np.ndarray, np.ndarray]:
@@ -255,11 +220,6 @@ def train(
             time.perf_counter() - t1,
         )
     tensors = [Tensors.of(it) for it in train_items]
-    lateral = (
-        [lateral_points(it, cfg.mirror_min_dist) for it in train_items]
-        if cfg.mirror_weight > 0
-        else []
-    )
 
     model = build_model(cfg)
     mean, std = input_stats(train_items)
@@ -279,8 +239,6 @@ def train(
             "k_out",
             "window_m",
             "window_sigma",
-            "window_sigma_max",
-            "pointwise",
         )
         if any(getattr(init_cfg, f) != getattr(cfg, f) for f in arch):
             raise ValueError(
@@ -339,7 +297,6 @@ def train(
     t_start = time.perf_counter() - elapsed
     model.train()
     running: list[float] = []
-    mirror_l = float("nan")
     while step < cfg.updates:
         i, j = rng.choice(len(train_items), size=2, replace=False)
         a, b = train_items[i], train_items[j]
@@ -352,21 +309,9 @@ def train(
             if n <= b.n_vertices
             else rng.integers(0, b.n_vertices, n)
         )
-        if cfg.mirror_weight > 0:
-            assert a.t2v_sym is not None and b.t2v_sym is not None  # lateral_points checked
-            lat = lateral[i]
-            km = rng.choice(lat, size=min(n, len(lat)), replace=False)
-            ma, mb = a.t2v[km], np.concatenate([b.t2v[km], b.t2v_sym[km]])
-        else:
-            ma = mb = np.zeros(0, dtype=np.int64)
-        fa = model(*tensors[i].args(), torch.from_numpy(np.concatenate([pa, ma])))
-        fb = model(*tensors[j].args(), torch.from_numpy(np.concatenate([pb, neg, mb])))
+        fa = model(*tensors[i].args(), torch.from_numpy(pa.astype(np.int64)))
+        fb = model(*tensors[j].args(), torch.from_numpy(np.concatenate([pb, neg]).astype(np.int64)))
         loss, pos, negl = siamese_loss(fa[:n], fb[:n], fb[n : 2 * n], cfg.mu, cfg.margin)
-        if len(ma):
-            m = len(ma)
-            mirror = mirror_loss(fa[n:], fb[2 * n : 2 * n + m], fb[2 * n + m :], cfg.margin)
-            loss = loss + cfg.mu * cfg.mirror_weight * mirror
-            mirror_l = float(mirror.detach())
         opt.zero_grad()
         loss.backward()
         for group in opt.param_groups:
@@ -385,7 +330,6 @@ def train(
                 "loss": float(np.mean(running[-cfg.val_every :])),
                 "pos": float(pos.detach()),
                 "neg": float(negl.detach()),
-                **({"mirror": mirror_l} if cfg.mirror_weight > 0 else {}),
                 "elapsed_s": elapsed,
                 **metrics,
             }
@@ -422,10 +366,6 @@ def parse_overrides(specs: list[str]) -> dict[str, Any]:
         kind = str(types[key])
         if raw.lower() == "none" and "None" in kind:
             out[key] = None
-        elif kind == "bool":
-            if raw.lower() not in ("true", "false"):
-                raise ValueError(f"expected {key}=true or {key}=false, got {spec!r}")
-            out[key] = raw.lower() == "true"
         elif kind.startswith("int"):
             out[key] = int(raw)
         elif kind.startswith("float"):
