@@ -50,6 +50,7 @@ import struct
 import urllib.parse
 import warnings
 from collections.abc import Callable, Iterable, Mapping
+from functools import partial
 from pathlib import Path
 from typing import Any
 
@@ -459,8 +460,12 @@ _OFF_HEAD = re.compile(rb"\s*(\S+)[ \t\r\f\v]*([^\n]*)")
 _NEXT_LINE = re.compile(rb"\s*([^\n]*)")
 
 
-def _parse_off(data: bytes, max_vertices: int | None, max_faces: int | None) -> _Parsed:
-    """Counts from the header checked first; then every number read by numpy at once."""
+def _off_header(
+    data: bytes, max_vertices: int | None, max_faces: int | None
+) -> tuple[bytes, int, int, int]:
+    """Parse and check an OFF header: the text after the counts (comments removed; its
+    line ``i`` is line ``count_line + i`` of the file), ``count_line``, and the declared
+    vertex and face counts (checked against the limits)."""
     raw = data[3:] if data.startswith(b"\xef\xbb\xbf") else data
     text = _strip_comments(raw)
     head = _OFF_HEAD.match(text)
@@ -493,7 +498,12 @@ def _parse_off(data: bytes, max_vertices: int | None, max_faces: int | None) -> 
         raise ShapeFormatError(f"OFF line {count_line}: negative counts {n_vertices} {n_faces}")
     _check_max(n_vertices, max_vertices, "the OFF header")
     _check_faces(n_faces, max_faces, "the OFF header")
-    body = text[pos:]  # line i of body is line count_line + i of the file
+    return text[pos:], count_line, n_vertices, n_faces
+
+
+def _parse_off(data: bytes, max_vertices: int | None, max_faces: int | None) -> _Parsed:
+    """Counts from the header checked first; then every number read by numpy at once."""
+    body, count_line, n_vertices, n_faces = _off_header(data, max_vertices, max_faces)
     declared = f"OFF header declares {n_vertices} vertices and {n_faces} faces"
     n_lines = body.count(b"\n") + 1
     if n_vertices + n_faces > n_lines:
@@ -523,17 +533,18 @@ def _parse_off(data: bytes, max_vertices: int | None, max_faces: int | None) -> 
         raise ShapeFormatError(f"OFF line {lineno}: expected 3 vertex coordinates, got {content!r}")
     v_end = int(ends[rows[n_vertices - 1]])
     f_end = int(ends[rows[n_vertices + n_faces - 1]]) if n_faces else v_end
+    # a bad token somewhere: the line-by-line reader names it (on the declared lines only)
+    slow = partial(_off_data_lines, body[:f_end], count_line, n_vertices, n_faces)
     values = _numbers(body[:v_end], np.float64)
     if values is None or values.size != int(vc.sum()):
-        # a bad token somewhere: the line-by-line reader names it (on the declared lines only)
-        return _parse_off_slow(text[:pos] + body[:f_end], max_vertices)
+        return slow()
     vertices = _first_columns(values, vc, 3)
     if n_faces == 0:
         return vertices, None
     fc = per_line[rows[n_vertices : n_vertices + n_faces]]
     fvalues = _numbers(body[v_end:f_end], np.float64)
     if fvalues is None or fvalues.size != int(fc.sum()):
-        return _parse_off_slow(text[:pos] + body[:f_end], max_vertices)
+        return slow()
     first = np.cumsum(fc) - fc
     sizes = fvalues[first]
     bad = np.flatnonzero((sizes != np.round(sizes)) | (sizes < 3) | (sizes > fc - 1))
@@ -546,56 +557,20 @@ def _parse_off(data: bytes, max_vertices: int | None, max_faces: int | None) -> 
     _check_faces(int((n - 2).sum()), max_faces, "the OFF file (polygons split into triangles)")
     tri = _fan_ragged(fvalues, first + 1, n, cast=False)
     if not np.all(tri == np.round(tri)) or np.abs(tri).max() > 2.0**62:
-        return _parse_off_slow(text[:pos] + body[:f_end], max_vertices)
+        return slow()
     return vertices, tri.astype(np.int64)
 
 
-def _parse_off_slow(data: bytes, max_vertices: int | None) -> _Parsed:
-    """The line-by-line OFF reader: only to name the first bad line (bounded input)."""
-    text = _decode_text(data)
-    lines: list[tuple[int, str]] = []
-    for lineno, raw in enumerate(text.splitlines(), start=1):
-        content = raw.split("#", 1)[0].strip()
-        if content:
-            lines.append((lineno, content))
-    if not lines:
-        raise EmptyShapeError("expected an OFF file, got no content")
-
-    header = lines[0][1].split()
-    keyword = header[0]
-    if not _OFF_KEYWORD.fullmatch(keyword.encode()):
-        raise ShapeFormatError(
-            f"OFF line {lines[0][0]}: expected OFF, COFF or NOFF, got {keyword!r}"
-        )
-    pos = 1
-    counts = header[1:]
-    if counts and counts[0].upper() == "BINARY":
-        raise ShapeFormatError("binary OFF files are not supported; use ASCII OFF")
-    if not counts:
-        if len(lines) < 2:
-            raise ShapeFormatError("OFF file ends before its vertex and face counts")
-        counts = lines[1][1].split()
-        pos = 2
-    count_line = lines[pos - 1][0]
-    try:
-        n_vertices, n_faces = int(counts[0]), int(counts[1])
-    except (ValueError, IndexError):
-        raise ShapeFormatError(
-            f"OFF line {count_line}: expected vertex and face counts, got {' '.join(counts)!r}"
-        ) from None
-    if n_vertices < 0 or n_faces < 0:
-        raise ShapeFormatError(f"OFF line {count_line}: negative counts {n_vertices} {n_faces}")
-    _check_max(n_vertices, max_vertices, "the OFF header")
-    available = len(lines) - pos
-    if n_vertices + n_faces > available:
-        raise ShapeFormatError(
-            f"OFF header declares {n_vertices} vertices and {n_faces} faces, but the file has "
-            f"only {available} data lines ({len(data)} bytes)"
-        )
-    if n_vertices == 0:
-        raise EmptyShapeError("expected at least one vertex, the OFF header declares 0")
-
-    vertex_lines = lines[pos : pos + n_vertices]
+def _off_data_lines(body: bytes, count_line: int, n_vertices: int, n_faces: int) -> _Parsed:
+    """The line-by-line reader of the data lines after a checked OFF header (``body``
+    and ``count_line`` as :func:`_off_header` gives them; the declared lines are known
+    to be there): only to name the first bad line."""
+    lines = [
+        (count_line + i, content)
+        for i, raw in enumerate(_decode_text(body).split("\n"))
+        if (content := raw.strip())
+    ]
+    vertex_lines = lines[:n_vertices]
     rows: list[list[str]] = []
     for lineno, content in vertex_lines:
         tokens = content.split()
@@ -605,11 +580,9 @@ def _parse_off_slow(data: bytes, max_vertices: int | None) -> _Parsed:
             )
         rows.append(tokens[:3])
     vertices = _floats_or_error(rows, [ln for ln, _ in vertex_lines], "OFF")
-
     if n_faces == 0:
         return vertices, None
-    face_lines = lines[pos + n_vertices : pos + n_vertices + n_faces]
-    return vertices, _off_faces(face_lines)
+    return vertices, _off_faces(lines[n_vertices : n_vertices + n_faces])
 
 
 def _off_faces(face_lines: list[tuple[int, str]]) -> _Faces:

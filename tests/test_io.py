@@ -1064,7 +1064,7 @@ def test_face_limit_counts_triangles_after_polygons_are_split() -> None:
 def test_vectorised_readers_match_the_line_by_line_ones() -> None:
     """The numpy readers give exactly what the line-by-line ones gave (which stay for
     error messages and OBJ line continuations)."""
-    from lscnn.io import _parse_obj_slow, _parse_off_slow
+    from lscnn.io import _off_data_lines, _off_header, _parse_obj_slow
 
     rng = np.random.default_rng(5)
     v = rng.normal(size=(500, 3))
@@ -1079,7 +1079,7 @@ def test_vectorised_readers_match_the_line_by_line_ones() -> None:
         + b"".join(b"4 %d %d %d %d 0.5 0.5 0.5\n" % tuple(r) for r in quads)
     )
     fast = load_shape(off, "off")
-    slow_v, slow_f = _parse_off_slow(off, None)
+    slow_v, slow_f = _off_data_lines(*_off_header(off, None, None))
     np.testing.assert_array_equal(fast.vertices, slow_v)
     np.testing.assert_array_equal(fast.faces, slow_f)
     obj = (
