@@ -102,7 +102,11 @@ def metadata(
 ) -> dict[str, str]:
     """The ``metadata_props`` of an exported model (all values are strings)."""
     history = ck.get("history", [])
-    best = max(history, key=lambda r: r.get("val_acc_r005_euclid", -1)) if history else {}
+    best: dict[str, Any] = {}
+    if history and cfg.loss == "siamese":
+        best = max(history, key=lambda r: r.get("val_acc_r005_euclid", -1))
+    elif history:  # trained through the functional-map layer: the lowest validation error
+        best = min(history, key=lambda r: r.get("val_err", float("inf")))
     meta: dict[str, Any] = {
         "format_version": FORMAT_VERSION,
         "name": name,

@@ -1,12 +1,18 @@
 """Ship trained models: ONNX files, slim checkpoints and the model cards.
 
     python -m model_export.ship --train-set faust_faust_r
+    python -m model_export.ship --fmap-run runs/fmap_supervised --name lscnn2_fmap
 
 For each of osd, nn1, lscnn1, lscnn2, lscnn2_oriented in ``runs/<train-set>/``: strip the
 checkpoint to config + weights + history (``models/checkpoints/<name>.pt``),
 export ``models/<name>.onnx`` with the evaluation numbers of
 ``benchmarks/results/eval/<train-set>-trained__*.json`` in its metadata, and
 write ``models/README.md``.
+
+``--fmap-run`` ships one model trained through the functional-map layer
+(``training.train_fmap``) the same way, with the correspondence numbers of
+``benchmarks/results/correspond_{faust_r,scape_r}.json`` (its ``fmap`` and ``nn`` rows),
+and writes its card into ``models/README.md`` after the others.
 """
 
 from __future__ import annotations
@@ -117,14 +123,114 @@ def card(name: str, train_set: str, m: OnnxDescriptor) -> str:
     return "\n".join(lines)
 
 
+CORRESPOND = {t: ROOT / "benchmarks" / "results" / f"correspond_{t}.json" for t in TESTS}
+FMAP_CARDS = "<!-- cards of the models trained through the functional-map layer -->"
+
+
+def correspondence_numbers(model: str) -> dict[str, dict[str, float]]:
+    """``{test: {fmap_mean_geodesic_error, fmap_acc_r005, nn_...}}`` of ``model`` in the
+    committed correspondence benchmarks."""
+    out: dict[str, dict[str, float]] = {}
+    for test, path in CORRESPOND.items():
+        if not path.exists():
+            continue
+        res = json.loads(path.read_text())["results"]
+        row = {}
+        for method in ("fmap", "nn"):
+            r = res.get(f"{model}/{method}")
+            if r is not None:
+                row[f"{method}_mean_geodesic_error"] = r["mean_geodesic_error"]
+                row[f"{method}_acc_r005"] = r["acc_r005"]
+        if row:
+            out[test] = row
+    return out
+
+
+def fmap_card(name: str, m: OnnxDescriptor) -> str:
+    """The model card of a model trained through the functional-map layer."""
+    meta = m.metadata
+    cfg = meta["config"]
+    val = meta.get("validation", {})
+    data = meta["training_data"]
+    n_sources = sum(1 for s in data["train_shapes"] if "~" not in s)
+    n_variants = len(data["train_shapes"]) - n_sources
+    scales = cfg.get("orientation_scales", 0)
+    lines = [
+        f"## `{name}` ({m.kind}, Q = {m.dim})",
+        "",
+        "* Trained through a functional-map layer (`training.train_fmap`, loss "
+        f"`{cfg['loss']}`, k = {cfg['fmap_k']}, mask weight λ = {cfg['fmap_lambda']:g}): "
+        f"{', '.join(cfg['train_collections'])} training splits ({n_sources} shapes and "
+        f"{n_variants} robustness variants of them, `training.augment`), validation splits "
+        f"of the same collections ({len(data['val_shapes'])} shapes), checkpoint selected "
+        f"at update {val.get('step')} of {cfg['updates']} (validation mean Euclidean error "
+        f"of the layer's map {val.get('val_err', float('nan')):.4f}).",
+        f"* Input: the M geometry vectors and {m.n_inputs - cfg['spectral']['bspline_m']} "
+        f"orientation channels ({scales} HKS scales); triangle meshes only (point clouds "
+        "are triangulated into working copies first)."
+        if scales
+        else "* Input: the M geometry vectors.",
+        f"* Config `{cfg['name']}`: K = {cfg['spectral']['k']}, M = "
+        f"{cfg['spectral']['bspline_m']}, P = {cfg['p']}, K_out = {cfg['k_out']}, learned "
+        f"windows starting as Gaussians of \u03c3 = {cfg['window_sigma']:g}, "
+        f"{cfg['optimizer']}{_schedule(cfg)}, initialised from `{cfg['init_from']}` where "
+        "the shapes match; the selected checkpoint was reached after "
+        f"{(meta['training'].get('wall_clock_s') or 0) / 60:.1f} min of training.",
+        f"* Terms: {data['terms']}. The weights derive from these data: research use only.",
+        f"* Weights SHA-256 `{meta['weights_sha256'][:16]}…`, lscnn {meta['lscnn_version']}.",
+        "",
+        "| test set (190 pairs) | fmap mean geodesic error | fmap acc r<=0.05 | "
+        "nn mean geodesic error | nn acc r<=0.05 |",
+        "|---|---|---|---|---|",
+    ]
+    for test, r in meta.get("evaluation", {}).items():
+        lines.append(
+            f"| {TESTS.get(test, test)} | {r.get('fmap_mean_geodesic_error', float('nan')):.4f} "
+            f"| {r.get('fmap_acc_r005', float('nan')):.3f} | "
+            f"{r.get('nn_mean_geodesic_error', float('nan')):.3f} | "
+            f"{r.get('nn_acc_r005', float('nan')):.3f} |"
+        )
+    lines += [
+        "",
+        f"Rebuild: `python -m training.train_fmap --config {cfg['name']} --out RUN && "
+        f"python -m model_export.ship --fmap-run RUN --name {name}`.",
+        "",
+    ]
+    return "\n".join(lines)
+
+
+def ship_fmap(run: Path, name: str, out_dir: Path) -> Path:
+    """Slim checkpoint, ONNX file and card of one functional-map-trained model."""
+    ck = torch.load(run / "best.pt", weights_only=False)
+    keep = ("config", "state_dict", "step", "history", "elapsed_s", "train_shapes", "val_shapes")
+    dst = out_dir / "checkpoints" / f"{name}.pt"
+    torch.save({k: ck[k] for k in keep}, dst)
+    path = export(dst, out_dir / f"{name}.onnx", name, correspondence_numbers(name))
+    text = fmap_card(name, OnnxDescriptor(path))
+    readme = out_dir / "README.md"
+    old = readme.read_text()
+    head, _, cards = old.partition(FMAP_CARDS)
+    blocks = [b for b in cards.split("\n## ") if b.strip()]
+    kept = [b if b.startswith("## ") else "## " + b for b in blocks]
+    kept = [b for b in kept if not b.startswith(f"## `{name}`")]
+    body = "\n".join([b.rstrip() + "\n" for b in kept] + [text])
+    readme.write_text(head.rstrip() + "\n\n" + FMAP_CARDS + "\n\n" + body)
+    return path
+
+
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--train-set", default="faust_faust_r")
     parser.add_argument("--runs", type=Path, default=ROOT / "runs")
+    parser.add_argument("--fmap-run", type=Path, default=None, help="a train_fmap run folder")
+    parser.add_argument("--name", default="lscnn2_fmap", help="registry name of --fmap-run")
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO)
     out_dir = ROOT / "models"
     (out_dir / "checkpoints").mkdir(parents=True, exist_ok=True)
+    if args.fmap_run is not None:
+        ship_fmap(args.fmap_run, args.name, out_dir)
+        return
     cards = []
     for name in MODELS:
         src = args.runs / args.train_set / name / "best.pt"
@@ -152,7 +258,10 @@ def main(argv: list[str] | None = None) -> None:
         "1000 template points each, heat-method geodesic errors in units of sqrt(area). "
         f"Trained on `{args.train_set}`.\n\n"
     )
-    (out_dir / "README.md").write_text(header + "\n".join(cards))
+    readme = out_dir / "README.md"
+    fmap_cards = readme.read_text().partition(FMAP_CARDS)[2] if readme.exists() else ""
+    tail = f"\n{FMAP_CARDS}{fmap_cards}" if fmap_cards else ""
+    readme.write_text(header + "\n".join(cards) + tail)
 
 
 if __name__ == "__main__":

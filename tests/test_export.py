@@ -14,7 +14,7 @@ from lscnn.descriptors import geometry_vectors  # noqa: E402
 from lscnn.registry import ModelRegistry, OnnxDescriptor  # noqa: E402
 from lscnn.spectrum import SpectralSettings, SpectralShape  # noqa: E402
 from model_export.export import ROOT, export  # noqa: E402
-from model_export.ship import MODELS, card  # noqa: E402
+from model_export.ship import MODELS, card, fmap_card  # noqa: E402
 from training.config import named_config  # noqa: E402
 from training.models import build_model  # noqa: E402
 
@@ -147,6 +147,16 @@ def test_model_cards_match_the_shipped_models():
             assert "\u03c3 =" not in text.split("* Terms")[0]
 
 
+def test_fmap_model_cards_match_the_shipped_models():
+    """Every shipped model trained through the functional-map layer has the card
+    ``model_export.ship --fmap-run`` writes from its metadata."""
+    readme = (ROOT / "models" / "README.md").read_text()
+    for path in sorted((ROOT / "models").glob("*.onnx")):
+        m = OnnxDescriptor(path)
+        if m.metadata["config"].get("loss", "siamese") != "siamese":
+            assert fmap_card(m.name, m) in readme, f"models/README.md is stale for {m.name}"
+
+
 def test_a_model_with_orientation_channels_exports_and_describes(tmp_path):
     """The orientation channels travel in the config: the registry widens the
     geovec input to M + C and computes them itself; point clouds are refused."""
@@ -185,3 +195,39 @@ def test_a_model_with_orientation_channels_exports_and_describes(tmp_path):
     cloud = SpectralShape(Shape(s.vertices, None), shape.settings)
     with pytest.raises(OrientationError, match="point cloud"):
         m.describe(cloud)
+
+
+def test_training_inputs_beyond_the_spectral_support_are_what_the_registry_serves(tmp_path):
+    """A model whose upper geometry-vector channels saw no training spread: the
+    registry leaves those eigenpairs out, and ``training.train_fmap.restrict_support``
+    gives the torch model the same inputs, so training sees what serving computes."""
+    from conftest import bumpy
+
+    from training.data import Item, ShapeRef
+    from training.train_fmap import restrict_support
+
+    cfg = named_config("fast", model="lscnn2", spectral=SpectralSettings(k=120))
+    torch.manual_seed(5)
+    model = build_model(cfg)
+    std = np.ones(cfg.m)
+    std[40:] = 1e-7  # unseen from channel 40 up: support = knot 40 of [0, 4500]
+    model.set_input_stats(np.zeros(cfg.m), std)
+    ck = tmp_path / "m.pt"
+    torch.save({"config": cfg.to_dict(), "state_dict": model.state_dict(), "step": 0}, ck)
+    m = OnnxDescriptor(export(ck, tmp_path / "m.onnx", "m"))
+    shape = SpectralShape(bumpy(5), cfg.spectral)
+    assert 0 < (shape.evals >= m.spectral_support).sum() < cfg.spectral.k  # some left out
+    sh = shape.shape
+    ref_ = ShapeRef("faust", "x", tmp_path)
+    item = Item(ref_, sh, shape.spectrum, shape.geometry_vectors, np.arange(sh.n_vertices))
+    seen = restrict_support(item, m.spectral_support, cfg)
+    with torch.no_grad():
+        ref = model(
+            *(
+                torch.from_numpy(np.ascontiguousarray(a))
+                for a in (seen.geovec, seen.spectrum.evecs, seen.spectrum.evals, seen.spectrum.mass)
+            )
+        )
+    got = m.describe(shape)
+    np.testing.assert_allclose(got, ref.numpy(), atol=1e-4 * np.abs(got).max())
+    assert restrict_support(item, 1e9, cfg) is item
