@@ -313,7 +313,7 @@ NAMED_CONFIGS: dict[str, TrainConfig] = {
         orientation_scales=6,
     ),
     "fmap_supervised": _fmap(
-        "fmap_supervised", loss="fmap_supervised", updates=5000, lr_anneal_start=3000
+        "fmap_supervised", loss="fmap_supervised", updates=3000, lr_anneal_start=2000
     ),
     "fmap_unsupervised": _fmap(
         "fmap_unsupervised", loss="fmap_unsupervised", updates=1200, lr_anneal_start=800
@@ -321,8 +321,8 @@ NAMED_CONFIGS: dict[str, TrainConfig] = {
     "fmap_supervised_faust_r": _fmap(
         "fmap_supervised_faust_r",
         loss="fmap_supervised",
-        updates=7000,
-        lr_anneal_start=4500,
+        updates=3000,
+        lr_anneal_start=2000,
         train_collections=("faust_r",),
     ),
     "fmap_tiny": _fmap(

@@ -2,6 +2,12 @@
 
     python -m training.train_fmap --config fmap_supervised --out runs/fmap_sup
     python -m training.train_fmap --resume runs/fmap_sup/last.pt
+    python -m training.train_fmap --resume runs/fmap_sup/last.pt --set updates=3000 \
+        lr_anneal_start=2000
+
+A resumed run may change the fields of ``training.train.EXTENDABLE`` (the number of
+updates, the name, an annealing that starts after the updates already made): it is
+then step for step the run that the new config would have trained from the start.
 
 Each update takes two shapes of one collection (a training shape or one of its
 robustness variants, :mod:`training.augment`), computes the LSCNN descriptors
@@ -50,7 +56,7 @@ from training.fmap_layer import (
     spectral_coefficients,
 )
 from training.models import build_model
-from training.train import Tensors, _save, input_stats, parse_overrides
+from training.train import EXTENDABLE, Tensors, _save, input_stats, parse_overrides, same_past
 
 log = logging.getLogger(__name__)
 
@@ -248,8 +254,14 @@ def train_fmap(
     step, best, history, elapsed = 0, float("inf"), [], 0.0
     if resume is not None:
         ck = torch.load(resume, weights_only=False)
-        if TrainConfig.from_dict(ck["config"]) != cfg:
-            raise ValueError(f"checkpoint {resume} was trained with another config")
+        if not same_past(TrainConfig.from_dict(ck["config"]), cfg, ck["step"]):
+            raise ValueError(
+                f"checkpoint {resume} was trained with another config; a resumed run may "
+                f"change only {list(EXTENDABLE)}, and not the learning rate of the "
+                f"{ck['step']} updates it has made"
+            )
+        if ck["step"] > cfg.updates:
+            raise ValueError(f"checkpoint {resume} is at step {ck['step']}, beyond {cfg.updates}")
         model.load_state_dict(ck["state_dict"])
         opt.load_state_dict(ck["optimizer"])
         step, best, history, elapsed = ck["step"], ck["best"], ck["history"], ck["elapsed_s"]
@@ -361,7 +373,7 @@ def main(argv: list[str] | None = None) -> None:
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(message)s")
     if args.resume is not None:
         ck = torch.load(args.resume, weights_only=False)
-        cfg = TrainConfig.from_dict(ck["config"])
+        cfg = replace(TrainConfig.from_dict(ck["config"]), **parse_overrides(args.set))
         out = args.out or args.resume.parent
     else:
         cfg = named_config(args.config, **parse_overrides(args.set))
