@@ -1,9 +1,8 @@
 """The performance table, made from the benchmark JSON files.
 
 Reads ``benchmarks/results/{spectral,onnx_stage,service_latency,correspond_speed,
-big_mesh,big_pair,load_4clients,load_16clients}.json`` and writes the table between the
-``<!-- performance:start -->`` and ``<!-- performance:end -->`` markers of
-``README.md`` (and the same table to ``benchmarks/results/performance.md``).
+big_mesh,big_pair,load_4clients,load_16clients}.json`` and writes the table of what
+each measured, with the command behind it, to ``benchmarks/results/performance.md``.
 
     python -m benchmarks.report
 """
@@ -16,7 +15,6 @@ from typing import Any
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "benchmarks" / "results"
-START, END = "<!-- performance:start -->", "<!-- performance:end -->"
 
 
 def _load(name: str) -> dict[str, Any] | None:
@@ -24,13 +22,9 @@ def _load(name: str) -> dict[str, Any] | None:
     return json.loads(path.read_text()) if path.exists() else None
 
 
-def _ok(flag: bool) -> str:
-    return "met" if flag else "**missed**"
-
-
-def rows() -> list[tuple[str, str, str, str]]:
-    """(target, measured, verdict, command) for every issue-6 target with results."""
-    out: list[tuple[str, str, str, str]] = []
+def rows() -> list[tuple[str, str, str]]:
+    """(what, measured, command) for every benchmark with results."""
+    out: list[tuple[str, str, str]] = []
     spec = _load("spectral")
     if spec is not None:
         r = spec["results"]["per_k"].get("300")
@@ -57,11 +51,9 @@ def rows() -> list[tuple[str, str, str, str]]:
                 ratio, err = r[ratio_key], r[err_key]
                 out.append(
                     (
-                        "eigenbasis K = 300, 6890 vertices: >= 4x `eigsh`, eigenvalues within "
-                        f"1e-3 {label}",
+                        f"eigenbasis K = 300, 6890 vertices, against `eigsh` {label}",
                         f"{r[key]['median_s'] * 1e3:.0f} ms vs {base_ms:.0f} ms: {ratio:.2f}x; "
                         f"max rel. eigenvalue diff {err:.1e}",
-                        _ok(ratio >= 4 and err <= 1e-3),
                         spec["command"],
                     )
                 )
@@ -72,9 +64,8 @@ def rows() -> list[tuple[str, str, str, str]]:
         b = json.loads(ref.read_text())["results"]["lscnn2"]["acc_r005"]
         out.append(
             (
-                "LSCNN2 FAUST test acc@0.05 unchanged within 1 point",
+                "LSCNN2 FAUST test acc@0.05 on sliced-eigensolver spectra against ARPACK ones",
                 f"{a:.4f} with the new solver vs {b:.4f} (ARPACK)",
-                _ok(abs(a - b) <= 0.01),
                 "; ".join(
                     [
                         "python -m training.data --collections faust --split test "
@@ -88,10 +79,9 @@ def rows() -> list[tuple[str, str, str, str]]:
     if lat is not None:
         out.append(
             (
-                "cold `POST /descriptors`, 6890 vertices, p50 <= 1.0 s",
+                "cold `POST /descriptors`, 6890 vertices",
                 f"p50 {lat['cold_npy']['p50_s'] * 1e3:.0f} ms, p90 "
                 f"{lat['cold_npy']['p90_s'] * 1e3:.0f} ms ({lat['model']})",
-                _ok(lat["cold_npy"]["p50_s"] <= 1.0),
                 lat["command"],
             )
         )
@@ -102,16 +92,14 @@ def rows() -> list[tuple[str, str, str, str]]:
                     "the same, BLAS threads shared among jobs (`LSCNN_ADAPTIVE_BLAS=true`)",
                     f"p50 {ada['cold_npy']['p50_s'] * 1e3:.0f} ms, p90 "
                     f"{ada['cold_npy']['p90_s'] * 1e3:.0f} ms",
-                    _ok(ada["cold_npy"]["p50_s"] <= 1.0),
                     ada["command"],
                 )
             )
         out.append(
             (
-                "warm (by `shape_id`) p50 <= 100 ms",
+                "warm `POST /descriptors` (by `shape_id`)",
                 f"p50 {lat['warm_npy']['p50_s'] * 1e3:.1f} ms (.npy), "
                 f"{lat['warm_json']['p50_s'] * 1e3:.1f} ms (JSON)",
-                _ok(lat["warm_npy"]["p50_s"] <= 0.1),
                 lat["command"],
             )
         )
@@ -119,12 +107,10 @@ def rows() -> list[tuple[str, str, str, str]]:
     if onnx is not None:
         r2 = onnx["results"]["lscnn2"]
         rates = {n: v["onnx_vertices_per_s"] for n, v in r2.items()}
-        worst = min(rates.values())
         out.append(
             (
-                "ONNX stage >= 100,000 vertices/s",
+                "ONNX stage throughput",
                 ", ".join(f"{float(v) / 1e3:.0f}k/s at N = {n}" for n, v in rates.items()),
-                _ok(worst >= 1e5),
                 onnx["command"],
             )
         )
@@ -134,10 +120,9 @@ def rows() -> list[tuple[str, str, str, str]]:
         gib = h["server_peak_rss_bytes"]["max"] / 2**30
         out.append(
             (
-                f"{big['n_vertices']:,}-vertex mesh end to end <= 15 s, peak memory <= 4 GiB",
+                f"{big['n_vertices']:,}-vertex mesh end to end, server peak memory",
                 f"{h['end_to_end_s']['median']:.1f} s, server peak RSS {gib:.2f} GiB "
                 f"(spectrum on a {h.get('computed_on', '?')}-vertex proxy)",
-                _ok(big["targets"]["end_to_end_le_15s"] and big["targets"]["peak_memory_le_4GiB"]),
                 big["command"],
             )
         )
@@ -149,7 +134,6 @@ def rows() -> list[tuple[str, str, str, str]]:
                     "what the proxy costs (198K mesh vs original, 19 FAUST targets)",
                     f"descriptor distance at true points / random pairs {a2['ratio']:.3f}; "
                     f"acc@0.05 {accs['big_via_proxy']:.3f} vs {accs['original']:.3f}",
-                    "measured",
                     big["command"],
                 )
             )
@@ -164,25 +148,22 @@ def rows() -> list[tuple[str, str, str, str]]:
             )
         out.append(
             (
-                "`/correspond` fmap, two ~5K FAUST_r uploads, p50 <= 1.5 s",
+                "`/correspond` fmap, two ~5K FAUST_r uploads",
                 f"cold p50 {cor['ours_cold']['p50_s']:.2f} s, warm "
                 f"{cor['ours_warm']['p50_s']:.2f} s, error "
                 f"{cor['ours_mean_geodesic_error']:.4f} √area" + ref_txt,
-                _ok(cor["ours_cold"]["p50_s"] <= 1.5),
                 cor["command"],
             )
         )
     pair = _load("big_pair")
     if pair is not None:
         res = pair["result"]
-        ok = res["status"] == 200 and res["cold_seconds"] <= 60
         out.append(
             (
-                "`/correspond` on two ~80K-vertex meshes well inside the 120 s request timeout",
+                "`/correspond` on two ~80K-vertex meshes (120 s request timeout)",
                 f"status {res['status']}, cold {res['cold_seconds']:.1f} s, warm "
                 f"{res.get('warm_seconds', float('nan')):.1f} s (both on 20K proxies), server "
                 f"peak RSS {res['server_peak_rss_bytes'] / 2**30:.2f} GiB",
-                _ok(ok),
                 pair["command"],
             )
         )
@@ -196,23 +177,18 @@ def rows() -> list[tuple[str, str, str, str]]:
             f"{v['ok_p99_s'] * 1e3:.0f} ms"
             for k, v in ep.items()
         )
-        n503 = ld["status_counts"].get("503", 0)
         p503 = max(
             (v["503_p99_s"] for v in ep.values() if v["status_counts"].get("503")), default=0.0
         )
-        bad = ld["5xx_other_than_503"] + ld["n_transport_errors"]
         if clients == 4:
-            target = "load, 4 clients, 60 s: zero 5xx"
-            verdict = _ok(bad == 0 and n503 == 0)
+            what = "load, 4 clients, 60 s"
         else:
-            target = "16 clients: overflow gets quick 503s, not time-outs"
-            verdict = _ok(bad == 0 and p503 < 0.5)
+            what = "load, 16 clients, 30 s"
         out.append(
             (
-                target,
+                what,
                 f"{ld['requests_per_s']:.1f} req/s, codes {ld['status_counts']}, "
                 f"503 p99 {p503 * 1e3:.0f} ms; {per}",
-                verdict,
                 ld["command"],
             )
         )
@@ -220,21 +196,15 @@ def rows() -> list[tuple[str, str, str, str]]:
 
 
 def table() -> str:
-    lines = ["| target | measured | | command |", "|---|---|---|---|"]
-    for target, measured, verdict, command in rows():
-        lines.append(f"| {target} | {measured} | {verdict} | `{command}` |")
+    lines = ["| what | measured | command |", "|---|---|---|"]
+    for what, measured, command in rows():
+        lines.append(f"| {what} | {measured} | `{command}` |")
     return "\n".join(lines) + "\n"
 
 
 def main() -> None:
     text = table()
-    (RESULTS / "performance.md").write_text("# Performance (issue 6)\n\n" + text)
-    readme = ROOT / "README.md"
-    content = readme.read_text()
-    if START in content and END in content:
-        head, rest = content.split(START, 1)
-        _, tail = rest.split(END, 1)
-        readme.write_text(f"{head}{START}\n{text}{END}{tail}")
+    (RESULTS / "performance.md").write_text("# Performance\n\n" + text)
     print(text)
 
 

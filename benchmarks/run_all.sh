@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every performance benchmark of issue 6, one after the other, on a quiet machine.
-# Each writes its JSON under benchmarks/results/; the README's performance table is
-# made from those files. Needs ../shared/data (FAUST, FAUST_r) and the shipped models;
+# Each writes its JSON under benchmarks/results/; benchmarks/results/performance.md
+# is made from those files (python -m benchmarks.report). Needs ../shared/data (FAUST, FAUST_r) and the shipped models;
 # pyFM for the correspondence baseline: pip install -e ".[bench]".
 #   bash benchmarks/run_all.sh            (about 15 minutes on 2 cores)
 set -euo pipefail

@@ -1,4 +1,4 @@
-"""Drive the viewer in headless Chromium; write the README's screenshots.
+"""Drive the viewer in headless Chromium; write the screenshots of docs/reference.md.
 
     python web/screenshots.py   # writes docs/viewer-similarity.png, docs/viewer-correspondence.png
 
