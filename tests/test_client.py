@@ -134,3 +134,29 @@ def test_503_is_retried_after_retry_after_with_a_bound(busy_server):
     assert exc.value.status == 503 and exc.value.error == "overloaded"
     assert len(_Busy.seen) == 2  # one try and one retry, the wait capped at 0.2 s
     assert _Busy.seen[1] - _Busy.seen[0] < 0.9
+
+
+def test_readme_client_example_runs(server, shapes, tmp_path, monkeypatch):
+    """The README's client example, as written, against a live server (with its key)."""
+    import re
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+    m = re.search(r"<!-- client-example -->\s*```python\n(.+?)\n```", text, re.S)
+    assert m, "README must mark its client example with <!-- client-example -->"
+    code = m.group(1)
+    for old, new in (
+        ('"http://127.0.0.1:8000"', repr(server.url)),
+        ("api_key=None", 'api_key="k3y"'),
+    ):
+        assert old in code
+        code = code.replace(old, new)
+    s, t, _ = shapes
+    monkeypatch.chdir(tmp_path)
+    trimesh.Trimesh(t.vertices, t.faces, process=False).export(tmp_path / "scan.ply")
+    trimesh.Trimesh(s.vertices, s.faces, process=False).export(tmp_path / "template.off")
+    scope: dict[str, object] = {}
+    exec(compile(code, "README.md", "exec"), scope)
+    assert scope["desc"].shape == (t.n_vertices, 16)  # type: ignore[attr-defined]
+    assert scope["found"].p2p_12.shape == (t.n_vertices,)  # type: ignore[attr-defined]
+    assert scope["dist"].shape == (2, s.n_vertices)  # type: ignore[attr-defined]
