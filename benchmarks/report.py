@@ -85,16 +85,6 @@ def rows() -> list[tuple[str, str, str]]:
                 lat["command"],
             )
         )
-        ada = _load("service_latency_adaptive_blas")
-        if ada is not None:
-            out.append(
-                (
-                    "the same, BLAS threads shared among jobs (`LSCNN_ADAPTIVE_BLAS=true`)",
-                    f"p50 {ada['cold_npy']['p50_s'] * 1e3:.0f} ms, p90 "
-                    f"{ada['cold_npy']['p90_s'] * 1e3:.0f} ms",
-                    ada["command"],
-                )
-            )
         out.append(
             (
                 "warm `POST /descriptors` (by `shape_id`)",

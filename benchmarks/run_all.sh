@@ -13,8 +13,6 @@ python -m training.evaluate --test faust --methods lscnn2=models/lscnn2.onnx \
     --tag sliced-eigensolver --cache .cache/spectra-eigencheck --out benchmarks/results/eigen_accuracy
 python benchmarks/onnx_stage.py
 python -m benchmarks.service_latency --cold 9 --warm 30
-LSCNN_ADAPTIVE_BLAS=true python -m benchmarks.service_latency --cold 9 --warm 30 \
-    --out benchmarks/results/service_latency_adaptive_blas.json
 python -m benchmarks.correspond_speed --pairs 10
 python -m benchmarks.big_mesh --repeats 3
 python -m benchmarks.load --clients 4 --seconds 60

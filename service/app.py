@@ -116,11 +116,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             )
             app.state.store.compute = workers.compute
         app.state.workers = workers
-        app.state.pool = ComputePool(
-            st.workers, st.queue_size, st.request_timeout_s, adaptive_blas=st.adaptive_blas
-        )
+        app.state.pool = ComputePool(st.workers, st.queue_size, st.request_timeout_s)
         blas = None
-        if st.blas_threads is not None and not st.adaptive_blas:
+        if st.blas_threads is not None:
             from threadpoolctl import threadpool_limits
 
             blas = threadpool_limits(limits=st.blas_threads)

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import asyncio
-import os
 import threading
 import time
 from collections.abc import Callable
@@ -53,39 +52,13 @@ class ComputePool:
     submitted) that the spectrum workers (:mod:`service.workers`) enforce by
     killing the worker process, so a job that computes a spectrum ends, and frees
     its slot, at its deadline; a job still queued at its deadline does not start.
-
-    With ``adaptive_blas`` the BLAS thread count follows the load: a job that
-    runs alone gets every core, ``n`` jobs in flight share them (one thread
-    each on a 2-core machine), so a lone request is fast and a busy server
-    does not oversubscribe its cores. (A job already running when a second
-    one arrives continues with the smaller count: OpenBLAS's pool is global.)
     """
 
-    def __init__(
-        self, workers: int, queue_size: int, timeout_s: float, *, adaptive_blas: bool = False
-    ):
+    def __init__(self, workers: int, queue_size: int, timeout_s: float):
         self.workers, self.queue_size, self.timeout_s = workers, queue_size, timeout_s
         self._executor = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="lscnn")
         self._lock = threading.Lock()
         self.pending = 0
-        self._blas: Any = None
-        self.cores = os.cpu_count() or 1
-        if adaptive_blas:
-            import scipy.linalg  # noqa: F401  (load scipy's BLAS so that it is controlled too)
-            from threadpoolctl import ThreadpoolController
-
-            self._blas = ThreadpoolController()
-            self._retune()
-
-    def blas_threads(self) -> int:
-        """BLAS threads for the jobs running now: the cores shared among them."""
-        return max(1, self.cores // max(1, min(self.pending, self.workers)))
-
-    def _retune(self) -> None:
-        # always called from the event loop's thread: threadpoolctl lets one thread
-        # control OpenBLAS's process-wide pool
-        if self._blas is not None:
-            self._blas.limit(limits=self.blas_threads(), user_api="blas")
 
     def _release(self, _: Any) -> None:
         with self._lock:
@@ -96,7 +69,6 @@ class ComputePool:
             if self.pending >= self.workers + self.queue_size:
                 raise Overloaded(f"{self.pending} jobs in flight")
             self.pending += 1
-            self._retune()
         deadline = time.monotonic() + self.timeout_s
         fut = self._executor.submit(_call_with_deadline, deadline, fn, *args)
         fut.add_done_callback(self._release)
@@ -104,9 +76,6 @@ class ComputePool:
             return await asyncio.wait_for(asyncio.wrap_future(fut), self.timeout_s)
         except TimeoutError as exc:
             raise ComputeTimeout(f"compute exceeded {self.timeout_s:g} s") from exc
-        finally:
-            with self._lock:
-                self._retune()
 
     def shutdown(self) -> None:
         self._executor.shutdown(wait=False, cancel_futures=True)

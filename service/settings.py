@@ -48,11 +48,6 @@ class Settings(BaseSettings):
         description="BLAS threads per process (None: the library's default); 1 keeps "
         "concurrent jobs and onnxruntime from oversubscribing the cores",
     )
-    adaptive_blas: bool = Field(
-        False,
-        description="instead of blas_threads, share the cores' BLAS threads among the jobs "
-        "in flight (all of them for a lone job)",
-    )
     retry_after_s: int = Field(2, ge=1, description="Retry-After on 503")
     spectrum_processes: int = Field(
         2,
