@@ -25,6 +25,7 @@ from pathlib import Path
 
 import numpy as np
 from numpy.typing import NDArray
+from threadpoolctl import threadpool_limits
 
 from lscnn import __version__
 from lscnn.api import Pipeline, as_shape, default_registry
@@ -251,6 +252,15 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("-v", "--verbose", action="store_true", help="log progress")
     parser.add_argument("--version", action="version", version=f"lscnn {__version__}")
+    parser.add_argument(
+        "--blas-threads",
+        type=int,
+        default=1,
+        metavar="N",
+        help="BLAS threads of this process (default 1: the sparse solves gain nothing from "
+        "more, and threads contend with each other; 0 keeps the library's default); "
+        "`serve` uses LSCNN_BLAS_THREADS instead",
+    )
     sub = parser.add_subparsers(dest="command", required=True)
     d = sub.add_parser("describe", help="compute dense descriptors of one shape")
     d.add_argument("shape", help="mesh or point cloud file")
@@ -344,8 +354,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         level=logging.INFO if args.verbose else logging.WARNING,
         format="%(levelname)s %(name)s: %(message)s",
     )
+    if args.blas_threads < 0:
+        parser.error(f"--blas-threads: expected N >= 0, got {args.blas_threads}")
+    limit = args.blas_threads > 0 and args.func is not _serve
     try:
-        return int(args.func(args))
+        with threadpool_limits(limits=args.blas_threads if limit else None, user_api="blas"):
+            return int(args.func(args))
     except (ShapeError, UnknownModelError, FileNotFoundError, ValueError) as exc:
         sys.stderr.write(f"lscnn: error: {exc}\n")
         return 2

@@ -197,3 +197,25 @@ def test_version_and_raw_help(capsys):
     # the description's lines and indentation are kept
     assert "\n    lscnn correspond SOURCE TARGET -o map.txt" in out
     assert "\n    lscnn batch describe INPUTS... -o DIR" in out
+
+
+def test_commands_run_with_one_blas_thread_by_default(monkeypatch, tmp_path):
+    """`lscnn describe` and the others run single-threaded BLAS unless told otherwise,
+    and the library's limits are back afterwards."""
+    from threadpoolctl import threadpool_info
+
+    import lscnn.cli as cli
+
+    def blas() -> set[int]:
+        return {i["num_threads"] for i in threadpool_info() if i["user_api"] == "blas"}
+
+    seen: list[set[int]] = []
+    monkeypatch.setattr(cli, "_describe", lambda args: seen.append(blas()) or 0)
+    before = blas()
+    argv = ["describe", "x.off", "-o", str(tmp_path / "x.npy")]
+    assert main(argv) == 0
+    assert main(["--blas-threads", "2", *argv]) == 0
+    assert main(["--blas-threads", "0", *argv]) == 0
+    assert seen == [{1}, {2}, before] and blas() == before
+    with pytest.raises(SystemExit):
+        main(["--blas-threads", "-1", *argv])
