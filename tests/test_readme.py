@@ -53,3 +53,20 @@ def test_readme_python_example_runs(tmp_path, monkeypatch):
     p2p = found.p2p_12  # type: ignore[attr-defined]
     assert p2p.shape == (642,) and found.C_21.shape == (100, 100)  # type: ignore[attr-defined]
     assert (tmp_path / "map.txt").read_text().split() == [str(i) for i in p2p]
+
+
+def test_readme_lists_every_error_code_the_service_answers():
+    from service.errors import HTTP_CODES, SHAPE_ERRORS
+
+    codes = {code for _, code in SHAPE_ERRORS.values()} | set(HTTP_CODES.values())
+    codes |= {"bad_shape"}  # a ShapeError subclass without its own code
+    for path in (ROOT / "service").glob("*.py"):
+        src = path.read_text()
+        codes |= set(re.findall(r'ApiError\(\s*\d+,\s*"(\w+)"', src))
+        codes |= set(re.findall(r'error_body\(\s*"(\w+)"', src))
+        codes |= set(re.findall(r'"error": "(\w+)"', src))
+    readme = (ROOT / "README.md").read_text()
+    section = readme.split("Errors are JSON bodies", 1)[1].split("\n\n", 1)[0]
+    assert {"missing_input", "unauthorized", "cors_refused", "bad_method"} <= codes
+    missing = sorted(c for c in codes if f"`{c}`" not in section)
+    assert not missing, f"README's error list lacks {missing}"
