@@ -276,6 +276,14 @@ def test_results_table_names_each_rows_config():
     assert lines[3].rstrip().endswith("| 0.600 |")  # mirror allowed = acc + flips
 
 
+def _mirrored_items(n: int, k: int) -> list[Item]:
+    """Deformed copies of a mirror-symmetric mesh, with its reflection as ``t2v_sym``."""
+    from test_fmap import mirror_symmetric, reflection_permutation
+
+    base = mirror_symmetric(3)
+    return _deformed_items(base, n, k, 200, "faust_r", reflection_permutation(base))
+
+
 def test_init_from_starts_from_the_checkpoints_weights(tmp_path):
     cfg = named_config(
         "tiny", model="lscnn2", spectral=SpectralSettings(k=40), updates=3, val_every=3
