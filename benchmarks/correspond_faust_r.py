@@ -15,8 +15,10 @@ The models come from the registry (``LSCNN_MODEL_DIR`` picks another folder).
 ``--fits`` names the fmap initialisations: ``service`` (what ``/correspond`` does, the
 default), or one fixed candidate of :func:`lscnn.matching.match` (``model+wks``, ``model``,
 ``wks``); each is reported as ``<model>/fmap[<fit>]`` (``service``: ``<model>/fmap``).
-``--no-refine`` skips ZoomOut (``.../raw``). ``--split val`` scores the validation shapes
-(all their pairs), for choosing models and settings; test pairs are for reporting.
+``--no-refine`` skips ZoomOut (``.../raw``); ``--channels C`` fits on C principal
+channels of the descriptors (0: all) instead of the service's ``FIT_CHANNELS``.
+``--split val`` scores the validation shapes (all their pairs), for choosing models and
+settings; test pairs are for reporting.
 """
 
 from __future__ import annotations
@@ -49,6 +51,9 @@ def main() -> None:
     parser.add_argument("--split", choices=["test", "val"], default="test")
     parser.add_argument("--fits", nargs="+", default=["service"])
     parser.add_argument("--no-refine", action="store_true")
+    parser.add_argument(
+        "--channels", type=int, default=None, help="fit channels (default: the service's)"
+    )
     parser.add_argument("--no-nn", action="store_true", help="skip method=nn")
     parser.add_argument("--out", type=Path, default=None, help="default: correspond_<test>.json")
     args = parser.parse_args()
@@ -83,11 +88,12 @@ def main() -> None:
                 else:  # the service's matching stage, or one fixed initialisation
                     si, sj = shapes[i].spectrum, shapes[j].spectrum
                     cand = ("model+wks", "wks") if fit == "service" else (fit,)
+                    chan = {} if args.channels is None else {"channels": args.channels or None}
                     p2p = match(
                         si, desc[i], sj, desc[j],
                         vertices1=items[i].shape.vertices, faces1=items[i].shape.faces,
                         vertices2=items[j].shape.vertices, faces2=items[j].shape.faces,
-                        refine=not args.no_refine, candidates=cand,
+                        refine=not args.no_refine, candidates=cand, **chan,
                     ).p2p_12  # fmt: skip
                 times.append(time.perf_counter() - t0)
                 hit = p2p[items[i].t2v[pts]]
@@ -112,6 +118,7 @@ def main() -> None:
         + ("" if args.fits == ["service"] else " --fits " + " ".join(args.fits))
         + (" --no-refine" if args.no_refine else "")
         + (" --no-nn" if args.no_nn else "")
+        + ("" if args.channels is None else f" --channels {args.channels}")
         + ("" if args.out is None else f" --out {args.out}"),
         "protocol": f"{args.test} {args.split}, pairs (i<j) of its {len(items)} shapes, "
         f"{args.points} fixed template points, heat-method geodesics on unit-area targets",

@@ -32,12 +32,14 @@ from lscnn.registry import AUTO
 __all__ = [
     "ACCEPT_ENERGY",
     "AUTO",
+    "FIT_CHANNELS",
     "AUTO_MODELS",
     "METHODS",
     "Match",
     "choose_model",
     "map_energy",
     "match",
+    "principal_channels",
 ]
 
 log = logging.getLogger(__name__)
@@ -58,6 +60,11 @@ AUTO_MODELS: Mapping[tuple[str, str], tuple[str, ...]] = {
 
 #: Basis size of the fitted map and of ZoomOut's last step.
 FIT_K, REFINED_K = 30, 100
+
+#: Descriptor channels a functional map is fitted on: wider descriptors are reduced to
+#: their leading principal components (:func:`principal_channels`), which bounds the
+#: cost of the fit's per-channel operators.
+FIT_CHANNELS = 16
 
 #: Basis size at which :func:`map_energy` compares candidate maps.
 ENERGY_K = 50
@@ -109,6 +116,41 @@ class Match:
     p2p_12: NDArray[np.int64]
     init: str
     energies: dict[str, float] = field(default_factory=dict)
+
+
+def principal_channels(
+    desc1: NDArray, mass1: NDArray, desc2: NDArray, mass2: NDArray, channels: int
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Both shapes' descriptors projected on the same ``channels`` principal directions.
+
+    The directions are those of the area-weighted, centred descriptors of both
+    shapes together, so corresponding points keep corresponding values; with
+    ``Q <= channels`` the descriptors are returned as they are (float64).
+
+    Parameters
+    ----------
+    desc1 : (N1, Q) float
+    mass1 : (N1,) float
+    desc2 : (N2, Q) float
+    mass2 : (N2,) float
+    channels : int
+
+    Returns
+    -------
+    (N1, min(Q, channels)), (N2, min(Q, channels)) float64
+    """
+    d1, d2 = np.asarray(desc1, np.float64), np.asarray(desc2, np.float64)
+    if d1.shape[1] <= channels:
+        return d1, d2
+    w1 = np.asarray(mass1, np.float64) / np.sum(mass1)
+    w2 = np.asarray(mass2, np.float64) / np.sum(mass2)
+    mean = 0.5 * (w1 @ d1 + w2 @ d2)
+    x = np.vstack(
+        [(d1 - mean) * np.sqrt(0.5 * w1)[:, None], (d2 - mean) * np.sqrt(0.5 * w2)[:, None]]
+    )
+    _, _, vt = np.linalg.svd(x, full_matrices=False)
+    basis = vt[:channels].T
+    return (d1 - mean) @ basis, (d2 - mean) @ basis
 
 
 def map_energy(
@@ -167,6 +209,7 @@ def match(
     candidates: tuple[str, ...] = ("model+wks", "wks"),
     accept: float = ACCEPT_ENERGY,
     refine: bool = True,
+    channels: int | None = FIT_CHANNELS,
 ) -> Match:
     """Vertex map from shape 1 to shape 2.
 
@@ -187,6 +230,8 @@ def match(
         Stop at the first candidate whose map energy is below this (0: fit all).
     refine : bool
         ZoomOut after the fit (False: the point map of the fitted map itself).
+    channels : int or None
+        Descriptor channels the fit uses (:func:`principal_channels`); None: all.
 
     Returns
     -------
@@ -199,6 +244,8 @@ def match(
     bands1 = fmap.wks_bands(spec1.evals, spec1.evecs)
     bands2 = fmap.wks_bands(spec2.evals, spec2.evecs)
     d1, d2 = np.asarray(desc1, np.float64), np.asarray(desc2, np.float64)
+    if channels is not None:
+        d1, d2 = principal_channels(d1, spec1.mass, d2, spec2.mass, channels)
     fits = {
         "model+wks": (np.hstack([d1, bands1]), np.hstack([d2, bands2])),
         "model": (d1, d2),

@@ -7,7 +7,7 @@ import pytest
 import trimesh
 from conftest import bumpy
 
-from lscnn.matching import AUTO_MODELS, choose_model, map_energy, match
+from lscnn.matching import AUTO_MODELS, choose_model, map_energy, match, principal_channels
 from lscnn.orientation import orientation_sign, winding_consistent
 from lscnn.shape import Shape
 from lscnn.spectrum import SpectralSettings, SpectralShape
@@ -142,6 +142,25 @@ def test_match_recovers_the_identity_and_names_the_winner():
         match(sh.spectrum, d, sh.spectrum, d, method="zoom")
     with pytest.raises(ValueError, match="expected candidates"):
         match(sh.spectrum, d, sh.spectrum, d, candidates=("hks",))
+
+
+def test_principal_channels_keep_corresponding_values_and_the_leading_variance():
+    """Shape 2 is shape 1 with its vertices reordered: the projected descriptors are
+    reordered the same way; the kept channels hold the leading variance; narrow
+    descriptors pass through."""
+    rng = np.random.default_rng(0)
+    n, q = 400, 40
+    mass = rng.uniform(0.5, 1.5, n)
+    mass /= mass.sum()
+    desc = rng.normal(size=(n, 3)) @ rng.normal(size=(3, q)) + 0.01 * rng.normal(size=(n, q))
+    perm = rng.permutation(n)
+    p1, p2 = principal_channels(desc, mass, desc[perm], mass[perm], 8)
+    assert p1.shape == (n, 8) and p2.shape == (n, 8)
+    np.testing.assert_allclose(p2, p1[perm], atol=1e-10)
+    energy = (mass[:, None] * p1**2).sum(axis=0)
+    assert np.all(np.diff(energy) <= 1e-12) and energy[:3].sum() > 0.99 * energy.sum()
+    same1, _ = principal_channels(desc[:, :8], mass, desc[:, :8], mass, 8)
+    np.testing.assert_array_equal(same1, desc[:, :8])
 
 
 def test_auto_prefers_orientation_for_meshes_and_point_cloud_models_otherwise():
