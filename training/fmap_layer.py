@@ -90,9 +90,12 @@ def fmap_layer(
     a2 : (k, Q) on shape 2
     evals1, evals2 : (k,) the shapes' first k eigenvalues
     lam : float
-        Weight of the commutativity mask; descriptors are scaled so that
-        ``A_1 A_1ᵀ`` has unit mean diagonal first, which makes ``lam``
-        independent of the descriptors' magnitude.
+        Weight of the commutativity mask. Each shape's coefficients are first
+        scaled to a unit mean squared row norm (``A_1 A_1ᵀ`` and ``A_2 A_2ᵀ``
+        have unit mean diagonal), which makes ``lam`` and ``eps`` independent
+        of the descriptors' magnitude and keeps one shape's outlying scale from
+        scaling the map (a true correspondence between shapes of equal area
+        has ``||A_1|| = ||A_2||`` anyway).
     eps : float
         Tikhonov weight: keeps the solve well posed when the descriptors leave
         some basis functions unconstrained (rank-deficient ``A_1``), where the
@@ -104,8 +107,8 @@ def fmap_layer(
         Row i: ``c_i = (A_1 A_1ᵀ + λ diag(D_i) + ε I)⁻¹ A_1 a_2,i``.
     """
     k = a1.shape[0]
-    norm = (a1 * a1).sum() / k
-    a1n, a2n = a1 / norm.sqrt().clamp_min(1e-12), a2 / norm.sqrt().clamp_min(1e-12)
+    a1n = a1 * (k / (a1 * a1).sum().clamp_min(1e-24)).sqrt()
+    a2n = a2 * (k / (a2 * a2).sum().clamp_min(1e-24)).sqrt()
     gram = a1n @ a1n.transpose(0, 1)  # (k, k)
     mask = resolvent_mask(evals1, evals2)  # (k, k): row i = shape 2's basis function i
     systems = gram.unsqueeze(0) + torch.diag_embed(lam * mask + eps)  # (k, k, k)
