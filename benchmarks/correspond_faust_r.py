@@ -14,7 +14,8 @@ The models come from the registry (``LSCNN_MODEL_DIR`` picks another folder).
 
 ``--fits`` names the fmap initialisations: ``service`` (what ``/correspond`` does, the
 default), or one fixed candidate of :func:`lscnn.matching.match` (``model+wks``, ``model``,
-``wks``); each is reported as ``<model>/fmap[<fit>]`` (``service``: ``<model>/fmap``).
+``wks``, or several joined by commas, tried in that order with the lower-energy map
+kept); each is reported as ``<model>/fmap[<fit>]`` (``service``: ``<model>/fmap``).
 ``--no-refine`` skips ZoomOut (``.../raw``); ``--channels C`` fits on C principal
 channels of the descriptors (0: all) instead of the service's ``FIT_CHANNELS``.
 ``--split val`` scores the validation shapes (all their pairs), for choosing models and
@@ -87,7 +88,7 @@ def main() -> None:
                     p2p = fmap.nn_correspondence(desc[i], desc[j])
                 else:  # the service's matching stage, or one fixed initialisation
                     si, sj = shapes[i].spectrum, shapes[j].spectrum
-                    cand = ("model+wks", "wks") if fit == "service" else (fit,)
+                    cand = ("model+wks", "wks") if fit == "service" else tuple(fit.split(","))
                     chan = {} if args.channels is None else {"channels": args.channels or None}
                     p2p = match(
                         si, desc[i], sj, desc[j],
