@@ -38,7 +38,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def main() -> None:
     from lscnn import fmap
-    from lscnn.matching import match
+    from lscnn.matching import FIT_CHANNELS, match
     from lscnn.registry import ModelRegistry
     from lscnn.spectrum import SpectralShape, SpectrumCache
     from training.data import CACHE_DIR, load_items, split
@@ -58,6 +58,7 @@ def main() -> None:
     parser.add_argument("--no-nn", action="store_true", help="skip method=nn")
     parser.add_argument("--out", type=Path, default=None, help="default: correspond_<test>.json")
     args = parser.parse_args()
+    channels = FIT_CHANNELS if args.channels is None else (args.channels or None)
     tag = args.test if args.split == "test" else f"{args.test}_val"
     out = args.out or ROOT / f"benchmarks/results/correspond_{tag}.json"
     registry = ModelRegistry.discover()
@@ -89,12 +90,11 @@ def main() -> None:
                 else:  # the service's matching stage, or one fixed initialisation
                     si, sj = shapes[i].spectrum, shapes[j].spectrum
                     cand = ("model+wks", "wks") if fit == "service" else tuple(fit.split(","))
-                    chan = {} if args.channels is None else {"channels": args.channels or None}
                     p2p = match(
                         si, desc[i], sj, desc[j],
                         vertices1=items[i].shape.vertices, faces1=items[i].shape.faces,
                         vertices2=items[j].shape.vertices, faces2=items[j].shape.faces,
-                        refine=not args.no_refine, candidates=cand, **chan,
+                        refine=not args.no_refine, candidates=cand, channels=channels,
                     ).p2p_12  # fmt: skip
                 times.append(time.perf_counter() - t0)
                 hit = p2p[items[i].t2v[pts]]

@@ -55,7 +55,7 @@ from numpy.typing import NDArray
 ROOT = Path(__file__).resolve().parents[1]
 DEFAULT_OUT = ROOT / "benchmarks/results/robustness.json"
 SETS = ("faust_r", "scape_r")
-MODELS = ("default", "hks", "wks", "lscnn2_oriented")
+MODELS = ("default", "hks", "wks", "lscnn2_oriented", "lscnn2", "lscnn2_fmap")
 METHODS = ("fmap", "nn")
 SEED = 0
 BUILD_VERSION = 1  # part of the resume key: bump when a builder changes
@@ -719,7 +719,7 @@ def applies(label: str, variant: str, pair_index: int, pyfm_pairs: int) -> bool:
     meshes = SPECS[variant].meshes
     if label == "pyfm":
         return meshes and pair_index < pyfm_pairs
-    if label.startswith("lscnn2_oriented/"):
+    if label.startswith(("lscnn2_oriented/", "lscnn2_fmap/")):
         return meshes
     return True
 

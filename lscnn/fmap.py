@@ -892,7 +892,8 @@ def nn_correspondence(
     mass1: ArrayLike | None = None,
     mass2: ArrayLike | None = None,
 ) -> NDArray[np.int64]:
-    """Nearest neighbour in descriptor space.
+    """Nearest neighbour in descriptor space (a k-d tree up to
+    :data:`KDTREE_MAX_DIM` channels, BLAS brute force above).
 
     Parameters
     ----------
@@ -923,8 +924,7 @@ def nn_correspondence(
                 raise ValueError(f"expected mass{name} of shape ({d.shape[0]},), got {mm.shape}")
         d1 = d1 / _column_norms(d1, np.asarray(mass1, dtype=np.float64))
         d2 = d2 / _column_norms(d2, np.asarray(mass2, dtype=np.float64))
-    _, idx = cKDTree(d2).query(d1, k=1)
-    return np.asarray(idx, dtype=np.int64)
+    return _nearest(d1, d2)
 
 
 def _geometry(

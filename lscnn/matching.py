@@ -32,8 +32,8 @@ from lscnn.registry import AUTO
 __all__ = [
     "ACCEPT_ENERGY",
     "AUTO",
-    "FIT_CHANNELS",
     "AUTO_MODELS",
+    "FIT_CHANNELS",
     "METHODS",
     "Match",
     "choose_model",

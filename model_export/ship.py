@@ -11,7 +11,7 @@ write ``models/README.md``.
 
 ``--fmap-run`` ships one model trained through the functional-map layer
 (``training.train_fmap``) the same way, with the correspondence numbers of
-``benchmarks/results/correspond_{faust_r,scape_r}.json`` (its ``fmap`` and ``nn`` rows),
+``benchmarks/results/correspond_{faust_r,scape_r}_<name>.json`` (its ``fmap`` and ``nn`` rows),
 and writes its card into ``models/README.md`` after the others.
 """
 
@@ -123,7 +123,7 @@ def card(name: str, train_set: str, m: OnnxDescriptor) -> str:
     return "\n".join(lines)
 
 
-CORRESPOND = {t: ROOT / "benchmarks" / "results" / f"correspond_{t}.json" for t in TESTS}
+RESULTS = ROOT / "benchmarks" / "results"
 FMAP_CARDS = "<!-- cards of the models trained through the functional-map layer -->"
 
 
@@ -131,7 +131,8 @@ def correspondence_numbers(model: str) -> dict[str, dict[str, float]]:
     """``{test: {fmap_mean_geodesic_error, fmap_acc_r005, nn_...}}`` of ``model`` in the
     committed correspondence benchmarks."""
     out: dict[str, dict[str, float]] = {}
-    for test, path in CORRESPOND.items():
+    for test in TESTS:
+        path = RESULTS / f"correspond_{test}_{model}.json"
         if not path.exists():
             continue
         res = json.loads(path.read_text())["results"]
