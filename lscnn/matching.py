@@ -48,13 +48,14 @@ METHODS = ("nn", "fmap")
 
 #: ``model="auto"``: the model used for (method, input), first available wins.
 #: ``mesh``: both shapes are (or were triangulated into) consistently wound meshes;
-#: ``cloud``: at least one is a bare point cloud.
+#: ``cloud``: at least one is a bare point cloud. The order is the validation splits'
+#: (``benchmarks/correspond_faust_r.py --split val``, results in ``benchmarks/results/val``).
 AUTO_MODELS: Mapping[tuple[str, str], tuple[str, ...]] = {
-    ("fmap", "mesh"): ("lscnn2", "wks"),
+    ("fmap", "mesh"): ("lscnn2_fmap", "lscnn2", "wks"),
     ("fmap", "cloud"): ("lscnn2", "wks"),
-    ("nn", "mesh"): ("lscnn2_oriented", "lscnn2", "hks"),
+    ("nn", "mesh"): ("lscnn2_fmap", "lscnn2_oriented", "lscnn2", "hks"),
     ("nn", "cloud"): ("lscnn2", "hks"),
-    ("describe", "mesh"): ("lscnn2_oriented", "lscnn2", "hks"),
+    ("describe", "mesh"): ("lscnn2_fmap", "lscnn2_oriented", "lscnn2", "hks"),
     ("describe", "cloud"): ("lscnn2", "hks"),
 }
 

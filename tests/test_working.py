@@ -166,6 +166,10 @@ def test_principal_channels_keep_corresponding_values_and_the_leading_variance()
 def test_auto_prefers_orientation_for_meshes_and_point_cloud_models_otherwise():
     ok = {"hks": True, "wks": True, "lscnn2": True, "lscnn2_oriented": False}
     assert choose_model(ok, "nn", meshes=True) == "lscnn2_oriented"
+    trained = {**ok, "lscnn2_fmap": False}
+    for task in ("fmap", "nn", "describe"):
+        assert choose_model(trained, task, meshes=True) == "lscnn2_fmap"
+        assert choose_model(trained, task, meshes=False) == "lscnn2"
     assert choose_model(ok, "nn", meshes=False) == "lscnn2"
     assert choose_model(ok, "fmap", meshes=False) == "lscnn2"
     # without learned models auto falls back to the spectral ones
