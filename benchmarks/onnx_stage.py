@@ -73,6 +73,9 @@ def main() -> None:
         per_n = {}
         for n in args.n:
             arrs = inputs(n, cfg.spectral.k, cfg.m, cfg.spectral.bspline_interval, seed=n)
+            if cfg.n_orientation:  # orientation channels: standard normal, like their stats
+                extra = np.random.default_rng(n).normal(size=(n, cfg.n_orientation))
+                arrs = (np.hstack([arrs[0], extra.astype(np.float32)]), *arrs[1:])
             tens = [torch.from_numpy(a) for a in arrs]
             with torch.no_grad():
                 ref = module(*tens).numpy()
@@ -94,7 +97,8 @@ def main() -> None:
     report = {
         "command": "python benchmarks/onnx_stage.py",
         "machine": {"cpus": os.cpu_count(), "python": platform.python_version()},
-        "inputs": "synthetic unit-area-scale arrays (see docstring); K = 300, M = 150",
+        "inputs": "synthetic unit-area-scale arrays (see docstring); K = 300, M = 150, "
+        "plus standard-normal orientation channels for the models that read them",
         "results": results,
     }
     args.out.write_text(json.dumps(report, indent=2))

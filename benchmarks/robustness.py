@@ -31,7 +31,7 @@ after changing the server, rerun with ``--fresh``.
     python -m benchmarks.robustness [--sets faust_r scape_r] [--pairs 40]
         [--variants clean decimate_2k ...] [--methods default hks wks lscnn2_oriented]
         [--pyfm-pairs 10] [--points 1000] [--out benchmarks/results/robustness.json]
-        [--fresh] [--plot-only]
+        [--fresh] [--plot-only] [--also lscnn2/fmap pyfm ...]
 """
 
 from __future__ import annotations
@@ -884,6 +884,14 @@ def main(argv: Sequence[str] | None = None) -> None:
     parser.add_argument("--variants", nargs="+", choices=VARIANTS, default=list(VARIANTS))
     parser.add_argument("--methods", nargs="+", choices=MODELS, default=list(MODELS))
     parser.add_argument("--pyfm-pairs", type=int, default=10)
+    parser.add_argument(
+        "--also",
+        nargs="*",
+        default=[],
+        metavar="LABEL",
+        help="labels (e.g. lscnn2/fmap, pyfm) whose finished JSONL rows join the report "
+        "without being run",
+    )
     parser.add_argument("--out", type=Path, default=DEFAULT_OUT)
     parser.add_argument("--plot-only", action="store_true")
     parser.add_argument("--table", action="store_true", help="print the JSON as markdown")
@@ -998,6 +1006,13 @@ def main(argv: Sequence[str] | None = None) -> None:
         for m in labels
         if applies(m, v, pi, args.pyfm_pairs)
     }
+    wanted |= {
+        record_key(s, v, m, p, args.points)
+        for s in args.sets
+        for v in args.variants
+        for p in pair_lists[s]
+        for m in args.also
+    }
     records = [done[k] for k in sorted(wanted) if k in done]
     results = aggregate(records)
     report = {
@@ -1047,6 +1062,13 @@ def main(argv: Sequence[str] | None = None) -> None:
             for v in args.variants
         },
         "methods": labels,
+        "methods_from_earlier_runs": {
+            "labels": list(args.also),
+            "note": "rows of these labels were measured by an earlier run of this script "
+            "(same pairs, variants and builder version) and are reported as they were",
+        }
+        if args.also
+        else None,
         "server": {
             "default_model": models_info.get("default"),
             "models": [m.get("name") for m in models_info.get("models", [])],
