@@ -155,6 +155,61 @@ def _extendable(cfg: TrainConfig) -> dict[str, Any]:
     return {k: getattr(cfg, k) for k in EXTENDABLE}
 
 
+def load_resume(
+    resume: Path,
+    cfg: TrainConfig,
+    model: torch.nn.Module,
+    opt: torch.optim.Optimizer,
+    rng: np.random.Generator,
+) -> tuple[int, Any, list[dict[str, Any]], float]:
+    """Restore a run from checkpoint ``resume`` into ``model``, ``opt`` and the random
+    generators; returns ``(step, best, history, elapsed_s)``.
+
+    Refuses a checkpoint whose config differs from ``cfg`` other than by
+    :data:`EXTENDABLE` fields (:func:`same_past`), or that is past ``cfg.updates``.
+    """
+    ck = torch.load(resume, weights_only=False)
+    if not same_past(TrainConfig.from_dict(ck["config"]), cfg, ck["step"]):
+        raise ValueError(
+            f"checkpoint {resume} was trained with another config; a resumed run "
+            f"may change only {list(EXTENDABLE)}, and not the learning rate of the "
+            f"{ck['step']} updates it has made"
+        )
+    if ck["step"] > cfg.updates:
+        raise ValueError(
+            f"checkpoint {resume} is at step {ck['step']}, beyond updates={cfg.updates}"
+        )
+    model.load_state_dict(ck["state_dict"])
+    opt.load_state_dict(ck["optimizer"])
+    rng.bit_generator.state = ck["numpy_rng"]
+    torch.set_rng_state(ck["torch_rng"])
+    log.info("resumed %s at step %d", resume, ck["step"])
+    return ck["step"], ck["best"], ck["history"], ck["elapsed_s"]
+
+
+def checkpoint_state(
+    cfg: TrainConfig,
+    model: torch.nn.Module,
+    opt: torch.optim.Optimizer,
+    rng: np.random.Generator,
+    progress: dict[str, Any],
+    train_shapes: list[str],
+    val_shapes: list[str],
+) -> dict[str, Any]:
+    """What ``best.pt`` / ``last.pt`` hold: config, weights, optimiser, random states,
+    ``progress`` (step, best, history, elapsed_s) and the shapes trained on."""
+    return {
+        "config": cfg.to_dict(),
+        "state_dict": model.state_dict(),
+        "optimizer": opt.state_dict(),
+        **progress,
+        "numpy_rng": rng.bit_generator.state,
+        "torch_rng": torch.get_rng_state(),
+        "train_shapes": train_shapes,
+        "val_shapes": val_shapes,
+    }
+
+
 def train(
     cfg: TrainConfig,
     out: Path,
@@ -227,7 +282,8 @@ def train(
     opt = torch.optim.Adadelta(model.parameters(), lr=cfg.lr, rho=cfg.rho, eps=cfg.eps)
     validator = Validator(val_items, cfg.val_points, cfg.seed + 1)
 
-    step, best, history, elapsed = 0, -1.0, [], 0.0
+    history: list[dict[str, Any]] = []
+    step, best, elapsed = 0, -1.0, 0.0
     if cfg.init_from is not None and resume is None:
         init = torch.load(cfg.init_from, weights_only=False)
         init_cfg = TrainConfig.from_dict(init["config"])
@@ -248,23 +304,7 @@ def train(
         model.load_state_dict(init["state_dict"])
         log.info("initialised from %s (step %d)", cfg.init_from, init["step"])
     if resume is not None:
-        ck = torch.load(resume, weights_only=False)
-        if not same_past(TrainConfig.from_dict(ck["config"]), cfg, ck["step"]):
-            raise ValueError(
-                f"checkpoint {resume} was trained with another config; a resumed run "
-                f"may change only {list(EXTENDABLE)}, and not the learning rate of the "
-                f"{ck['step']} updates it has made"
-            )
-        if ck["step"] > cfg.updates:
-            raise ValueError(
-                f"checkpoint {resume} is at step {ck['step']}, beyond updates={cfg.updates}"
-            )
-        model.load_state_dict(ck["state_dict"])
-        opt.load_state_dict(ck["optimizer"])
-        step, best, history, elapsed = ck["step"], ck["best"], ck["history"], ck["elapsed_s"]
-        rng.bit_generator.state = ck["numpy_rng"]
-        torch.set_rng_state(ck["torch_rng"])
-        log.info("resumed %s at step %d", resume, step)
+        step, best, history, elapsed = load_resume(resume, cfg, model, opt, rng)
         if out.resolve() != resume.parent.resolve():
             # a new run directory continues the old one's log and best checkpoint
             for f in ("train_log.jsonl", "best.pt"):
@@ -272,19 +312,12 @@ def train(
                     shutil.copy2(resume.parent / f, out / f)
 
     def state() -> dict[str, Any]:
-        return {
-            "config": cfg.to_dict(),
-            "state_dict": model.state_dict(),
-            "optimizer": opt.state_dict(),
-            "step": step,
-            "best": best,
-            "history": history,
-            "elapsed_s": elapsed,
-            "numpy_rng": rng.bit_generator.state,
-            "torch_rng": torch.get_rng_state(),
-            "train_shapes": [f"{r.collection}/{r.name}" for r in train_refs],
-            "val_shapes": [f"{r.collection}/{r.name}" for r in val_refs],
-        }
+        return checkpoint_state(
+            cfg, model, opt, rng,
+            {"step": step, "best": best, "history": history, "elapsed_s": elapsed},
+            [f"{r.collection}/{r.name}" for r in train_refs],
+            [f"{r.collection}/{r.name}" for r in val_refs],
+        )  # fmt: skip
 
     log_file = (out / "train_log.jsonl").open("a")
     bar = tqdm(

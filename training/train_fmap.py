@@ -56,7 +56,14 @@ from training.fmap_layer import (
     spectral_coefficients,
 )
 from training.models import build_model
-from training.train import EXTENDABLE, Tensors, _save, input_stats, parse_overrides, same_past
+from training.train import (
+    Tensors,
+    _save,
+    checkpoint_state,
+    input_stats,
+    load_resume,
+    parse_overrides,
+)
 
 log = logging.getLogger(__name__)
 
@@ -251,38 +258,18 @@ def train_fmap(
     )
     validator = FmapValidator(val_sets, cfg.fmap_k, cfg.fmap_lambda, cfg.seed + 1)
 
-    step, best, history, elapsed = 0, float("inf"), [], 0.0
+    history: list[dict[str, Any]] = []
+    step, best, elapsed = 0, float("inf"), 0.0
     if resume is not None:
-        ck = torch.load(resume, weights_only=False)
-        if not same_past(TrainConfig.from_dict(ck["config"]), cfg, ck["step"]):
-            raise ValueError(
-                f"checkpoint {resume} was trained with another config; a resumed run may "
-                f"change only {list(EXTENDABLE)}, and not the learning rate of the "
-                f"{ck['step']} updates it has made"
-            )
-        if ck["step"] > cfg.updates:
-            raise ValueError(f"checkpoint {resume} is at step {ck['step']}, beyond {cfg.updates}")
-        model.load_state_dict(ck["state_dict"])
-        opt.load_state_dict(ck["optimizer"])
-        step, best, history, elapsed = ck["step"], ck["best"], ck["history"], ck["elapsed_s"]
-        rng.bit_generator.state = ck["numpy_rng"]
-        torch.set_rng_state(ck["torch_rng"])
-        log.info("resumed %s at step %d", resume, step)
+        step, best, history, elapsed = load_resume(resume, cfg, model, opt, rng)
 
     def state() -> dict[str, Any]:
-        return {
-            "config": cfg.to_dict(),
-            "state_dict": model.state_dict(),
-            "optimizer": opt.state_dict(),
-            "step": step,
-            "best": best,
-            "history": history,
-            "elapsed_s": elapsed,
-            "numpy_rng": rng.bit_generator.state,
-            "torch_rng": torch.get_rng_state(),
-            "train_shapes": [f"{c}/{it.ref.name}" for c in names for it in train_sets[c]],
-            "val_shapes": [f"{c}/{it.ref.name}" for c in val_sets for it in val_sets[c]],
-        }
+        return checkpoint_state(
+            cfg, model, opt, rng,
+            {"step": step, "best": best, "history": history, "elapsed_s": elapsed},
+            [f"{c}/{it.ref.name}" for c in names for it in train_sets[c]],
+            [f"{c}/{it.ref.name}" for c in val_sets for it in val_sets[c]],
+        )  # fmt: skip
 
     log_file = (out / "train_log.jsonl").open("a")
     bar = tqdm(
