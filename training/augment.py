@@ -17,15 +17,14 @@ from __future__ import annotations
 
 import zlib
 from collections.abc import Sequence
-from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 
 from lscnn.shape import Shape
-from lscnn.spectrum import SpectralSettings, SpectralShape, SpectrumCache
+from lscnn.spectrum import SpectralSettings
 from lscnn.working import working_copy
-from training.data import CACHE_DIR, Item, _run_jobs, _spectrum_one
+from training.data import CACHE_DIR, Item, derived_items
 
 __all__ = ["variant", "variant_items"]
 
@@ -76,26 +75,7 @@ def variant_items(
     points whose vertex was removed (:func:`training.data.correspondence`
     callers must drop those).
     """
-    if copies < 1:
-        raise ValueError(f"expected copies >= 1, got {copies}")
-    cache = SpectrumCache(4, cache_dir)
-    built = []
-    for it in items:
-        for c in range(copies):
-            shape, vmap = variant(it, c, seed)
-            built.append((it, c, SpectralShape(shape, settings, cache), vmap))
-    todo = [
-        (s.shape, settings, str(cache_dir), "auto") for _, _, s, _ in built if s.key not in cache
-    ]
-    _run_jobs(_spectrum_one, todo, "variants", workers, progress)
-    return [
-        Item(
-            ref=replace(src.ref, name=f"{src.ref.name}~v{c}"),
-            shape=s.shape,
-            spectrum=s.spectrum,
-            geovec=s.geometry_vectors,
-            t2v=vmap[src.t2v],
-            t2v_sym=None,
-        )
-        for src, c, s, vmap in built
-    ]
+    return derived_items(
+        items, copies, lambda it, c: variant(it, c, seed), "v", settings,
+        cache_dir=cache_dir, workers=workers, progress=progress, desc="variants",
+    )  # fmt: skip

@@ -306,33 +306,55 @@ def stretched_items(
     A copy is named ``<name>~s<copy>``; its deformation depends only on the
     source's name, the copy index and ``seed``, so a rerun hits the cache.
     """
+    return derived_items(
+        items, copies, lambda it, c: (_stretched_shape(it, c, amount, seed), None), "s",
+        settings, cache_dir=cache_dir, workers=workers, progress=progress, desc="stretch",
+    )  # fmt: skip
+
+
+def derived_items(
+    items: Sequence[Item],
+    copies: int,
+    make: Callable[[Item, int], tuple[Shape, NDArray[np.int64] | None]],
+    tag: str,
+    settings: SpectralSettings,
+    *,
+    cache_dir: Path = CACHE_DIR,
+    workers: int = 1,
+    progress: bool = True,
+    desc: str = "derive",
+) -> list[Item]:
+    """``copies`` shapes made from each item, their spectra computed once into the cache.
+
+    ``make(item, copy)`` returns the new shape and its vertex map from the source
+    (``(N,) int``, -1 where removed), or None when the vertices are the source's own:
+    the copy keeps the source's ground truth (``t2v`` and ``t2v_sym``), mapped
+    through the vertex map where there is one (``t2v_sym`` is then dropped). A copy
+    is named ``<name>~<tag><copy>``.
+    """
     if copies < 1:
         raise ValueError(f"expected copies >= 1, got {copies}")
     cache = SpectrumCache(4, cache_dir)
-    copied = [
-        (it, c, SpectralShape(_stretched_shape(it, c, amount, seed), settings, cache))
-        for it in items
-        for c in range(copies)
-    ]
+    built = []
+    for it in items:
+        for c in range(copies):
+            shape, vmap = make(it, c)
+            built.append((it, c, SpectralShape(shape, settings, cache), vmap))
     todo = [
-        (sshape.shape, settings, str(cache_dir), "auto")
-        for _, _, sshape in copied
-        if sshape.key not in cache
+        (sh.shape, settings, str(cache_dir), "auto") for _, _, sh, _ in built if sh.key not in cache
     ]
-    _run_jobs(_spectrum_one, todo, "stretch", workers, progress)
-    out = []
-    for src, c, sshape in copied:
-        out.append(
-            Item(
-                ref=replace(src.ref, name=f"{src.ref.name}~s{c}"),
-                shape=sshape.shape,
-                spectrum=sshape.spectrum,
-                geovec=sshape.geometry_vectors,
-                t2v=src.t2v,
-                t2v_sym=src.t2v_sym,
-            )
+    _run_jobs(_spectrum_one, todo, desc, workers, progress)
+    return [
+        Item(
+            ref=replace(src.ref, name=f"{src.ref.name}~{tag}{c}"),
+            shape=sh.shape,
+            spectrum=sh.spectrum,
+            geovec=sh.geometry_vectors,
+            t2v=src.t2v if vmap is None else vmap[src.t2v],
+            t2v_sym=src.t2v_sym if vmap is None else None,
         )
-    return out
+        for src, c, sh, vmap in built
+    ]
 
 
 def correspondence(a: Item, b: Item) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
