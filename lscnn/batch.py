@@ -57,7 +57,6 @@ import logging
 import os
 import resource
 import sys
-import tempfile
 import time
 from collections import Counter
 from collections.abc import Callable, Iterable, Iterator, Sequence
@@ -71,6 +70,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from lscnn.api import Cache, CacheSnapshot, Pipeline, as_shape
+from lscnn.atomic import atomic_write
 from lscnn.io import SUPPORTED_FORMATS
 from lscnn.registry import AUTO, ModelRegistry
 
@@ -79,7 +79,6 @@ __all__ = [
     "WORKER_CACHE_ENTRIES",
     "Item",
     "Report",
-    "atomic_write",
     "expand_inputs",
     "map_bytes",
     "read_pairs",
@@ -100,31 +99,6 @@ DEFAULT_MEMORY_LIMIT = "4GiB"
 
 
 # --------------------------------------------------------------------------- outputs
-
-
-def _umask() -> int:
-    mask = os.umask(0o22)
-    os.umask(mask)
-    return mask
-
-
-_FILE_MODE = 0o666 & ~_umask()
-
-
-def atomic_write(path: Path, data: bytes) -> None:
-    """Write ``data`` to a temporary file beside ``path``, fsync, rename over ``path``
-    (mode as for a plain ``open``: 0666 less the umask)."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp-", suffix=path.suffix)
-    try:
-        os.fchmod(fd, _FILE_MODE)
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 def npy_bytes(arr: NDArray[Any]) -> bytes:

@@ -29,10 +29,10 @@ from threadpoolctl import threadpool_limits
 
 from lscnn import __version__
 from lscnn.api import Pipeline, as_shape, default_registry
+from lscnn.atomic import atomic_write
 from lscnn.batch import (
     Engine,
     Report,
-    atomic_write,
     expand_inputs,
     make_engine,
     map_bytes,
