@@ -72,6 +72,7 @@ __all__ = [
     "SpectralDescriptor",
     "UnknownModelError",
     "default_model_dir",
+    "within_support",
 ]
 
 log = logging.getLogger(__name__)
@@ -144,6 +145,38 @@ class SpectralDescriptor:
             "point_clouds": True,
             "metadata": {"k_used": self.k_used, "spectral": self.settings.to_dict()},
         }
+
+
+def within_support(
+    evals: NDArray[np.floating],
+    evecs: NDArray[np.floating],
+    support: float,
+    settings: SpectralSettings,
+) -> tuple[NDArray[np.float32], NDArray[np.float32]] | None:
+    """A learned model's spectral inputs with the eigenpairs at or above ``support``
+    left out: geometry vectors of the bands below it, and the eigenbasis with the
+    other columns zeroed (what the WFT integrates over). None when every
+    eigenvalue is below ``support`` (the inputs are the shape's own).
+
+    Parameters
+    ----------
+    evals : (K,) float
+    evecs : (N, K) float
+    support : float
+    settings : SpectralSettings
+        ``bspline_m`` and ``bspline_interval`` of the geometry vectors.
+
+    Returns
+    -------
+    (geovec (N, M) float32, evecs (N, K) float32) or None
+    """
+    inside = np.asarray(evals) < support
+    if inside.all():
+        return None
+    geo = geometry_vectors(
+        evals[inside], evecs[:, inside], m=settings.bspline_m, interval=settings.bspline_interval
+    ).astype(np.float32)
+    return geo, np.where(inside[None, :], evecs, 0).astype(np.float32)
 
 
 class OnnxDescriptor:
@@ -272,15 +305,13 @@ class OnnxDescriptor:
                 f"got {shape.settings.spectrum_dict()}"
             )
         st = self.settings
-        evals, evecs = shape.evals, shape.evecs
-        inside = evals < self.spectral_support
-        if inside.all():
+        evals = shape.evals
+        restricted = within_support(evals, shape.evecs, self.spectral_support, st)
+        if restricted is None:
             geo = shape.geometry_vectors_for(st.bspline_m, st.bspline_interval)
+            evecs = shape.evecs
         else:  # bands the model never saw in training are left out (module docstring)
-            geo = geometry_vectors(
-                evals[inside], evecs[:, inside], m=st.bspline_m, interval=st.bspline_interval
-            ).astype(np.float32)
-            evecs = np.where(inside[None, :], evecs, np.float32(0))
+            geo, evecs = restricted
         if self.orientation_scales:
             o = shape.orientation_features(self.orientation_scales, self.orientation_smooth)
             geo = np.concatenate([geo, o], axis=1)

@@ -41,8 +41,8 @@ import numpy as np
 import torch
 from scipy.spatial import cKDTree
 
-from lscnn.descriptors import geometry_vectors
 from lscnn.errors import OrientationError
+from lscnn.registry import within_support
 from model_export.export import spectral_support
 from training.augment import variant_items
 from training.config import NAMED_CONFIGS, TrainConfig, named_config
@@ -162,17 +162,14 @@ def _init_weights(model: torch.nn.Module, path: str) -> list[str]:
 def restrict_support(item: Item, support: float, cfg: TrainConfig) -> Item:
     """The item as the served model sees it: eigenpairs at or above ``support``
     left out of the geometry vectors and zeroed in the eigenbasis the WFT uses
-    (:meth:`lscnn.registry.OnnxDescriptor.describe`); the orientation channels,
+    (:func:`lscnn.registry.within_support`, as the registry serves it); the orientation channels,
     built on the first eigenpairs, are kept."""
-    inside = item.spectrum.evals < support
-    if inside.all():
+    s = item.spectrum
+    restricted = within_support(s.evals, s.evecs, support, cfg.spectral)
+    if restricted is None:
         return item
-    s, st = item.spectrum, cfg.spectral
-    geo = geometry_vectors(
-        s.evals[inside], s.evecs[:, inside], m=st.bspline_m, interval=st.bspline_interval
-    ).astype(np.float32)
-    geovec = np.concatenate([geo, item.geovec[:, st.bspline_m :]], axis=1)
-    evecs = np.where(inside[None, :], s.evecs, np.float32(0))
+    geo, evecs = restricted
+    geovec = np.concatenate([geo, item.geovec[:, cfg.spectral.bspline_m :]], axis=1)
     return replace(item, geovec=geovec, spectrum=replace(s, evecs=evecs))
 
 
