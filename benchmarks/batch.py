@@ -36,7 +36,7 @@ import time
 from pathlib import Path
 from typing import Any
 
-from training.data import DATA_DIR
+from lscnn.training.data import DATA_DIR
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = DATA_DIR  # $LSCNN_DATA

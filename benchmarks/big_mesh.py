@@ -93,8 +93,8 @@ def accuracy(big: Shape, n_points: int = 1000) -> dict[str, Any]:
     from lscnn.proxy import make_proxy
     from lscnn.registry import ModelRegistry
     from lscnn.spectrum import SpectralShape, SpectrumCache
-    from training.data import CACHE_DIR, load_items, split
-    from training.geodesics import geodesics_from
+    from lscnn.training.data import CACHE_DIR, load_items, split
+    from lscnn.training.geodesics import geodesics_from
 
     model = ModelRegistry.discover().get(None)
     items = load_items(split("faust", "test"), model.settings)

@@ -41,8 +41,8 @@ def main() -> None:
     from lscnn.matching import FIT_CHANNELS, match
     from lscnn.registry import ModelRegistry
     from lscnn.spectrum import SpectralShape, SpectrumCache
-    from training.data import CACHE_DIR, load_items, split
-    from training.geodesics import geodesics_from
+    from lscnn.training.data import CACHE_DIR, load_items, split
+    from lscnn.training.geodesics import geodesics_from
 
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--models", nargs="+", default=["lscnn2", "wks"])

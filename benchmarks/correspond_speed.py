@@ -55,8 +55,8 @@ def pyfm_map(path_src: Path, path_tgt: Path) -> np.ndarray:
 def main() -> None:
     from threadpoolctl import threadpool_limits
 
-    from training.data import load_items, split
-    from training.geodesics import geodesics_from
+    from lscnn.training.data import load_items, split
+    from lscnn.training.geodesics import geodesics_from
 
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--pairs", type=int, default=10)

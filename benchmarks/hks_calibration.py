@@ -1,6 +1,6 @@
 """HKS calibration against the issue's reference (about 24% within r = 0.05, mean error 0.33).
 
-Runs the evaluation protocol (``training.evaluate``: 1000 fixed template points, all 190 FAUST
+Runs the evaluation protocol (``lscnn.training.evaluate``: 1000 fixed template points, all 190 FAUST
 test pairs, heat-method geodesics) for our HKS (K = 100, Q = 16, Sun et al.'s times) and for
 variants an implementation might use instead, to see which, if any, lands near the reference.
 The reference is for FAUST; FAUST_r and SCAPE_r test show what each variant does to the
@@ -58,8 +58,8 @@ VARIANTS: dict[str, Variant] = {
 
 def main() -> None:
     from lscnn.spectrum import SpectralSettings
-    from training.data import CACHE_DIR, load_items, split
-    from training.evaluate import evaluate, spectral
+    from lscnn.training.data import CACHE_DIR, load_items, split
+    from lscnn.training.evaluate import evaluate, spectral
 
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--k", type=int, default=100)

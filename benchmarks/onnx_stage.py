@@ -1,8 +1,8 @@
 """The ONNX stage alone: vertices per second of onnxruntime next to the torch
 module in the same process, and the parity between them.
 
-For each shipped model (``models/*.onnx`` with a checkpoint in
-``models/checkpoints/``) and each N in ``--n``: inputs at the scale of a
+For each shipped model (``lscnn/models/*.onnx`` with a checkpoint in
+``lscnn/models/checkpoints/``) and each N in ``--n``: inputs at the scale of a
 unit-area shape (A-orthonormal-sized eigenvectors, eigenvalues up to 3400,
 geometry vectors from the core), median of ``--repeats`` runs. Writes
 ``benchmarks/results/onnx_stage.json``.
@@ -53,13 +53,13 @@ def median_time(fn: Any, repeats: int) -> float:
 def main() -> None:
     import torch
 
+    from lscnn.export.export import load_checkpoint
     from lscnn.registry import OnnxDescriptor
-    from model_export.export import load_checkpoint
 
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--n", type=int, nargs="+", default=[500, 6890, 20000, 50000])
     parser.add_argument("--repeats", type=int, default=5)
-    parser.add_argument("--models", type=Path, default=ROOT / "models")
+    parser.add_argument("--models", type=Path, default=ROOT / "lscnn" / "models")
     parser.add_argument("--out", type=Path, default=ROOT / "benchmarks/results/onnx_stage.json")
     args = parser.parse_args()
     torch.set_num_threads(os.cpu_count() or 1)

@@ -2,7 +2,7 @@
 
 For every test shape of FAUST, FAUST_r and SCAPE_r: the correlation of each
 channel with itself at the mirrored ground-truth point (``.sym.vts``; the
-FAUST registrations through ``training.data.faust_template_mirror``), -1 for
+FAUST registrations through ``lscnn.training.data.faust_template_mirror``), -1 for
 an exactly antisymmetric field; and the correlation with the same channel on
 another shape at the ground-truth match (FAUST: the other 19 test shapes
 through the shared template; FAUST ↔ FAUST_r: the same body remeshed). The
@@ -33,7 +33,7 @@ def _corr(a: np.ndarray, b: np.ndarray) -> float:
 def main() -> None:
     from lscnn.orientation import orientation_features
     from lscnn.spectrum import SpectralSettings
-    from training.data import load_items, split
+    from lscnn.training.data import load_items, split
 
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--scales", type=int, default=6)

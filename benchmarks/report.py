@@ -68,7 +68,7 @@ def rows() -> list[tuple[str, str, str]]:
                 f"{a:.4f} with the new solver vs {b:.4f} (ARPACK)",
                 "; ".join(
                     [
-                        "python -m training.data --collections faust --split test "
+                        "python -m lscnn.training.data --collections faust --split test "
                         "--cache .cache/spectra-arpack --eigensolver arpack",
                         *(json.loads(f.read_text())["command"] for f in (ref, acc)),
                     ]

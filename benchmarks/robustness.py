@@ -458,7 +458,7 @@ def load_set(name: str, split_name: str = "test") -> list[Clean]:
     import trimesh
 
     from lscnn.groundtruth import read_vts
-    from training.data import split
+    from lscnn.training.data import split
 
     out = []
     for ref in split(name, split_name):

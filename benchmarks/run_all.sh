@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 python benchmarks/spectral.py --k 100 300 --repeats 9
 # LSCNN2's FAUST test accuracy with spectra recomputed by today's eigensolver
 rm -rf .cache/spectra-eigencheck
-python -m training.evaluate --test faust --methods lscnn2=models/lscnn2.onnx \
+python -m lscnn.training.evaluate --test faust --methods lscnn2=lscnn/models/lscnn2.onnx \
     --tag sliced-eigensolver --cache .cache/spectra-eigencheck --out benchmarks/results/eigen_accuracy
 python benchmarks/onnx_stage.py
 python -m benchmarks.service_latency --cold 9 --warm 30

@@ -38,9 +38,9 @@ from lscnn.descriptors import geometry_vectors, gps, hks, wks
 from lscnn.eigen import eigenbasis
 from lscnn.io import load_shape
 from lscnn.laplacian import laplacian, normalization_factor
+from lscnn.service.workers import spectrum_pool
 from lscnn.spectrum import DEFAULT_BSPLINE_INTERVAL
 from lscnn.wft import wft
-from service.workers import spectrum_pool
 
 ROOT = Path(__file__).resolve().parents[1]
 DEFAULT_SHAPE = ROOT.parent / "shared" / "data" / "FAUST" / "off" / "tr_reg_080.off"

@@ -8,7 +8,6 @@ FROM python:3.11-slim
 ENV PYTHONDONTWRITEBYTECODE=1 \
     PYTHONUNBUFFERED=1 \
     PIP_NO_CACHE_DIR=1 \
-    LSCNN_MODEL_DIR=/app/models \
     LSCNN_CACHE_DIR=/data/cache
 
 WORKDIR /app
@@ -18,11 +17,8 @@ RUN apt-get update \
     && rm -rf /var/lib/apt/lists/*
 COPY pyproject.toml README.md ./
 COPY lscnn ./lscnn
-COPY service ./service
-COPY training ./training
-COPY model_export ./model_export
-COPY models ./models
 COPY docker/install.sh /usr/local/bin/lscnn-install
+# a regular (non-editable) install of lscnn[serve]: the shipped models are package data
 RUN sh /usr/local/bin/lscnn-install /app \
     && useradd --create-home --uid 10001 lscnn \
     && mkdir -p /data/cache && chown lscnn:lscnn /data/cache

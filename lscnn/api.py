@@ -2,7 +2,7 @@
 
 These are the service's pipeline as a library: the ``/descriptors``,
 ``/similarity`` and ``/correspond`` routes call the same :class:`Pipeline`
-with the service's caches (:class:`service.store.ShapeStore`), so a map
+with the service's caches (:class:`lscnn.service.store.ShapeStore`), so a map
 computed here is the map the service returns for the same pair.
 
 The pipeline, for each shape:
@@ -134,7 +134,7 @@ def as_shape(obj: ShapeLike, *, max_vertices: int | None = None, what: str = "sh
 
 class PipelineStore(Protocol):
     """What :class:`Pipeline` caches derived data in (:class:`Cache` here, the service's
-    :class:`service.store.ShapeStore` there). Keys are shape ids (:func:`shape_key`)."""
+    :class:`lscnn.service.store.ShapeStore` there). Keys are shape ids (:func:`shape_key`)."""
 
     def put(self, shape: Shape) -> str: ...
 
@@ -553,7 +553,8 @@ def describe(
         A registered model (``lscnn2``, ``hks``, ...) or ``"auto"``: the best one for the
         input (:func:`lscnn.matching.choose_model`).
     model_dir : path, optional
-        Folder of ``.onnx`` models (default ``$LSCNN_MODEL_DIR`` or ``models/``).
+        Folder of ``.onnx`` models (default: the shipped models,
+        :func:`lscnn.registry.default_model_dir`).
     cache : PipelineStore, optional
         Where working copies, spectra and descriptors are kept (default: a fresh
         :class:`Cache` per call).

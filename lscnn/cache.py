@@ -1,7 +1,7 @@
 """One cache: a memory LRU (:class:`LRU`) in front of an optional folder of ``<key>.npz`` files.
 
 Used for spectra (:class:`lscnn.spectrum.SpectrumCache`) and for the service's
-uploaded shapes (:class:`service.store.ShapeStore`), so both get the same
+uploaded shapes (:class:`lscnn.service.store.ShapeStore`), so both get the same
 guarantees:
 
 * **Atomic writes.** Files are written by :func:`lscnn.atomic.atomic_savez`

@@ -9,7 +9,7 @@
         [--engine dask | --scheduler tcp://HOST:8786]
     lscnn serve [--host 127.0.0.1] [--port 8000]
 
-Learned models come from the registry (``models/*.onnx``), which also fixes
+Learned models come from the registry (the package's ``lscnn/models/*.onnx``), which also fixes
 the spectral settings their inputs need; no torch is involved. Exit status:
 0 success, 1 a batch item failed (see DIR/report.json), 2 a bad input or flag.
 """
@@ -228,7 +228,9 @@ def _batch_correspond(args: argparse.Namespace) -> int:
 def _add_engine_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("-o", "--output", required=True, help="output folder (created)")
     p.add_argument("--model", default=AUTO, help="a registered model, or auto (default)")
-    p.add_argument("--model-dir", default=None, help="folder of .onnx models (default models/)")
+    p.add_argument(
+        "--model-dir", default=None, help="folder of .onnx models (default: the shipped models)"
+    )
     p.add_argument("--max-vertices", type=int, default=250_000)
     p.add_argument("--jobs", type=int, default=1, help="worker processes (default 1)")
     p.add_argument("--engine", choices=("local", "dask"), default="local")
@@ -281,7 +283,9 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("--q", type=int, default=None, help="Q for hks/wks/gps (default 16)")
     d.add_argument("--operator", choices=("auto", "cotangent", "robust", "graph"), default=None)
     d.add_argument("--normalization", choices=("area", "diameter", "none"), default=None)
-    d.add_argument("--model-dir", default=None, help="folder of .onnx models (default models/)")
+    d.add_argument(
+        "--model-dir", default=None, help="folder of .onnx models (default: the shipped models)"
+    )
     d.add_argument("--max-vertices", type=int, default=None)
     d.set_defaults(func=_describe)
 
@@ -307,7 +311,9 @@ def build_parser() -> argparse.ArgumentParser:
         help="also write the target coloured by the source's coordinates through the map "
         "(.ply; computes the map target -> source, as the viewer does)",
     )
-    c.add_argument("--model-dir", default=None, help="folder of .onnx models (default models/)")
+    c.add_argument(
+        "--model-dir", default=None, help="folder of .onnx models (default: the shipped models)"
+    )
     c.add_argument("--max-vertices", type=int, default=None)
     c.set_defaults(func=_correspond)
 
@@ -335,10 +341,19 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _serve(args: argparse.Namespace) -> int:
-    import uvicorn
+    try:
+        import uvicorn
+
+        import lscnn.service.app  # noqa: F401  (the web stack, imported before serving)
+    except ImportError as exc:
+        sys.stderr.write(
+            f"lscnn: error: serve needs the web stack ({exc.name} is missing): "
+            "pip install 'lscnn[serve]'\n"
+        )
+        return 2
 
     uvicorn.run(
-        "service.app:create_app",
+        "lscnn.service.app:create_app",
         factory=True,
         host=args.host,
         port=args.port,

@@ -1,7 +1,7 @@
 """Descriptor and correspondence metrics: CMC, ROC, Princeton curve.
 
 Pure numpy; geodesic distances come from the caller (see
-``training/geodesics.py``), already divided by ``sqrt(area)`` of the target.
+``lscnn/training/geodesics.py``), already divided by ``sqrt(area)`` of the target.
 """
 
 from __future__ import annotations

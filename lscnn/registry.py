@@ -1,7 +1,7 @@
 """The model registry: every descriptor a client can name, learned or not.
 
-Learned models are ONNX files (``models/*.onnx``) exported by
-``model_export``; each carries its own description in ``metadata_props``
+Learned models are ONNX files (``lscnn/models/*.onnx``, package data) exported by
+``lscnn.export``; each carries its own description in ``metadata_props``
 under the ``lscnn.`` prefix:
 
 =====================  ====================================================
@@ -49,6 +49,7 @@ import logging
 import os
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from importlib import resources
 from pathlib import Path
 from typing import Any, Protocol
 
@@ -96,9 +97,8 @@ class UnknownModelError(ValueError):
 
 
 def default_model_dir() -> Path:
-    """``$LSCNN_MODEL_DIR``, else the repository's ``models/`` folder."""
-    env = os.environ.get("LSCNN_MODEL_DIR")
-    return Path(env) if env else Path(__file__).resolve().parents[1] / "models"
+    """The shipped models: the package's ``lscnn/models`` folder (package data)."""
+    return Path(str(resources.files("lscnn") / "models"))
 
 
 class Descriptor(Protocol):

@@ -6,7 +6,7 @@
 The server's output goes to ``<folder>/server.log`` (a file, not a pipe, so a
 chatty server can never block on a full pipe); :meth:`LiveServer.log` reads it.
 Settings are ``LSCNN_*`` environment variables; the cache and model folders
-default to fresh ones inside ``folder``.
+default to fresh ones inside ``folder`` (``shipped_models=True``: the package's models).
 """
 
 from __future__ import annotations
@@ -34,12 +34,21 @@ def free_port() -> int:
 class LiveServer:
     """Start, wait for, stop or SIGKILL one server process."""
 
-    def __init__(self, folder: Path, ready_timeout: float = 60.0, **env: str):
+    def __init__(
+        self,
+        folder: Path,
+        ready_timeout: float = 60.0,
+        python: str = sys.executable,
+        cwd: Path = ROOT,
+        shipped_models: bool = False,
+        **env: str,
+    ):
         self.folder = Path(folder)
+        self.python, self.cwd = python, cwd
         self.folder.mkdir(parents=True, exist_ok=True)
         self.env = {
             "LSCNN_CACHE_DIR": str(self.folder / "cache"),
-            "LSCNN_MODEL_DIR": str(self.folder / "no-models"),
+            **({} if shipped_models else {"LSCNN_MODEL_DIR": str(self.folder / "no-models")}),
             **env,
         }
         self.ready_timeout = ready_timeout
@@ -56,12 +65,12 @@ class LiveServer:
 
     def start(self) -> LiveServer:
         self.port = free_port()
-        cmd = [sys.executable, "-m", "lscnn.cli", "serve", "--port", str(self.port)]
+        cmd = [self.python, "-m", "lscnn.cli", "serve", "--port", str(self.port)]
         with open(self.log_path, "ab") as log:
             self.proc = subprocess.Popen(
                 [*cmd, "--log-level", "warning"],
                 env={**os.environ, **self.env},
-                cwd=ROOT,
+                cwd=self.cwd,
                 stdout=log,
                 stderr=subprocess.STDOUT,
             )

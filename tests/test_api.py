@@ -12,9 +12,9 @@ from fastapi.testclient import TestClient
 
 import lscnn
 from lscnn.api import Cache, Pipeline, as_shape, default_registry
+from lscnn.service.app import create_app
+from lscnn.service.settings import Settings
 from lscnn.shape import Shape
-from service.app import create_app
-from service.settings import Settings
 
 
 def _ply(v, f) -> bytes:

@@ -24,11 +24,11 @@ from live_server import ROOT, LiveServer
 
 import lscnn.spectrum
 from lscnn.atomic import atomic_savez
+from lscnn.service.app import create_app
+from lscnn.service.settings import Settings
+from lscnn.service.store import ShapeStore, clean_stale_temp
 from lscnn.shape import Shape
 from lscnn.spectrum import SpectralSettings, SpectralShape, SpectrumCache
-from service.app import create_app
-from service.settings import Settings
-from service.store import ShapeStore, clean_stale_temp
 
 SMALL = SpectralSettings(k=12)
 
@@ -137,7 +137,7 @@ def test_corrupt_shape_file_is_discarded(
             np.savez(fh, vertices=evil, faces=np.zeros((0, 3)), has_faces=np.array(False))
     else:
         CORRUPTIONS[how](path)
-    with caplog.at_level(logging.WARNING, logger="service.store"):
+    with caplog.at_level(logging.WARNING, logger="lscnn.service.store"):
         assert ShapeStore(4, tmp_path).get(key) is None
     assert "discarding corrupted shape file" in caplog.text
     assert not path.exists() and not (tmp_path / "pwned").exists()
@@ -199,7 +199,7 @@ def test_failed_cache_write_is_not_a_failed_request(
         raise OSError(28, "No space left on device")
 
     monkeypatch.setattr(ShapeStore, "_write", staticmethod(full))
-    with caplog.at_level(logging.WARNING, logger="service.store"):
+    with caplog.at_level(logging.WARNING, logger="lscnn.service.store"):
         key = store.put(bumpy(1))
     assert store.get(key) is not None and "could not write shape file" in caplog.text
 

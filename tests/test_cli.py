@@ -38,9 +38,9 @@ def test_describe_writes_float32_descriptors(mesh_file, tmp_path, method, dim):
 
 def test_describe_with_a_registered_onnx_model(mesh_file, tmp_path):
     torch = pytest.importorskip("torch")
-    from model_export.export import export
-    from training.config import named_config
-    from training.models import build_model
+    from lscnn.export.export import export
+    from lscnn.training.config import named_config
+    from lscnn.training.models import build_model
 
     cfg = named_config("tiny", model="lscnn2", spectral=SpectralSettings(k=40))
     torch.manual_seed(0)
@@ -130,8 +130,8 @@ def no_models(tmp_path_factory):
 def test_correspond_equals_the_service_answer(pair_files, no_models, tmp_path):
     from fastapi.testclient import TestClient
 
-    from service.app import create_app
-    from service.settings import Settings
+    from lscnn.service.app import create_app
+    from lscnn.service.settings import Settings
 
     a, b, inv = pair_files
     settings = Settings(model_dir=no_models, cache_dir=tmp_path / "cache", workers=2)
@@ -219,3 +219,51 @@ def test_commands_run_with_one_blas_thread_by_default(monkeypatch, tmp_path):
     assert seen == [{1}, {2}, before] and blas() == before
     with pytest.raises(SystemExit):
         main(["--blas-threads", "-1", *argv])
+
+
+#: a child that cannot import the web stack or torch, as after ``pip install lscnn``
+_WITHOUT_EXTRAS = """
+import importlib.abc, sys
+BLOCKED = {"fastapi", "starlette", "uvicorn", "pydantic", "pydantic_settings", "torch"}
+class Block(importlib.abc.MetaPathFinder):
+    def find_spec(self, name, path=None, target=None):
+        if name.split(".")[0] in BLOCKED:
+            raise ModuleNotFoundError(f"No module named {name!r}", name=name)
+sys.meta_path.insert(0, Block())
+import lscnn, lscnn.api, lscnn.batch, lscnn.client, lscnn.cli
+sys.exit(lscnn.cli.main(sys.argv[1:]))
+"""
+
+
+def test_the_core_and_its_cli_work_without_the_web_stack_or_torch(tmp_path):
+    s = bumpy(3)
+    path, out = tmp_path / "shape.ply", tmp_path / "d.npy"
+    trimesh.Trimesh(s.vertices, s.faces, process=False).export(path)
+    run = subprocess.run(
+        [
+            sys.executable,
+            "-c",
+            _WITHOUT_EXTRAS,
+            "describe",
+            str(path),
+            "--method",
+            "lscnn2",
+            "-o",
+            str(out),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        check=False,
+    )
+    assert run.returncode == 0, run.stderr
+    assert np.load(out).shape == (s.n_vertices, 16)
+    serve = subprocess.run(
+        [sys.executable, "-c", _WITHOUT_EXTRAS, "serve", "--port", "1"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+    )
+    assert serve.returncode == 2, serve.stderr
+    assert "pip install 'lscnn[serve]'" in serve.stderr and "Traceback" not in serve.stderr

@@ -1,11 +1,11 @@
-"""The shape bootstrap of training.compare against cases whose answer is known."""
+"""The shape bootstrap of lscnn.training.compare against cases whose answer is known."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from training.compare import compare, shape_bootstrap
+from lscnn.training.compare import compare, shape_bootstrap
 
 N_SHAPES, POINTS = 20, 1000
 PAIRS = np.array([(i, j) for i in range(N_SHAPES) for j in range(i + 1, N_SHAPES)])

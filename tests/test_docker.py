@@ -9,6 +9,7 @@ import re
 import subprocess
 import sys
 import venv
+import zipfile
 from pathlib import Path
 
 import pytest
@@ -33,7 +34,7 @@ def test_compose_file_parses_and_is_consistent():
     for key in svc["environment"]:
         assert key.startswith("LSCNN_")
         field = key.removeprefix("LSCNN_").lower()
-        from service.settings import Settings
+        from lscnn.service.settings import Settings
 
         assert field in Settings.model_fields, f"{key} is not a setting"
 
@@ -50,17 +51,43 @@ def test_dockerfile_is_slim_non_root_torch_free_with_healthcheck():
     assert "dev" not in re.findall(r"pip install[^\n]*", text)
 
 
-def test_image_install_step_in_a_fresh_venv(tmp_path):
-    """docker/install.sh installs the runtime dependencies only: the service
-    imports and torch is absent."""
+def test_wheel_in_a_fresh_venv_serves_the_shipped_models(tmp_path):
+    """The wheel, installed by docker/install.sh (the image's install step) in a fresh
+    virtual environment, holds one top-level package with the shipped models as package
+    data and no training stack: from another folder, with no model folder set, it serves
+    lscnn2 and ``lscnn describe --method lscnn2`` works."""
+    dist = tmp_path / "dist"
+    build = subprocess.run(
+        [sys.executable, "-m", "pip", "wheel", "--no-deps", "-w", str(dist), str(ROOT)],
+        capture_output=True,
+        text=True,
+        timeout=600,
+        check=False,
+    )
+    assert build.returncode == 0, build.stdout[-3000:] + build.stderr[-3000:]
+    (wheel,) = dist.glob("lscnn-*.whl")
+    names = zipfile.ZipFile(wheel).namelist()
+    assert {n.split("/")[0] for n in names if not n.startswith("lscnn-")} == {"lscnn"}
+    shipped = {Path(n).name for n in names if n.startswith("lscnn/models/")}
+    assert {"lscnn2.onnx", "lscnn2_fmap.onnx", "README.md"} <= shipped
+    assert not [n for n in names if n.endswith(".pt")], "checkpoints are not package data"
+    assert "lscnn/service/static/viewer.js" in names
+
     env_dir = tmp_path / "venv"
     venv.EnvBuilder(with_pip=True).create(env_dir)
     python = env_dir / "bin" / "python"
-    env = {k: v for k, v in os.environ.items() if k not in ("VIRTUAL_ENV", "PYTHONPATH")}
+    env = {
+        k: v
+        for k, v in os.environ.items()
+        if k not in ("VIRTUAL_ENV", "PYTHONPATH") and not k.startswith("LSCNN_")
+    }
     env["PATH"] = f"{env_dir / 'bin'}:{env['PATH']}"
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
     proc = subprocess.run(
-        ["sh", str(DOCKER / "install.sh"), str(ROOT)],
+        ["sh", str(DOCKER / "install.sh"), str(wheel)],
         env=env,
+        cwd=elsewhere,
         capture_output=True,
         text=True,
         timeout=900,
@@ -69,38 +96,69 @@ def test_image_install_step_in_a_fresh_venv(tmp_path):
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     assert "ok" in proc.stdout
     probe = subprocess.run(
-        [str(python), "-c", "import importlib.util as u; print(u.find_spec('torch') is None)"],
+        [
+            str(python),
+            "-c",
+            "import importlib.util as u, lscnn; "
+            "print([u.find_spec(m) is None for m in ('torch', 'service', 'training')], "
+            "lscnn.__file__)",
+        ],
         env=env,
+        cwd=elsewhere,
         capture_output=True,
         text=True,
         check=True,
     )
-    assert probe.stdout.strip() == "True"
-    assert sys.executable != str(python)
-    # the command line serves the shipped learned model from the registry, torch-free
+    absent, where = probe.stdout.strip().rsplit(" ", 1)
+    assert absent == "[True, True, True]"
+    assert Path(where).is_relative_to(env_dir), "the installed package, not the checkout"
+
+    # the command line serves the shipped learned model from the package, torch-free
     import numpy as np
     import trimesh
     from conftest import bumpy
 
     s = bumpy(3)
-    mesh = tmp_path / "shape.ply"
+    mesh = elsewhere / "shape.ply"
     trimesh.Trimesh(s.vertices, s.faces, process=False).export(mesh)
-    out = tmp_path / "d.npy"
     run = subprocess.run(
         [
             str(env_dir / "bin" / "lscnn"),
             "describe",
-            str(mesh),
+            "shape.ply",
             "--method",
             "lscnn2",
             "-o",
-            str(out),
+            "d.npy",
         ],
-        env={**env, "LSCNN_MODEL_DIR": str(ROOT / "models")},
+        env=env,
+        cwd=elsewhere,
         capture_output=True,
         text=True,
         timeout=300,
         check=False,
     )
     assert run.returncode == 0, run.stderr
-    assert np.load(out).shape == (s.n_vertices, 16)
+    assert np.load(elsewhere / "d.npy").shape == (s.n_vertices, 16)
+
+    # and so does the service
+    import httpx
+    from live_server import LiveServer
+
+    with LiveServer(
+        tmp_path / "srv", ready_timeout=120, python=str(python), cwd=elsewhere, shipped_models=True
+    ) as srv:
+        models = httpx.get(srv.url + "/models", timeout=10).json()
+        assert {"lscnn2", "lscnn2_fmap"} <= {m["name"] for m in models["models"]}
+        with open(mesh, "rb") as f:
+            answer = httpx.post(
+                srv.url + "/descriptors",
+                files={"file": ("shape.ply", f.read())},
+                data={"model": "lscnn2"},
+                timeout=120,
+            )
+        assert answer.status_code == 200, answer.text
+        body = answer.json()
+        assert body["model"] == "lscnn2" and body["dim"] == 16
+        served = np.asarray(body["descriptors"], dtype=np.float32)
+        np.testing.assert_allclose(served, np.load(elsewhere / "d.npy"), rtol=1e-4, atol=1e-5)

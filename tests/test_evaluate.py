@@ -1,4 +1,4 @@
-"""The evaluation protocol (training.evaluate) and the symmetry analysis on shapes whose
+"""The evaluation protocol (lscnn.training.evaluate) and the symmetry analysis on shapes whose
 answers are known: exact descriptors score 1, mirrored ones land on the mirror."""
 
 from __future__ import annotations
@@ -9,8 +9,8 @@ import pytest
 pytest.importorskip("torch")
 from test_training import _mirrored_items
 
-from training.evaluate import evaluate, protocol_pairs
-from training.symmetry import analyse
+from lscnn.training.evaluate import evaluate, protocol_pairs
+from lscnn.training.symmetry import analyse
 
 
 def test_exact_and_mirrored_descriptors_score_what_they_must(tmp_path):

@@ -11,12 +11,16 @@ torch = pytest.importorskip("torch")
 onnx = pytest.importorskip("onnx")
 
 from lscnn.descriptors import geometry_vectors  # noqa: E402
-from lscnn.registry import ModelRegistry, OnnxDescriptor  # noqa: E402
+from lscnn.export.export import export  # noqa: E402
+from lscnn.export.ship import MODELS, card, fmap_card  # noqa: E402
+from lscnn.registry import (  # noqa: E402
+    ModelRegistry,
+    OnnxDescriptor,
+    default_model_dir,
+)
 from lscnn.spectrum import SpectralSettings, SpectralShape  # noqa: E402
-from model_export.export import ROOT, export  # noqa: E402
-from model_export.ship import MODELS, card, fmap_card  # noqa: E402
-from training.config import named_config  # noqa: E402
-from training.models import build_model  # noqa: E402
+from lscnn.training.config import named_config  # noqa: E402
+from lscnn.training.models import build_model  # noqa: E402
 
 KINDS = ("osd", "nn1", "lscnn1", "lscnn2")
 
@@ -131,13 +135,13 @@ def test_registry_refuses_broken_and_mismatched_files(exported, tmp_path, caplog
 
 
 def test_model_cards_match_the_shipped_models():
-    """models/README.md is what model_export.ship writes from the shipped ONNX files'
+    """models/README.md is what lscnn.export.ship writes from the shipped ONNX files'
     metadata, and each LSCNN card names the window its config trained with."""
-    readme = (ROOT / "models" / "README.md").read_text()
+    readme = (default_model_dir() / "README.md").read_text()
     for name in MODELS:
-        m = OnnxDescriptor(ROOT / "models" / f"{name}.onnx")
+        m = OnnxDescriptor(default_model_dir() / f"{name}.onnx")
         text = card(name, "faust_faust_r", m)
-        assert text in readme, f"models/README.md is stale for {name}: rerun model_export.ship"
+        assert text in readme, f"models/README.md is stale for {name}: rerun lscnn.export.ship"
         sigma = m.metadata["config"]["window_sigma"]
         if m.kind == "lscnn1":
             assert f"fixed Gaussian window \u03c3 = {sigma:g}" in text
@@ -149,9 +153,9 @@ def test_model_cards_match_the_shipped_models():
 
 def test_fmap_model_cards_match_the_shipped_models():
     """Every shipped model trained through the functional-map layer has the card
-    ``model_export.ship --fmap-run`` writes from its metadata."""
-    readme = (ROOT / "models" / "README.md").read_text()
-    for path in sorted((ROOT / "models").glob("*.onnx")):
+    ``lscnn.export.ship --fmap-run`` writes from its metadata."""
+    readme = (default_model_dir() / "README.md").read_text()
+    for path in sorted((default_model_dir()).glob("*.onnx")):
         m = OnnxDescriptor(path)
         if m.metadata["config"].get("loss", "siamese") != "siamese":
             assert fmap_card(m.name, m) in readme, f"models/README.md is stale for {m.name}"
@@ -199,12 +203,12 @@ def test_a_model_with_orientation_channels_exports_and_describes(tmp_path):
 
 def test_training_inputs_beyond_the_spectral_support_are_what_the_registry_serves(tmp_path):
     """A model whose upper geometry-vector channels saw no training spread: the
-    registry leaves those eigenpairs out, and ``training.train_fmap.restrict_support``
+    registry leaves those eigenpairs out, and ``lscnn.training.train_fmap.restrict_support``
     gives the torch model the same inputs, so training sees what serving computes."""
     from conftest import bumpy
 
-    from training.data import Item, ShapeRef
-    from training.train_fmap import restrict_support
+    from lscnn.training.data import Item, ShapeRef
+    from lscnn.training.train_fmap import restrict_support
 
     cfg = named_config("fast", model="lscnn2", spectral=SpectralSettings(k=120))
     torch.manual_seed(5)

@@ -14,8 +14,8 @@ from conftest import bumpy  # noqa: E402
 from test_training import _synthetic_items  # noqa: E402
 
 from lscnn.spectrum import SpectralSettings, SpectralShape  # noqa: E402
-from training.config import TrainConfig, named_config  # noqa: E402
-from training.fmap_layer import (  # noqa: E402
+from lscnn.training.config import TrainConfig, named_config  # noqa: E402
+from lscnn.training.fmap_layer import (  # noqa: E402
     bijectivity_loss,
     coupling_loss,
     fmap_layer,
@@ -23,7 +23,7 @@ from training.fmap_layer import (  # noqa: E402
     orthogonality_loss,
     resolvent_mask,
 )
-from training.train_fmap import train_fmap  # noqa: E402
+from lscnn.training.train_fmap import train_fmap  # noqa: E402
 
 T = torch.float64
 

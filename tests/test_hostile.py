@@ -26,8 +26,8 @@ import trimesh
 from conftest import bumpy
 from fastapi.testclient import TestClient
 
-from service.app import create_app
-from service.settings import Settings
+from lscnn.service.app import create_app
+from lscnn.service.settings import Settings
 
 MAX_VERTICES = 5000
 MAX_UPLOAD = 1_000_000

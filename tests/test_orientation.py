@@ -117,7 +117,7 @@ def test_faust_left_and_right_get_opposite_signs_in_every_pose():
     poses, other subjects and after remeshing (FAUST_r)."""
     needs_data("FAUST")
     needs_data("FAUST_r")
-    from training.data import load_items, split
+    from lscnn.training.data import load_items, split
 
     items = load_items(
         split("faust", "test")[:2] + split("faust_r", "test")[:1], SpectralSettings()

@@ -80,8 +80,8 @@ def test_proxy_size_is_validated():
 def test_service_computes_big_shapes_on_a_proxy(tmp_path):
     from fastapi.testclient import TestClient
 
-    from service.app import create_app
-    from service.settings import Settings
+    from lscnn.service.app import create_app
+    from lscnn.service.settings import Settings
 
     st = Settings(
         model_dir=tmp_path / "no-models",
@@ -117,7 +117,7 @@ def test_service_computes_big_shapes_on_a_proxy(tmp_path):
 def test_proxy_settings_are_consistent():
     from pydantic import ValidationError
 
-    from service.settings import Settings
+    from lscnn.service.settings import Settings
 
     with pytest.raises(ValidationError, match="expected proxy_vertices below proxy_above"):
         Settings(proxy_above=1000, proxy_vertices=2000)

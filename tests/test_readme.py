@@ -56,11 +56,11 @@ def test_readme_python_example_runs(tmp_path, monkeypatch):
 
 
 def test_readme_lists_every_error_code_the_service_answers():
-    from service.errors import HTTP_CODES, SHAPE_ERRORS
+    from lscnn.service.errors import HTTP_CODES, SHAPE_ERRORS
 
     codes = {code for _, code in SHAPE_ERRORS.values()} | set(HTTP_CODES.values())
     codes |= {"bad_shape"}  # a ShapeError subclass without its own code
-    for path in (ROOT / "service").glob("*.py"):
+    for path in (ROOT / "lscnn" / "service").glob("*.py"):
         src = path.read_text()
         codes |= set(re.findall(r'ApiError\(\s*\d+,\s*"(\w+)"', src))
         codes |= set(re.findall(r'error_body\(\s*"(\w+)"', src))

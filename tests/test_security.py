@@ -12,9 +12,9 @@ import trimesh
 from fastapi.testclient import TestClient
 from pydantic import SecretStr, ValidationError
 
-import service.security
-from service.app import create_app
-from service.settings import Settings
+import lscnn.service.security
+from lscnn.service.app import create_app
+from lscnn.service.settings import Settings
 
 ROOT = Path(__file__).resolve().parents[1]
 KEY = "s3cret-key-for-tests"
@@ -97,13 +97,13 @@ def test_key_is_compared_in_constant_time(
     keyed: TestClient, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     calls: list[tuple[bytes, bytes]] = []
-    real = service.security.hmac.compare_digest
+    real = lscnn.service.security.hmac.compare_digest
 
     def spy(a: bytes, b: bytes) -> bool:
         calls.append((a, b))
         return real(a, b)
 
-    monkeypatch.setattr(service.security.hmac, "compare_digest", spy)
+    monkeypatch.setattr(lscnn.service.security.hmac, "compare_digest", spy)
     assert keyed.get("/models", headers={"X-API-Key": "guess"}).status_code == 401
     assert keyed.get("/models", headers={"X-API-Key": KEY}).status_code == 200
     assert calls == [(b"guess", KEY.encode()), (KEY.encode(), KEY.encode())]
@@ -214,17 +214,26 @@ def test_ids_and_file_names_never_become_paths(tmp_path: Path, opened: list[str]
 # ---------------------------------------------------------------------------
 # static checks of the source tree
 
-SERVED = ["lscnn", "service"]  # what the web service imports
-ALL_CODE = ["lscnn", "service", "training", "model_export", "benchmarks", "tests"]
+ALL_CODE = ["lscnn", "benchmarks", "tests"]
+#: the training stack (torch checkpoints) is not served
+NOT_SERVED = [ROOT / "lscnn" / "training", ROOT / "lscnn" / "export"]
 
 
-def _calls(folders: list[str]) -> Iterator[tuple[Path, ast.Call]]:
-    for folder in folders:
-        for path in sorted((ROOT / folder).rglob("*.py")):
-            tree = ast.parse(path.read_text(), filename=str(path))
-            for node in ast.walk(tree):
-                if isinstance(node, ast.Call):
-                    yield path, node
+def _files(folders: list[str]) -> list[Path]:
+    return [p for f in folders for p in sorted((ROOT / f).rglob("*.py"))]
+
+
+def _served() -> list[Path]:
+    """What the web service imports: the package without its training stack."""
+    return [p for p in _files(["lscnn"]) if not any(p.is_relative_to(n) for n in NOT_SERVED)]
+
+
+def _calls(paths: list[Path]) -> Iterator[tuple[Path, ast.Call]]:
+    for path in paths:
+        tree = ast.parse(path.read_text(), filename=str(path))
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Call):
+                yield path, node
 
 
 def _name(func: ast.expr) -> str:
@@ -239,8 +248,8 @@ def _name(func: ast.expr) -> str:
 
 def test_np_load_never_allows_pickles() -> None:
     """No np.load anywhere passes allow_pickle other than False; served code says so explicitly."""
-    served = [(ROOT / f).resolve() for f in SERVED]
-    for path, call in _calls(ALL_CODE):
+    served = set(_served())
+    for path, call in _calls(_files(ALL_CODE)):
         if _name(call.func) not in ("np.load", "numpy.load"):
             continue
         kw = {k.arg: k.value for k in call.keywords}
@@ -249,20 +258,20 @@ def test_np_load_never_allows_pickles() -> None:
             value = kw["allow_pickle"]
             assert isinstance(value, ast.Constant) and value.value is False, where
         else:
-            assert not any(path.is_relative_to(s) for s in served), f"{where}: allow_pickle=False"
+            assert path not in served, f"{where}: allow_pickle=False"
 
 
 def test_served_code_never_unpickles() -> None:
     banned = {"pickle.load", "pickle.loads", "torch.load", "joblib.load", "dill.load"}
-    for path, call in _calls(SERVED):
+    assert len(_served()) > 30
+    for path, call in _calls(_served()):
         assert _name(call.func) not in banned, f"{path.relative_to(ROOT)}:{call.lineno}"
-    for folder in SERVED:
-        for path in (ROOT / folder).rglob("*.py"):
-            tree = ast.parse(path.read_text())
-            for node in ast.walk(tree):
-                if isinstance(node, ast.Import | ast.ImportFrom):
-                    names = [a.name for a in node.names] + [getattr(node, "module", "") or ""]
-                    assert not {"pickle", "dill", "joblib"} & set(names), path
+    for path in _served():
+        tree = ast.parse(path.read_text())
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Import | ast.ImportFrom):
+                names = [a.name for a in node.names] + [getattr(node, "module", "") or ""]
+                assert not {"pickle", "dill", "joblib"} & set(names), path
 
 
 # ---------------------------------------------------------------------------
@@ -310,7 +319,7 @@ def test_refused_preflight_gets_the_json_error_body(tmp_path: Path) -> None:
 
 
 def test_accept_header_q_values_are_honoured() -> None:
-    from service.encoding import JSON, NPY, PLY, negotiate
+    from lscnn.service.encoding import JSON, NPY, PLY, negotiate
 
     offered = (JSON, NPY, PLY)
     assert negotiate(f"{NPY};q=0, {PLY};q=0", offered) == JSON  # was PLY

@@ -11,8 +11,8 @@ import trimesh
 from conftest import bumpy
 from fastapi.testclient import TestClient
 
-from service.app import create_app
-from service.settings import Settings
+from lscnn.service.app import create_app
+from lscnn.service.settings import Settings
 
 
 def _ply(shape) -> bytes:
@@ -31,9 +31,9 @@ def model_dir(tmp_path_factory):
     try:
         import torch
 
-        from model_export.export import export
-        from training.config import named_config
-        from training.models import build_model
+        from lscnn.export.export import export
+        from lscnn.training.config import named_config
+        from lscnn.training.models import build_model
     except ImportError:
         return folder
     cfg = named_config("tiny", model="lscnn2")
@@ -313,7 +313,7 @@ def test_limits_and_request_errors(client, settings):
 def test_overload_answers_503_with_retry_after(settings, mesh_bytes):
     import threading
 
-    from service.pool import ComputePool
+    from lscnn.service.pool import ComputePool
 
     app = create_app(settings)
     with TestClient(app) as c:
@@ -336,11 +336,11 @@ def test_openapi_yaml_is_generated_from_the_app():
     yaml = pytest.importorskip("yaml")
     from pathlib import Path
 
-    from service.openapi import render
+    from lscnn.service.openapi import render
 
     committed = (Path(__file__).resolve().parents[1] / "openapi.yaml").read_text()
     assert yaml.safe_load(committed) == json.loads(json.dumps(yaml.safe_load(render())))
-    assert committed == render(), "openapi.yaml is stale: run python -m service.openapi"
+    assert committed == render(), "openapi.yaml is stale: run python -m lscnn.service.openapi"
 
 
 def test_request_timeout_answers_503_and_server_keeps_serving(settings, mesh_bytes):
@@ -354,9 +354,9 @@ def test_request_timeout_answers_503_and_server_keeps_serving(settings, mesh_byt
 
 def test_a_model_with_orientation_channels_serves_point_clouds_triangulated(tmp_path, mesh_bytes):
     torch = pytest.importorskip("torch")
-    from model_export.export import export
-    from training.config import named_config
-    from training.models import build_model
+    from lscnn.export.export import export
+    from lscnn.training.config import named_config
+    from lscnn.training.models import build_model
 
     folder = tmp_path / "models"
     cfg = named_config("tiny", model="lscnn2", orientation_scales=3, orientation_smooth=30)

@@ -115,7 +115,7 @@ def test_out_of_range_scales_are_refused(scale, error):
 
 
 def test_compute_validated_takes_the_eigensolver_the_caller_names():
-    """The reference (ARPACK) path of ``training.data --eigensolver arpack`` gives the same
+    """The reference (ARPACK) path of ``lscnn.training.data --eigensolver arpack`` gives the same
     spectrum as the default solver, and a bad name is refused."""
     from lscnn.shape import validate_shape
     from lscnn.spectrum import compute_validated, content_hash

@@ -1,4 +1,4 @@
-"""The symmetry analysis of training.symmetry: bins, wrong-side share, side-blind bound."""
+"""The symmetry analysis of lscnn.training.symmetry: bins, wrong-side share, side-blind bound."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import pytest
 pytest.importorskip("torch")
 from test_fmap import mirror_symmetric, reflection_permutation
 
-from training.symmetry import binned, side_blind_bound
+from lscnn.training.symmetry import binned, side_blind_bound
 
 
 def test_binned_shares_follow_their_definitions():

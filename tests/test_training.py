@@ -17,11 +17,11 @@ from conftest import bumpy, needs_data  # noqa: E402
 
 from lscnn.bspline import bspline_basis  # noqa: E402
 from lscnn.spectrum import SpectralSettings, SpectralShape  # noqa: E402
+from lscnn.training.config import NAMED_CONFIGS, TrainConfig, named_config  # noqa: E402
+from lscnn.training.data import Item, ShapeRef  # noqa: E402
+from lscnn.training.models import BSplineBasis, build_model, wft_torch  # noqa: E402
+from lscnn.training.train import siamese_loss, train  # noqa: E402
 from lscnn.wft import wft  # noqa: E402
-from training.config import NAMED_CONFIGS, TrainConfig, named_config  # noqa: E402
-from training.data import Item, ShapeRef  # noqa: E402
-from training.models import BSplineBasis, build_model, wft_torch  # noqa: E402
-from training.train import siamese_loss, train  # noqa: E402
 
 
 def test_torch_wft_matches_numpy_wft():
@@ -75,7 +75,9 @@ def test_lscnn2_initial_windows_are_lscnn1_gaussian():
     assert torch.abs(g2 - g1).max() < 0.02
 
 
-SHIPPED = sorted((Path(__file__).resolve().parents[1] / "models" / "checkpoints").glob("*.pt"))
+SHIPPED = sorted(
+    (Path(__file__).resolve().parents[1] / "lscnn" / "models" / "checkpoints").glob("*.pt")
+)
 
 
 @pytest.mark.parametrize("checkpoint", SHIPPED, ids=[p.stem for p in SHIPPED])
@@ -210,7 +212,7 @@ def test_smoke_training_on_benchmark_data(tmp_path):
     """CI's smoke run on real FAUST/FAUST_r shapes (a few of each split, K = 40, so a clean
     clone needs no long preprocessing); skips without ../shared/data."""
     needs_data("FAUST", "off", "tr_reg_000.off")
-    from training.data import load_items, split
+    from lscnn.training.data import load_items, split
 
     cfg = named_config(
         "tiny",
@@ -231,7 +233,7 @@ def test_smoke_training_on_benchmark_data(tmp_path):
 
 
 def test_cli_overrides_are_typed_and_checked():
-    from training.train import main, make_parser, parse_overrides
+    from lscnn.training.train import main, make_parser, parse_overrides
 
     got = parse_overrides(["k_out=64", "n_pairs=none", "mu=0.95", "name=fast_mu0.95"])
     assert got == {"k_out": 64, "n_pairs": None, "mu": 0.95, "name": "fast_mu0.95"}
@@ -249,7 +251,7 @@ def test_cli_overrides_are_typed_and_checked():
 
 
 def test_cli_resume_may_only_extend(tmp_path):
-    from training.train import main
+    from lscnn.training.train import main
 
     ck = tmp_path / "last.pt"
     torch.save({"config": named_config("tiny").to_dict()}, ck)
@@ -259,7 +261,7 @@ def test_cli_resume_may_only_extend(tmp_path):
 
 
 def test_results_table_names_each_rows_config():
-    from training.plots import table
+    from lscnn.training.plots import table
 
     row = {"acc_r005": 0.4, "acc_r0025": 0.2, "mean_geodesic_error": 0.25, "cmc1": 0.05}
     row |= {"cmc10": 0.3, "eer": 0.03, "flip_share": 0.2}
@@ -307,7 +309,7 @@ def test_init_from_starts_from_the_checkpoints_weights(tmp_path):
 
 
 def test_stretch_is_a_bounded_anisotropic_scaling_about_the_centroid():
-    from training.data import stretch_vertices
+    from lscnn.training.data import stretch_vertices
 
     v = np.random.default_rng(1).normal(size=(200, 3))
     for seed in range(20):
@@ -333,7 +335,7 @@ def test_stretch_config_is_validated(stretch, copies):
 
 
 def test_stretched_copies_keep_the_ground_truth_and_are_cached(tmp_path):
-    from training.data import stretched_items
+    from lscnn.training.data import stretched_items
 
     items = _synthetic_items(2, 20)
     settings = SpectralSettings(k=20)

@@ -19,12 +19,12 @@ from conftest import bumpy
 from fastapi.testclient import TestClient
 
 from lscnn.io import load_shape
-from service.app import create_app
-from service.settings import Settings
+from lscnn.service.app import create_app
+from lscnn.service.settings import Settings
 from web.screenshots import find_chromium, launch, serve, wait_status
 
 ROOT = Path(__file__).resolve().parents[1]
-STATIC = ROOT / "service" / "static"
+STATIC = ROOT / "lscnn" / "service" / "static"
 
 
 def _ply(shape) -> bytes:
@@ -62,7 +62,7 @@ def test_page_and_assets_are_served_offline(client):
 
 
 def test_built_page_matches_its_source():
-    """service/static/ is the build of web/ (rerun `npm run build` in web/ after editing)."""
+    """lscnn/service/static/ is the build of web/ (rerun `npm run build` in web/ after editing)."""
     assert (STATIC / "index.html").read_text() == (ROOT / "web" / "index.html").read_text()
     assert (STATIC / "viewer.js").stat().st_size > 100_000  # three.js is bundled in
 

@@ -7,8 +7,8 @@ import trimesh
 from conftest import bumpy
 from fastapi.testclient import TestClient
 
-from service.app import create_app
-from service.settings import Settings
+from lscnn.service.app import create_app
+from lscnn.service.settings import Settings
 
 
 def _ply(shape) -> bytes:
@@ -20,8 +20,8 @@ def test_a_lone_spectrum_shares_its_slices_with_another_worker():
     its eigensolver slices (two cores); the basis is the single-thread one. Once another
     spectrum is under way, further slices are declined and the first worker solves them."""
     from lscnn.eigen import _solve_slice
+    from lscnn.service.workers import SpectrumWorkers
     from lscnn.spectrum import SpectralSettings, compute_validated, content_hash
-    from service.workers import SpectrumWorkers
 
     shape = bumpy(4)  # above the dense solver's limit: sliced, 3 slices at K = 150
     st = SpectralSettings(k=150)
@@ -63,9 +63,9 @@ def test_a_spectrum_past_its_deadline_is_killed_and_its_worker_replaced():
     import pytest
     from conftest import icosphere
 
+    from lscnn.service.pool import ComputeTimeout
+    from lscnn.service.workers import SpectrumWorkers
     from lscnn.spectrum import SpectralSettings, content_hash
-    from service.pool import ComputeTimeout
-    from service.workers import SpectrumWorkers
 
     big = bumpy(5)  # 10242 vertices, K = 300: well over 0.3 s on these cores
     st = SpectralSettings(k=300)
@@ -101,9 +101,9 @@ def test_a_triangle_soup_is_refused_before_its_spectrum():
     import pytest
 
     from lscnn.errors import DegenerateShapeError
+    from lscnn.service.workers import SpectrumWorkers
     from lscnn.shape import Shape
     from lscnn.spectrum import SpectralSettings, content_hash
-    from service.workers import SpectrumWorkers
 
     rng = np.random.default_rng(0)
     v = (rng.normal(size=(5000, 1, 3)) * 5 + rng.normal(size=(5000, 3, 3))).reshape(-1, 3)
@@ -149,8 +149,8 @@ def test_a_shape_error_raised_in_a_worker_keeps_its_type():
     from conftest import icosphere
 
     from lscnn.errors import DegenerateShapeError
+    from lscnn.service.workers import SpectrumWorkers
     from lscnn.spectrum import SpectralSettings, content_hash
-    from service.workers import SpectrumWorkers
 
     s = icosphere(1)
     huge = type(s)(s.vertices * 1e20, s.faces)

@@ -1,4 +1,4 @@
-// Build the viewer into ../service/static/ (the files the service serves at / and /static/).
+// Build the viewer into ../lscnn/service/static/ (the files the service serves at / and /static/).
 //   npm ci && npm run build
 import { copyFileSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
@@ -6,7 +6,7 @@ import { fileURLToPath } from 'node:url';
 import * as esbuild from 'esbuild';
 
 const here = dirname(fileURLToPath(import.meta.url));
-const out = join(here, '..', 'service', 'static');
+const out = join(here, '..', 'lscnn', 'service', 'static');
 mkdirSync(out, { recursive: true });
 
 const common = { bundle: true, minify: true, target: 'es2020', logLevel: 'info', legalComments: 'eof' };

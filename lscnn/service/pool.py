@@ -49,7 +49,7 @@ class ComputePool:
     A job that times out keeps its slot until it really ends (threads cannot
     be killed), so the bound holds for actual work, not just for requests. Each
     job runs with a deadline (:func:`current_deadline`, ``timeout_s`` after it was
-    submitted) that the spectrum workers (:mod:`service.workers`) enforce by
+    submitted) that the spectrum workers (:mod:`lscnn.service.workers`) enforce by
     killing the worker process, so a job that computes a spectrum ends, and frees
     its slot, at its deadline; a job still queued at its deadline does not start.
     """

@@ -23,8 +23,8 @@ import numpy as np
 
 from lscnn.shape import Shape
 from lscnn.spectrum import SpectralSettings
+from lscnn.training.data import CACHE_DIR, Item, derived_items
 from lscnn.working import working_copy
-from training.data import CACHE_DIR, Item, derived_items
 
 __all__ = ["variant", "variant_items"]
 
@@ -72,7 +72,7 @@ def variant_items(
     """``copies`` variants of each item (:func:`variant`), spectra cached.
 
     A variant is named ``<name>~v<copy>``; its ``t2v`` is -1 at template
-    points whose vertex was removed (:func:`training.data.correspondence`
+    points whose vertex was removed (:func:`lscnn.training.data.correspondence`
     callers must drop those).
     """
     return derived_items(

@@ -19,8 +19,8 @@ from starlette.types import Scope
 
 from lscnn import errors
 from lscnn.registry import UnknownModelError
-from service.pool import ComputeTimeout, Overloaded, WorkerLost
-from service.settings import Settings
+from lscnn.service.pool import ComputeTimeout, Overloaded, WorkerLost
+from lscnn.service.settings import Settings
 
 
 class ApiError(Exception):

@@ -10,9 +10,9 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from training.data import ROOT, Item
+from lscnn.training.data import Item
 
-GEO_CACHE = ROOT / ".cache" / "geodesics"
+GEO_CACHE = Path(".cache/geodesics")
 
 
 def geodesics_from(

@@ -1,6 +1,6 @@
 """Evaluation CLI: CMC, ROC, Princeton curves, mean geodesic error, symmetric flips.
 
-    python -m training.evaluate --test faust --tag faust-trained \
+    python -m lscnn.training.evaluate --test faust --tag faust-trained \
         --methods hks wks gps osd=runs/faust/osd/best.pt lscnn2=runs/faust/lscnn2/best.pt
 
 Protocol: all unordered pairs of the test split (190 for 20 shapes), source =
@@ -35,12 +35,12 @@ from lscnn.metrics import (
     princeton_curve,
     roc_curve,
 )
-from training.data import CACHE_DIR, ROOT, Item, load_items, model_inputs, split
-from training.geodesics import GEO_CACHE, geodesics_from
+from lscnn.training.data import CACHE_DIR, RESULTS_DIR, Item, load_items, model_inputs, split
+from lscnn.training.geodesics import GEO_CACHE, geodesics_from
 
 log = logging.getLogger(__name__)
 
-RESULTS = ROOT / "benchmarks" / "results" / "eval"
+RESULTS = RESULTS_DIR / "eval"
 Describe = Callable[[Item], NDArray[np.float32]]
 
 
@@ -62,9 +62,9 @@ def classic(name: str, k: int) -> Describe:
 def learned(checkpoint: Path) -> tuple[Describe, dict[str, Any]]:
     import torch
 
-    from training.config import TrainConfig
-    from training.models import build_model
-    from training.train import Tensors
+    from lscnn.training.config import TrainConfig
+    from lscnn.training.models import build_model
+    from lscnn.training.train import Tensors
 
     ck = torch.load(checkpoint, weights_only=False)
     cfg = TrainConfig.from_dict(ck["config"])
@@ -220,7 +220,7 @@ def evaluate(
             "princeton": princeton.tolist(),
             "descriptor_seconds": t_desc,
             # hits per pair (same order as ``pairs`` of the report), for the
-            # shape bootstrap of ``training.compare``
+            # shape bootstrap of ``lscnn.training.compare``
             "per_pair": {"acc_r005": hits_r005, "cmc1": hits_cmc1},
         }
         log.info(
@@ -235,7 +235,7 @@ def evaluate(
 
 
 def add_protocol_arguments(parser: argparse.ArgumentParser) -> None:
-    """The options every protocol CLI shares (this one and ``training.symmetry``)."""
+    """The options every protocol CLI shares (this one and ``lscnn.training.symmetry``)."""
     parser.add_argument("--test", required=True, choices=("faust", "faust_r", "scape_r"))
     parser.add_argument(
         "--methods",
@@ -273,7 +273,8 @@ def main(argv: list[str] | None = None) -> None:
         "test": args.test,
         "split": args.split,
         "tag": args.tag,
-        "command": "python -m training.evaluate " + " ".join(argv or __import__("sys").argv[1:]),
+        "command": "python -m lscnn.training.evaluate "
+        + " ".join(argv or __import__("sys").argv[1:]),
         "protocol": "NN matching of 1000 fixed template points over all test pairs; "
         "heat-method geodesics (potpourri3d) on unit-area targets (r / sqrt(area))",
         "methods": info,

@@ -1,18 +1,18 @@
 #!/usr/bin/env bash
 # Reproduce every trained model and every evaluation in benchmarks/results/.
 # Two lanes of single-threaded training run side by side (2 cores).
-#   bash training/reproduce.sh            # train (fast config) + evaluate
+#   bash lscnn/training/reproduce.sh            # train (fast config) + evaluate
 # Logs: logs/train_*.log; checkpoints: runs/<train-set>/<model>/{best,last}.pt
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mkdir -p logs runs
 export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1
-python -m training.data --workers 2          # preprocessing (cached)
+python -m lscnn.training.data --workers 2          # preprocessing (cached)
 
 t() {  # train SET MODEL [collections...]
   local set=$1 model=$2; shift 2
   local val=faust; [ "$set" = scape_r ] && val=scape_r
-  python -m training.train --config "${CONFIG:-fast}" --model "$model" --train "$@" --val "$val" \
+  python -m lscnn.training.train --config "${CONFIG:-fast}" --model "$model" --train "$@" --val "$val" \
     --out "runs/$set/$model" --threads 1 > "logs/train_${set}_${model}.log" 2>&1
 }
 (
@@ -24,7 +24,7 @@ t() {  # train SET MODEL [collections...]
   CONFIG=fast_mu0.98_24k t scape_r lscnn2 scape_r  # 43 min
   # LSCNN2 with orientation channels (not in the paper; the shipped lscnn2_oriented): the seed-0
   # LSCNN2 config with S = 6 HKS scales of orientation input, 49 min alone on 2 threads
-  python -m training.train --config fast_stretch0.15x2_s1600_orient6_mu0.98_36k_anneal24k \
+  python -m lscnn.training.train --config fast_stretch0.15x2_s1600_orient6_mu0.98_36k_anneal24k \
     --model lscnn2 --train faust faust_r --val faust --out runs/faust_faust_r/lscnn2_oriented \
     --threads 1 > logs/train_faust_faust_r_lscnn2_oriented.log 2>&1
 ) &
@@ -37,8 +37,8 @@ t() {  # train SET MODEL [collections...]
   t scape_r lscnn1 scape_r; t scape_r osd scape_r; t scape_r nn1 scape_r
 ) &
 wait
-bash training/evaluate_all.sh
+bash lscnn/training/evaluate_all.sh
 # which steps of the paper's ordering the test shapes resolve (shape bootstrap)
 for test in faust faust_r scape_r; do
-  python -m training.compare "benchmarks/results/eval/faust_faust_r-trained__${test}.json"
+  python -m lscnn.training.compare "benchmarks/results/eval/faust_faust_r-trained__${test}.json"
 done

@@ -4,9 +4,9 @@ Every new spectrum is computed in one of ``LSCNN_SPECTRUM_PROCESSES`` worker
 processes (started by a fork server that has the numerical stack imported, so a
 new one starts in milliseconds), never in the request's thread: a thread cannot
 be stopped, a process can. The request's thread sends the job and waits for the
-answer until the deadline of its pool job (:func:`service.pool.current_deadline`,
+answer until the deadline of its pool job (:func:`lscnn.service.pool.current_deadline`,
 else ``timeout_s`` from now); past it, the worker is killed (SIGKILL), a fresh
-one takes its place, and the thread raises :class:`~service.pool.ComputeTimeout`
+one takes its place, and the thread raises :class:`~lscnn.service.pool.ComputeTimeout`
 at once, so its compute slot is free again when its 503 is sent. Before the
 operator is built, the worker refuses meshes with as many connected components
 as eigenpairs (:func:`lscnn.limits.compute_checked`).
@@ -40,9 +40,9 @@ from typing import Any, TypeVar, cast
 
 from lscnn.eigen import ExecutorBusy
 from lscnn.limits import compute_checked
+from lscnn.service.pool import ComputeTimeout, WorkerLost, current_deadline
 from lscnn.shape import Shape
 from lscnn.spectrum import SpectralSettings, Spectrum
-from service.pool import ComputeTimeout, WorkerLost, current_deadline
 
 log = logging.getLogger(__name__)
 T = TypeVar("T")

@@ -30,7 +30,7 @@ Named configurations (``NAMED_CONFIGS``); the figures behind each choice are in
     ``lscnn2_oriented``.
 ``fmap_supervised``, ``fmap_unsupervised``, ``fmap_supervised_faust_r``
     ``lscnn2_oriented``'s LSCNN2 with a 64-channel filter bank, trained through
-    the functional-map layer (``training.train_fmap``) from the shipped model's
+    the functional-map layer (``lscnn.training.train_fmap``) from the shipped model's
     weights, with the supervised or unsupervised loss.
 ``tiny``, ``fmap_tiny``
     Smoke runs for the tests: a few updates on whatever data there is.
@@ -101,7 +101,7 @@ class TrainConfig:
         Not in the paper (0 = none). Augment the training
         split with ``stretch_copies`` copies of each shape stretched along
         three random orthogonal axes by factors in
-        [1 / (1 + stretch), 1 + stretch] (``training.data.stretch_vertices``),
+        [1 / (1 + stretch), 1 + stretch] (``lscnn.training.data.stretch_vertices``),
         with the source's ground truth: non-isometric variation of body
         shape, meant for transfer to other subjects (SCAPE_r). The copies'
         spectra are computed once and cached like the benchmark's.
@@ -127,9 +127,9 @@ class TrainConfig:
         functional-map trainer loads every tensor whose name and shape match
         (so a wider filter bank starts fresh on pretrained windows).
     loss : {"siamese", "fmap_supervised", "fmap_unsupervised"}
-        ``siamese``: the paper's eq. 24–25 (``training.train``). The ``fmap_*``
+        ``siamese``: the paper's eq. 24–25 (``lscnn.training.train``). The ``fmap_*``
         losses train through the functional-map layer
-        (``training.fmap_layer``, ``training.train_fmap``): supervised, the
+        (``lscnn.training.fmap_layer``, ``lscnn.training.train_fmap``): supervised, the
         distance to the ground-truth map; unsupervised, bijectivity,
         orthogonality and the coupling with the soft point map.
     fmap_k : int
@@ -144,7 +144,7 @@ class TrainConfig:
         Vertices of shape 2 sampled per update for the coupling term.
     augment_copies : int
         Robustness variants of every training shape
-        (``training.augment``: decimation to 2K–4.5K vertices, noise, holes,
+        (``lscnn.training.augment``: decimation to 2K–4.5K vertices, noise, holes,
         plane cuts, each with the source's ground truth); 0 = none.
     optimizer : {"adadelta", "adam"}
     """
@@ -288,7 +288,7 @@ def _fmap(name: str, **change: Any) -> TrainConfig:
         updates=6000,
         val_every=250,
         augment_copies=1,
-        init_from="models/checkpoints/lscnn2_oriented.pt",
+        init_from="lscnn/models/checkpoints/lscnn2_oriented.pt",
     )
     base.update(change)
     return TrainConfig(**base)

@@ -1,8 +1,8 @@
 """Training CLI: siamese loss (eq. 24–25), the paper's pair sampling, Adadelta.
 
-    python -m training.train --config fast --model lscnn2 --out runs/faust_lscnn2
-    python -m training.train --resume runs/faust_lscnn2/last.pt
-    python -m training.train --resume runs/faust_lscnn2/last.pt --updates 24000 \
+    python -m lscnn.training.train --config fast --model lscnn2 --out runs/faust_lscnn2
+    python -m lscnn.training.train --resume runs/faust_lscnn2/last.pt
+    python -m lscnn.training.train --resume runs/faust_lscnn2/last.pt --updates 24000 \
         --set name=fast_24k --out runs/faust_lscnn2_24k
 
 A resumed run may change only the fields in ``EXTENDABLE`` (the number of
@@ -33,8 +33,8 @@ import numpy as np
 import torch
 from scipy.spatial import cKDTree
 
-from training.config import NAMED_CONFIGS, TrainConfig, named_config
-from training.data import (
+from lscnn.training.config import NAMED_CONFIGS, TrainConfig, named_config
+from lscnn.training.data import (
     CACHE_DIR,
     Item,
     correspondence,
@@ -43,7 +43,7 @@ from training.data import (
     split,
     stretched_items,
 )
-from training.models import build_model
+from lscnn.training.models import build_model
 
 log = logging.getLogger(__name__)
 

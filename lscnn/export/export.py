@@ -1,6 +1,6 @@
-"""Checkpoint -> ``models/<name>.onnx``, one self-describing file per model.
+"""Checkpoint -> ``lscnn/models/<name>.onnx``, one self-describing file per model.
 
-    python -m model_export.export runs/faust/lscnn2/best.pt --name lscnn2 [--eval JSON ...]
+    python -m lscnn.export.export runs/faust/lscnn2/best.pt --name lscnn2 [--eval JSON ...]
 
 The graph takes dense arrays only (``geovec [N, M + C]``, C orientation channels, ``evecs [N, K]``,
 ``evals [K]``, ``mass [N]``, N dynamic) and returns ``descriptors [N, Q]``;
@@ -24,13 +24,18 @@ import torch
 from torch import Tensor, nn
 
 import lscnn
-from lscnn.registry import FORMAT_VERSION, INPUT_NAMES, META_PREFIX, OUTPUT_NAME
-from training.config import TrainConfig
-from training.models import build_model
+from lscnn.registry import (
+    FORMAT_VERSION,
+    INPUT_NAMES,
+    META_PREFIX,
+    OUTPUT_NAME,
+    default_model_dir,
+)
+from lscnn.training.config import TrainConfig
+from lscnn.training.models import build_model
 
 log = logging.getLogger(__name__)
 
-ROOT = Path(__file__).resolve().parents[1]
 OPSET = 17
 
 
@@ -185,7 +190,7 @@ def main(argv: list[str] | None = None) -> None:
     )
     parser.add_argument("checkpoint", type=Path)
     parser.add_argument("--name", required=True, help="registry name, e.g. lscnn2")
-    parser.add_argument("--out", type=Path, default=None, help="default models/<name>.onnx")
+    parser.add_argument("--out", type=Path, default=None, help="default lscnn/models/<name>.onnx")
     parser.add_argument(
         "--eval",
         type=Path,
@@ -206,7 +211,10 @@ def main(argv: list[str] | None = None) -> None:
                 for key in ("acc_r005", "mean_geodesic_error", "cmc1", "eer", "flip_share")
             }
     export(
-        args.checkpoint, args.out or ROOT / "models" / f"{args.name}.onnx", args.name, evaluations
+        args.checkpoint,
+        args.out or default_model_dir() / f"{args.name}.onnx",
+        args.name,
+        evaluations,
     )
 
 

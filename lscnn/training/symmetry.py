@@ -1,10 +1,10 @@
 """How much of the strict Princeton score the left/right symmetry leaves to an
 intrinsic descriptor, and how much side information a model has learned.
 
-    python -m training.symmetry --test faust \\
+    python -m lscnn.training.symmetry --test faust \\
         --methods hks lscnn2=runs/faust_faust_r/lscnn2/best.pt
 
-Same protocol as ``training.evaluate`` (the same 1000 template points, all test
+Same protocol as ``lscnn.training.evaluate`` (the same 1000 template points, all test
 pairs, heat-method geodesics on unit-area targets). Every match is put in a
 bin by ``d_mirror``: the geodesic distance, on the target, from the ground
 truth to its mirrored ground truth (``.sym.vts``). Per bin:
@@ -36,8 +36,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from training.data import Item, load_items, split
-from training.evaluate import (
+from lscnn.training.data import Item, load_items, split
+from lscnn.training.evaluate import (
     Describe,
     add_protocol_arguments,
     match_errors,
@@ -45,7 +45,7 @@ from training.evaluate import (
     protocol_geodesics,
     protocol_pairs,
 )
-from training.geodesics import GEO_CACHE
+from lscnn.training.geodesics import GEO_CACHE
 
 log = logging.getLogger(__name__)
 
@@ -224,7 +224,7 @@ def main(argv: list[str] | None = None) -> None:
     items = load_items(split(args.test, "test"), SpectralSettings(), args.cache)
     report = {
         "test": args.test,
-        "command": "python -m training.symmetry " + " ".join(argv or sys.argv[1:]),
+        "command": "python -m lscnn.training.symmetry " + " ".join(argv or sys.argv[1:]),
         "radius": RADIUS,
         "methods": info,
         "results": analyse(items, methods, n_points=args.points),

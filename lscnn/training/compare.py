@@ -1,6 +1,6 @@
 """Is one method ahead of another on a test set, or inside the noise of its shapes?
 
-    python -m training.compare benchmarks/results/eval/faust_faust_r-trained__faust.json
+    python -m lscnn.training.compare benchmarks/results/eval/faust_faust_r-trained__faust.json
 
 A test set is a handful of shapes (FAUST test: 20), and every pair of them is
 scored, so the 190 pair scores are not independent: a shape that one method
@@ -17,7 +17,7 @@ For each comparison ``a:b`` and metric (``acc_r005``: share of matches within
 difference a − b on the test set, its 95% percentile interval, and
 ``share_a_ahead``, the share of bootstrap draws where a scores above b.
 
-Reads an evaluation JSON of ``training.evaluate`` (it needs the per-pair hits
+Reads an evaluation JSON of ``lscnn.training.evaluate`` (it needs the per-pair hits
 that the evaluator writes), writes ``<out>/compare__<tag>__<test>.json``.
 """
 
@@ -32,11 +32,11 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from training.data import ROOT
+from lscnn.training.data import RESULTS_DIR
 
 log = logging.getLogger(__name__)
 
-RESULTS = ROOT / "benchmarks" / "results" / "significance"
+RESULTS = RESULTS_DIR / "significance"
 #: The issue's ordering on FAUST test, as comparisons a:b that claim a >= b.
 ORDERING = ("lscnn2:lscnn1", "lscnn1:nn1", "nn1:osd", "osd:hks", "osd:wks")
 METRICS = ("acc_r005", "cmc1")
@@ -109,7 +109,7 @@ def compare(
     """Every comparison ``a:b`` of an evaluation report, for both metrics."""
     if "pairs" not in report:
         raise ValueError(
-            "expected an evaluation JSON with per-pair hits (written by training.evaluate "
+            "expected an evaluation JSON with per-pair hits (written by lscnn.training.evaluate "
             "since the shape bootstrap was added), got one without 'pairs': evaluate again"
         )
     res = report["results"]
@@ -138,7 +138,7 @@ def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(
         description=__doc__, formatter_class=argparse.RawTextHelpFormatter
     )
-    parser.add_argument("report", type=Path, help="an evaluation JSON of training.evaluate")
+    parser.add_argument("report", type=Path, help="an evaluation JSON of lscnn.training.evaluate")
     parser.add_argument(
         "--comparisons",
         nargs="+",
@@ -175,7 +175,7 @@ def main(argv: list[str] | None = None) -> None:
                 "report": str(args.report),
                 "test": report["test"],
                 "tag": report["tag"],
-                "command": "python -m training.compare "
+                "command": "python -m lscnn.training.compare "
                 + " ".join(argv or __import__("sys").argv[1:]),
                 "bootstrap": "resampling the test shapes with replacement, pairs of distinct "
                 "drawn shapes weighted by the product of their copies; 95% percentile interval",

@@ -1,18 +1,18 @@
 """Training through a functional-map layer (deep functional maps on an LSCNN).
 
-    python -m training.train_fmap --config fmap_supervised --out runs/fmap_sup
-    python -m training.train_fmap --resume runs/fmap_sup/last.pt
-    python -m training.train_fmap --resume runs/fmap_sup/last.pt --set updates=3000 \
+    python -m lscnn.training.train_fmap --config fmap_supervised --out runs/fmap_sup
+    python -m lscnn.training.train_fmap --resume runs/fmap_sup/last.pt
+    python -m lscnn.training.train_fmap --resume runs/fmap_sup/last.pt --set updates=3000 \
         lr_anneal_start=2000
 
-A resumed run may change the fields of ``training.train.EXTENDABLE`` (the number of
+A resumed run may change the fields of ``lscnn.training.train.EXTENDABLE`` (the number of
 updates, the name, an annealing that starts after the updates already made): it is
 then step for step the run that the new config would have trained from the start.
 
 Each update takes two shapes of one collection (a training shape or one of its
-robustness variants, :mod:`training.augment`), computes the LSCNN descriptors
+robustness variants, :mod:`lscnn.training.augment`), computes the LSCNN descriptors
 on all their vertices, projects them on the first ``fmap_k`` eigenvectors and
-solves for ``C_12`` and ``C_21`` with :func:`training.fmap_layer.fmap_layer`.
+solves for ``C_12`` and ``C_21`` with :func:`lscnn.training.fmap_layer.fmap_layer`.
 ``loss = fmap_supervised`` compares both with the ground-truth maps from the
 template correspondences; ``fmap_unsupervised`` uses no correspondence at
 all: bijectivity, orthogonality and the coupling with the soft point map.
@@ -23,8 +23,8 @@ nearest neighbours in the spectral embedding, scored by the mean Euclidean
 error of the template points on the unit-area shape (lower is better; the
 geodesic evaluation is the benchmarks'). ``best.pt`` keeps the best mean over
 the collections, ``last.pt`` allows resuming; both embed the
-:class:`~training.config.TrainConfig` and load with
-``model_export.export.load_checkpoint``.
+:class:`~lscnn.training.config.TrainConfig` and load with
+``lscnn.export.export.load_checkpoint``.
 """
 
 from __future__ import annotations
@@ -42,12 +42,12 @@ import torch
 from scipy.spatial import cKDTree
 
 from lscnn.errors import OrientationError
+from lscnn.export.export import spectral_support
 from lscnn.registry import within_support
-from model_export.export import spectral_support
-from training.augment import variant_items
-from training.config import NAMED_CONFIGS, TrainConfig, named_config
-from training.data import CACHE_DIR, Item, correspondence, load_items, model_inputs, split
-from training.fmap_layer import (
+from lscnn.training.augment import variant_items
+from lscnn.training.config import NAMED_CONFIGS, TrainConfig, named_config
+from lscnn.training.data import CACHE_DIR, Item, correspondence, load_items, model_inputs, split
+from lscnn.training.fmap_layer import (
     bijectivity_loss,
     coupling_loss,
     fmap_layer,
@@ -55,8 +55,8 @@ from training.fmap_layer import (
     orthogonality_loss,
     spectral_coefficients,
 )
-from training.models import build_model
-from training.train import (
+from lscnn.training.models import build_model
+from lscnn.training.train import (
     Tensors,
     _save,
     checkpoint_state,
@@ -203,7 +203,9 @@ def train_fmap(
     from tqdm import tqdm
 
     if cfg.loss == "siamese":
-        raise ValueError("expected an fmap_* loss; the siamese loss trains with training.train")
+        raise ValueError(
+            "expected an fmap_* loss; the siamese loss trains with lscnn.training.train"
+        )
     if threads:
         torch.set_num_threads(threads)
     out.mkdir(parents=True, exist_ok=True)

@@ -1,6 +1,6 @@
 """The browser viewer: the page at ``/``, its built assets and the geometry it draws.
 
-The page (``service/static/``, built from ``web/`` by ``npm ci && npm run build``)
+The page (``lscnn/service/static/``, built from ``web/`` by ``npm ci && npm run build``)
 uploads shapes with ``POST /shapes`` and then fetches ``GET /shapes/{id}/geometry``,
 so it always draws the server's own vertex order: the indices it sends to
 ``/similarity`` and reads from ``/correspond`` are the server's.
@@ -16,9 +16,9 @@ from fastapi.responses import FileResponse, Response
 from pydantic import BaseModel, Field
 from starlette.concurrency import run_in_threadpool
 
-from service.encoding import JSON, json_bytes
-from service.errors import ApiError
-from service.schemas import ErrorBody
+from lscnn.service.encoding import JSON, json_bytes
+from lscnn.service.errors import ApiError
+from lscnn.service.schemas import ErrorBody
 
 STATIC = Path(__file__).resolve().parent / "static"
 

@@ -1,18 +1,18 @@
 """Ship trained models: ONNX files, slim checkpoints and the model cards.
 
-    python -m model_export.ship --train-set faust_faust_r
-    python -m model_export.ship --fmap-run runs/fmap_supervised --name lscnn2_fmap
+    python -m lscnn.export.ship --train-set faust_faust_r
+    python -m lscnn.export.ship --fmap-run runs/fmap_supervised --name lscnn2_fmap
 
 For each of osd, nn1, lscnn1, lscnn2, lscnn2_oriented in ``runs/<train-set>/``: strip the
-checkpoint to config + weights + history (``models/checkpoints/<name>.pt``),
-export ``models/<name>.onnx`` with the evaluation numbers of
+checkpoint to config + weights + history (``lscnn/models/checkpoints/<name>.pt``),
+export ``lscnn/models/<name>.onnx`` with the evaluation numbers of
 ``benchmarks/results/eval/<train-set>-trained__*.json`` in its metadata, and
-write ``models/README.md``.
+write ``lscnn/models/README.md``.
 
 ``--fmap-run`` ships one model trained through the functional-map layer
-(``training.train_fmap``) the same way, with the correspondence numbers of
+(``lscnn.training.train_fmap``) the same way, with the correspondence numbers of
 ``benchmarks/results/correspond_{faust_r,scape_r}_<name>.json`` (its ``fmap`` and ``nn`` rows),
-and writes its card into ``models/README.md`` after the others.
+and writes its card into ``lscnn/models/README.md`` after the others.
 """
 
 from __future__ import annotations
@@ -25,12 +25,13 @@ from typing import Any
 
 import torch
 
-from lscnn.registry import OnnxDescriptor
-from model_export.export import ROOT, export
-from training.config import TrainConfig
+from lscnn.export.export import export
+from lscnn.registry import OnnxDescriptor, default_model_dir
+from lscnn.training.config import TrainConfig
+from lscnn.training.data import RESULTS_DIR
 
 MODELS = ("osd", "nn1", "lscnn1", "lscnn2", "lscnn2_oriented")
-EVAL = ROOT / "benchmarks" / "results" / "eval"
+EVAL = RESULTS_DIR / "eval"
 TESTS = {"faust": "FAUST test", "faust_r": "FAUST_r test", "scape_r": "SCAPE_r test"}
 
 
@@ -116,14 +117,14 @@ def card(name: str, train_set: str, m: OnnxDescriptor) -> str:
         )
     lines += [
         "",
-        f"Rebuild: `bash training/reproduce.sh && python -m model_export.ship --train-set "
+        f"Rebuild: `bash lscnn/training/reproduce.sh && python -m lscnn.export.ship --train-set "
         f"{train_set}`.",
         "",
     ]
     return "\n".join(lines)
 
 
-RESULTS = ROOT / "benchmarks" / "results"
+RESULTS = RESULTS_DIR
 FMAP_CARDS = "<!-- cards of the models trained through the functional-map layer -->"
 
 
@@ -159,10 +160,10 @@ def fmap_card(name: str, m: OnnxDescriptor) -> str:
     lines = [
         f"## `{name}` ({m.kind}, Q = {m.dim})",
         "",
-        "* Trained through a functional-map layer (`training.train_fmap`, loss "
+        "* Trained through a functional-map layer (`lscnn.training.train_fmap`, loss "
         f"`{cfg['loss']}`, k = {cfg['fmap_k']}, mask weight λ = {cfg['fmap_lambda']:g}): "
         f"{', '.join(cfg['train_collections'])} training splits ({n_sources} shapes and "
-        f"{n_variants} robustness variants of them, `training.augment`), validation splits "
+        f"{n_variants} robustness variants of them, `lscnn.training.augment`), validation splits "
         f"of the same collections ({len(data['val_shapes'])} shapes), checkpoint selected "
         f"at update {val.get('step')} of {cfg['updates']} (validation mean Euclidean error "
         f"of the layer's map {val.get('val_err', float('nan')):.4f}).",
@@ -193,8 +194,8 @@ def fmap_card(name: str, m: OnnxDescriptor) -> str:
         )
     lines += [
         "",
-        f"Rebuild: `python -m training.train_fmap --config {cfg['name']} --out RUN && "
-        f"python -m model_export.ship --fmap-run RUN --name {name}`.",
+        f"Rebuild: `python -m lscnn.training.train_fmap --config {cfg['name']} --out RUN && "
+        f"python -m lscnn.export.ship --fmap-run RUN --name {name}`.",
         "",
     ]
     return "\n".join(lines)
@@ -222,12 +223,15 @@ def ship_fmap(run: Path, name: str, out_dir: Path) -> Path:
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--train-set", default="faust_faust_r")
-    parser.add_argument("--runs", type=Path, default=ROOT / "runs")
+    parser.add_argument("--runs", type=Path, default=Path("runs"))
     parser.add_argument("--fmap-run", type=Path, default=None, help="a train_fmap run folder")
     parser.add_argument("--name", default="lscnn2_fmap", help="registry name of --fmap-run")
+    parser.add_argument(
+        "--models", type=Path, default=default_model_dir(), help="where the ONNX files go"
+    )
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO)
-    out_dir = ROOT / "models"
+    out_dir = args.models
     (out_dir / "checkpoints").mkdir(parents=True, exist_ok=True)
     if args.fmap_run is not None:
         ship_fmap(args.fmap_run, args.name, out_dir)
@@ -255,7 +259,8 @@ def main(argv: list[str] | None = None) -> None:
     header = (
         "# Shipped models\n\nEach `.onnx` file is self-describing (`metadata_props`, see "
         "`lscnn/registry.py`); `checkpoints/` holds the torch weights it was exported from. "
-        "Numbers: the training-side evaluator (`python -m training.evaluate`), 190 test pairs, "
+        "Numbers: the training-side evaluator (`python -m lscnn.training.evaluate`), 190 test "
+        "pairs, "
         "1000 template points each, heat-method geodesic errors in units of sqrt(area). "
         f"Trained on `{args.train_set}`.\n\n"
     )

@@ -16,12 +16,11 @@ from lscnn.errors import ShapeError
 from lscnn.io import SUPPORTED_FORMATS, load_shape, sniff_format
 from lscnn.matching import AUTO_MODELS, choose_model
 from lscnn.registry import AUTO, Descriptor, ModelRegistry
-from lscnn.shape import Shape
-from service.encoding import JSON, NPY, PLY, json_bytes, npy_bytes, ply_bytes, wants
-from service.errors import ApiError
-from service.metrics import Metrics
-from service.pool import ComputePool
-from service.schemas import (
+from lscnn.service.encoding import JSON, NPY, PLY, json_bytes, npy_bytes, ply_bytes, wants
+from lscnn.service.errors import ApiError
+from lscnn.service.metrics import Metrics
+from lscnn.service.pool import ComputePool
+from lscnn.service.schemas import (
     CorrespondOut,
     DescriptorsOut,
     ErrorBody,
@@ -31,8 +30,9 @@ from service.schemas import (
     ShapeOut,
     SimilarityOut,
 )
-from service.settings import Settings, get_settings
-from service.store import ShapeStore, valid_id
+from lscnn.service.settings import Settings, get_settings
+from lscnn.service.store import ShapeStore, valid_id
+from lscnn.shape import Shape
 
 router = APIRouter()
 
@@ -63,7 +63,7 @@ def get_metrics(request: Request) -> Metrics:
 
 class Core:
     """What a route needs, gathered by dependencies; the maths is :class:`lscnn.api.Pipeline`
-    over the service's :class:`~service.store.ShapeStore`."""
+    over the service's :class:`~lscnn.service.store.ShapeStore`."""
 
     def __init__(
         self,

@@ -19,7 +19,7 @@ import torch
 from torch import Tensor, nn
 
 from lscnn.bspline import bspline_basis, bspline_knots
-from training.config import TrainConfig
+from lscnn.training.config import TrainConfig
 
 __all__ = [
     "LSCNN",

@@ -19,10 +19,10 @@ Two environment variables, read here only, set the defaults of the training and
 evaluation tools (their ``--cache`` flags and ``data_dir`` arguments override them):
 
 * ``LSCNN_DATA``: the folder holding ``FAUST/``, ``FAUST_r/`` and ``SCAPE_r/``
-  (default ``../shared/data`` next to the checkout).
+  (default ``../shared/data``, relative to the working directory: the repository root).
 * ``LSCNN_TRAINING_CACHE``: the preprocessed spectra of those collections (default
-  ``.cache/spectra`` in the checkout; ``LSCNN_CACHE`` is read when it is unset). This
-  is not the service's ``LSCNN_CACHE_DIR``, which holds uploaded shapes.
+  ``.cache/spectra`` in the working directory). This is not the service's
+  ``LSCNN_CACHE_DIR``, which holds uploaded shapes.
 """
 
 from __future__ import annotations
@@ -53,13 +53,11 @@ from lscnn.spectrum import (
 
 log = logging.getLogger(__name__)
 
-ROOT = Path(__file__).resolve().parents[1]
-DATA_DIR = Path(os.environ.get("LSCNN_DATA") or ROOT.parent / "shared" / "data")
-CACHE_DIR = Path(
-    os.environ.get("LSCNN_TRAINING_CACHE")
-    or os.environ.get("LSCNN_CACHE")  # the variable's earlier name
-    or ROOT / ".cache" / "spectra"
-)
+#: Training, evaluation and export run from a checkout: their default paths are relative
+#: to the working directory (the repository root) and each has an option or a variable.
+DATA_DIR = Path(os.environ.get("LSCNN_DATA") or "../shared/data")
+CACHE_DIR = Path(os.environ.get("LSCNN_TRAINING_CACHE") or ".cache/spectra")
+RESULTS_DIR = Path("benchmarks/results")
 
 COLLECTIONS = ("faust", "faust_r", "scape_r")
 

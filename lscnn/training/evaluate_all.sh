@@ -10,9 +10,9 @@ ev() {  # TRAINSET TEST
   for model in osd nn1 lscnn1 lscnn2 lscnn2_oriented; do
     [ -f "runs/$set/$model/best.pt" ] && m+=("$model=runs/$set/$model/best.pt")
   done
-  python -m training.evaluate --test "$test" --tag "${set}-trained" --methods hks wks gps "${m[@]}"
+  python -m lscnn.training.evaluate --test "$test" --tag "${set}-trained" --methods hks wks gps "${m[@]}"
 }
 ev faust faust; ev faust faust_r; ev faust scape_r
 ev faust_faust_r faust; ev faust_faust_r faust_r; ev faust_faust_r scape_r
 ev scape_r scape_r; ev scape_r faust
-python -m training.plots
+python -m lscnn.training.plots

@@ -1,6 +1,6 @@
-"""Application factory, lifespan and middleware (error mapping: ``service.errors``).
+"""Application factory, lifespan and middleware (error mapping: ``lscnn.service.errors``).
 
-uvicorn --factory service.app:create_app      # or: lscnn serve
+uvicorn --factory lscnn.service.app:create_app      # or: lscnn serve
 """
 
 from __future__ import annotations
@@ -19,15 +19,15 @@ from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 import lscnn
 from lscnn.registry import ModelRegistry
-from service import security
-from service.errors import error_body
-from service.errors import install as install_error_handlers
-from service.metrics import UNMATCHED, Metrics
-from service.pool import ComputePool
-from service.routes import router as api_router
-from service.settings import Settings, get_settings
-from service.store import ShapeStore
-from service.viewer import router as viewer_router
+from lscnn.service import security
+from lscnn.service.errors import error_body
+from lscnn.service.errors import install as install_error_handlers
+from lscnn.service.metrics import UNMATCHED, Metrics
+from lscnn.service.pool import ComputePool
+from lscnn.service.routes import router as api_router
+from lscnn.service.settings import Settings, get_settings
+from lscnn.service.store import ShapeStore
+from lscnn.service.viewer import router as viewer_router
 
 log = logging.getLogger("lscnn.service")
 
@@ -109,7 +109,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         )
         workers = None
         if st.spectrum_processes > 0:
-            from service.workers import SpectrumWorkers
+            from lscnn.service.workers import SpectrumWorkers
 
             workers = SpectrumWorkers(
                 st.spectrum_processes, st.blas_threads, timeout_s=st.request_timeout_s

@@ -22,7 +22,7 @@ from starlette.middleware.cors import CORSMiddleware
 from starlette.responses import Response
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
-from service.settings import Settings
+from lscnn.service.settings import Settings
 
 API_KEY_HEADER = "X-API-Key"
 SCHEME = "ApiKeyHeader"
@@ -145,7 +145,7 @@ def _with_security(schema: dict[str, Any], public: Callable[[str], bool]) -> dic
 
     for path, item in schema.get("paths", {}).items():
         for op in _operations(item):
-            if "requestBody" in op:  # from service.app.BodyLimit
+            if "requestBody" in op:  # from lscnn.service.app.BodyLimit
                 op.setdefault("responses", {}).setdefault(
                     "408", {"description": "the request body stalled", "content": error()}
                 )
