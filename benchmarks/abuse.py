@@ -353,9 +353,9 @@ def issue_cases() -> list[tuple[str, int, Send]]:
 
 
 def hostile_cases() -> list[tuple[str, int, Send]]:
-    """The corpus of ``tests/test_hostile.py`` (its limits: 5000 vertices, 1 MB), sent
+    """The corpus of ``tests/service/test_hostile.py`` (its limits: 5000 vertices, 1 MB), sent
     to ``/shapes`` of this server with the default limits."""
-    sys.path.insert(0, str(ROOT / "tests"))
+    sys.path.insert(0, str(ROOT / "tests" / "service"))
     import test_hostile  # the test corpus, built in memory
 
     out = []

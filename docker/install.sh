@@ -1,5 +1,5 @@
 #!/bin/sh
-# The image's install step, also run as a plain script by tests/test_docker.py:
+# The image's install step, also run as a plain script by tests/e2e/test_docker.py:
 #   sh docker/install.sh SRC_DIR     (inside the image SRC_DIR is /app)
 # Installs lscnn with its runtime dependencies only: no torch, no training extras.
 set -eu

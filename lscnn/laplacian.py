@@ -186,7 +186,7 @@ def graph_laplacian(points: NDArray[np.float64], *, n_neighbors: int = 30) -> Op
     to the Laplace–Beltrami operator as the sampling gets denser. The kernel
     width keeps about 99% of the Gaussian's second moment inside the k-NN ball;
     with k = 30 the low spectrum (l <= 3) of 3000 points on the unit sphere is 8-13% below
-    l(l+1) (see ``tests/test_laplacian.py``).
+    l(l+1) (see ``tests/core/test_laplacian.py``).
 
     Parameters
     ----------

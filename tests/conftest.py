@@ -18,7 +18,7 @@ from lscnn.shape import Shape
 DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data"
 
 # tests start many apps and servers: spectra in their own threads unless a test asks
-# for worker processes (tests/test_workers.py)
+# for worker processes (tests/service/test_workers.py)
 os.environ.setdefault("LSCNN_SPECTRUM_PROCESSES", "0")
 
 

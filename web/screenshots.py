@@ -5,7 +5,7 @@
 Needs Debian's ``chromium`` (``apt-get install chromium``), the ``playwright``
 Python package (the ``[dev]`` extra) and the benchmark data at ``../shared/data``
 (FAUST and FAUST_r, see its README). The helpers here (server process, browser
-launch) are shared with ``tests/test_viewer.py``.
+launch) are shared with ``tests/service/test_viewer.py``.
 """
 
 from __future__ import annotations

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every evaluation of benchmarks/results/eval/, then the plots and the table.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 ev() {  # TRAINSET TEST
   local set=$1 test=$2 m=()
   local out="benchmarks/results/eval/${set}-trained__${test}.json"

@@ -4,7 +4,7 @@
 #   bash lscnn/training/reproduce.sh            # train (fast config) + evaluate
 # Logs: logs/train_*.log; checkpoints: runs/<train-set>/<model>/{best,last}.pt
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 mkdir -p logs runs
 export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1
 python -m lscnn.training.data --workers 2          # preprocessing (cached)

@@ -338,7 +338,7 @@ def test_openapi_yaml_is_generated_from_the_app():
 
     from lscnn.service.openapi import render
 
-    committed = (Path(__file__).resolve().parents[1] / "openapi.yaml").read_text()
+    committed = (Path(__file__).resolve().parents[2] / "openapi.yaml").read_text()
     assert yaml.safe_load(committed) == json.loads(json.dumps(yaml.safe_load(render())))
     assert committed == render(), "openapi.yaml is stale: run python -m lscnn.service.openapi"
 

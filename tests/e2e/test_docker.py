@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import os
 import re
+import shutil
 import subprocess
 import sys
 import venv
@@ -16,7 +17,7 @@ import pytest
 
 yaml = pytest.importorskip("yaml")
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 DOCKER = ROOT / "docker"
 
 
@@ -54,11 +55,15 @@ def test_dockerfile_is_slim_non_root_torch_free_with_healthcheck():
 def test_wheel_in_a_fresh_venv_serves_the_shipped_models(tmp_path):
     """The wheel, installed by docker/install.sh (the image's install step) in a fresh
     virtual environment, holds one top-level package with the shipped models as package
-    data and no training stack: from another folder, with no model folder set, it serves
+    data, without torch: from another folder, with no model folder set, it serves
     lscnn2 and ``lscnn describe --method lscnn2`` works."""
-    dist = tmp_path / "dist"
+    # the image's build context: what the Dockerfile copies, so no build/ lands in the checkout
+    src, dist = tmp_path / "src", tmp_path / "dist"
+    shutil.copytree(ROOT / "lscnn", src / "lscnn", ignore=shutil.ignore_patterns("__pycache__"))
+    for name in ("pyproject.toml", "README.md"):
+        shutil.copy2(ROOT / name, src / name)
     build = subprocess.run(
-        [sys.executable, "-m", "pip", "wheel", "--no-deps", "-w", str(dist), str(ROOT)],
+        [sys.executable, "-m", "pip", "wheel", "--no-deps", "-w", str(dist), str(src)],
         capture_output=True,
         text=True,
         timeout=600,

@@ -76,7 +76,7 @@ def test_lscnn2_initial_windows_are_lscnn1_gaussian():
 
 
 SHIPPED = sorted(
-    (Path(__file__).resolve().parents[1] / "lscnn" / "models" / "checkpoints").glob("*.pt")
+    (Path(__file__).resolve().parents[2] / "lscnn" / "models" / "checkpoints").glob("*.pt")
 )
 
 

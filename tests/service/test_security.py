@@ -16,7 +16,7 @@ import lscnn.service.security
 from lscnn.service.app import create_app
 from lscnn.service.settings import Settings
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 KEY = "s3cret-key-for-tests"
 MESH = trimesh.creation.icosphere(subdivisions=1).export(file_type="ply")
 

@@ -141,7 +141,7 @@ def test_readme_client_example_runs(server, shapes, tmp_path, monkeypatch):
     import re
     from pathlib import Path
 
-    text = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+    text = (Path(__file__).resolve().parents[2] / "README.md").read_text()
     m = re.search(r"<!-- client-example -->\s*```python\n(.+?)\n```", text, re.S)
     assert m, "README must mark its client example with <!-- client-example -->"
     code = m.group(1)

@@ -23,7 +23,7 @@ from lscnn.service.app import create_app
 from lscnn.service.settings import Settings
 from web.screenshots import find_chromium, launch, serve, wait_status
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 STATIC = ROOT / "lscnn" / "service" / "static"
 
 

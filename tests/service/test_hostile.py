@@ -1,6 +1,6 @@
 """Hostile and broken uploads through the HTTP API: a clear 4xx, fast, in bounded memory.
 
-tests/test_io.py checks the parsers one by one; this file sends a corpus of bad
+tests/core/test_io.py checks the parsers one by one; this file sends a corpus of bad
 files in every supported format through ``POST /shapes`` (parse and validate
 only, no eigensolver) and requires, for each one, a 4xx whose JSON body is
 ``{"error": <code>, "detail": <text>}`` within a second. Files naming external
