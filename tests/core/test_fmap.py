@@ -212,7 +212,7 @@ def test_fit_is_a_minimum_of_the_energy(bumpy_spec, monkeypatch):
     # the conjugate-gradient path (large k) solves the same system
     kwargs = {"orient_ops": (ops, ops2), "w_orth": 0.0}
     dense = fmap.fit_functional_map(*args, k=k, **kwargs)
-    monkeypatch.setattr(fmap, "DENSE_SOLVE_MAX_K", 0)
+    monkeypatch.setattr("lscnn.fmap.fit.DENSE_SOLVE_MAX_K", 0)
     np.testing.assert_allclose(fmap.fit_functional_map(*args, k=k, **kwargs), dense, atol=1e-6)
 
 

@@ -1,0 +1,162 @@
+"""Point maps and functional maps, one into the other. :func:`p2p_from_fmap`
+matches vertices by nearest neighbours in the spectral embedding,
+:func:`fmap_from_p2p` fits the ``A``-weighted least-squares map of a point
+map, and :func:`nn_correspondence` matches vertices by nearest neighbours in
+descriptor space, with the same search (a k-d tree in low dimensions, BLAS
+brute force above).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from scipy.spatial import cKDTree
+
+from lscnn.fmap._validate import _basis, _check_fmap, _check_k, _matrix
+from lscnn.fmap.operators import _column_norms
+
+__all__ = ["fmap_from_p2p", "nn_correspondence", "p2p_from_fmap"]
+
+#: Nearest neighbours use a k-d tree up to this dimension and brute force above
+#: (5000 × 5000 points: the tree is faster at 20 dimensions, 2-7× slower at 30-150).
+KDTREE_MAX_DIM = 24
+
+
+def _nearest(queries: NDArray[np.float64], points: NDArray[np.float64]) -> NDArray[np.int64]:
+    """Index of the nearest row of ``points`` for every row of ``queries``.
+
+    A k-d tree for up to :data:`KDTREE_MAX_DIM` dimensions, chunked brute force
+    (BLAS, float32) above, where the tree degenerates into a slower linear scan.
+    """
+    if points.shape[1] <= KDTREE_MAX_DIM:
+        _, idx = cKDTree(points).query(queries, k=1)
+        return np.asarray(idx, dtype=np.int64)
+    # float32 products: half the memory traffic of the GEMM; spectral embeddings come
+    # from float32 storage, so the extra rounding only reorders exact near-ties
+    pts32 = np.ascontiguousarray(points, dtype=np.float32)
+    q32 = np.ascontiguousarray(queries, dtype=np.float32)
+    half = (0.5 * np.einsum("ij,ij->i", points, points)).astype(np.float32)
+    out = np.empty(queries.shape[0], dtype=np.int64)
+    chunk = max(1, int(2**22 // max(points.shape[0], 1)))
+    for start in range(0, queries.shape[0], chunk):
+        # argmin_j |q - p_j|² = argmin_j (|p_j|²/2 - q·p_j), in place on the product
+        prod = q32[start : start + chunk] @ pts32.T
+        np.subtract(half[None, :], prod, out=prod)
+        out[start : start + chunk] = np.argmin(prod, axis=1)
+    return out
+
+
+def p2p_from_fmap(C_12: ArrayLike, evecs1: ArrayLike, evecs2: ArrayLike) -> NDArray[np.int64]:
+    """Point map of a functional map: nearest neighbours in the spectral embedding.
+
+    Vertex ``j`` of shape 2 is matched to the vertex ``i`` of shape 1 whose
+    row ``Φ1[i]`` is nearest to ``(Φ2 C_12)[j]`` (``Π_21 Φ1 ≈ Φ2 C_12``),
+    over the ``k`` leading eigenvectors, ``k`` the size of ``C_12`` (a k-d
+    tree for ``k <= 24``, blocked brute force above, which is faster there).
+
+    Parameters
+    ----------
+    C_12 : (k, k) float
+    evecs1 : (N1, K1) float
+    evecs2 : (N2, K2) float
+
+    Returns
+    -------
+    p2p_21 : (N2,) int64
+        ``p2p_21[j]`` is the vertex of shape 1 matched to vertex ``j`` of shape 2.
+    """
+    c = _check_fmap(C_12)
+    k = c.shape[0]
+    phi1, _ = _basis(evecs1, None, k, "1")
+    phi2, _ = _basis(evecs2, None, k, "2")
+    return _nearest(phi2 @ c, phi1)
+
+
+def fmap_from_p2p(
+    p2p_21: ArrayLike, evecs1: ArrayLike, evecs2: ArrayLike, mass2: ArrayLike, k: int
+) -> NDArray[np.float64]:
+    """Functional map of a point map: ``C_12 = Φ2⁺ Π_21 Φ1``.
+
+    ``Φ2⁺ = (Φ2ᵀ A2 Φ2)⁻¹ Φ2ᵀ A2`` is the ``A2``-weighted pseudo-inverse
+    (``Φ2ᵀ A2`` for an exactly orthonormal basis).
+
+    Parameters
+    ----------
+    p2p_21 : (N2,) int
+        Vertex of shape 1 matched to each vertex of shape 2.
+    evecs1 : (N1, K1) float
+    evecs2 : (N2, K2) float
+    mass2 : (N2,) float
+    k : int
+
+    Returns
+    -------
+    C_12 : (k, k) float64
+    """
+    k = _check_k(k)
+    phi1, _ = _basis(evecs1, None, k, "1")
+    phi2, m2 = _basis(evecs2, mass2, k, "2")
+    assert m2 is not None
+    p2p = _check_p2p(p2p_21, phi2.shape[0], phi1.shape[0], "p2p_21")
+    return _fmap_from_p2p(p2p, phi1, phi2, m2)
+
+
+def _fmap_from_p2p(
+    p2p_21: NDArray[np.int64],
+    phi1: NDArray[np.float64],
+    phi2: NDArray[np.float64],
+    mass2: NDArray[np.float64],
+) -> NDArray[np.float64]:
+    weighted = phi2.T * mass2[None, :]  # Φ2ᵀ A2
+    return np.asarray(np.linalg.solve(weighted @ phi2, weighted @ phi1[p2p_21]), dtype=np.float64)
+
+
+def _check_p2p(p2p: ArrayLike, n_from: int, n_to: int, name: str) -> NDArray[np.int64]:
+    a = np.asarray(p2p)
+    if a.shape != (n_from,) or not np.issubdtype(a.dtype, np.integer):
+        raise ValueError(f"expected {name} of shape ({n_from},) int, got {a.shape} {a.dtype}")
+    if a.size and (a.min() < 0 or a.max() >= n_to):
+        raise ValueError(f"expected {name} values in [0, {n_to}), got [{a.min()}, {a.max()}]")
+    return a.astype(np.int64)
+
+
+def nn_correspondence(
+    desc1: ArrayLike,
+    desc2: ArrayLike,
+    *,
+    mass1: ArrayLike | None = None,
+    mass2: ArrayLike | None = None,
+) -> NDArray[np.int64]:
+    """Nearest neighbour in descriptor space (a k-d tree up to
+    :data:`KDTREE_MAX_DIM` channels, BLAS brute force above).
+
+    Parameters
+    ----------
+    desc1 : (N1, Q) float
+    desc2 : (N2, Q) float
+    mass1, mass2 : (N1,), (N2,) float, optional
+        If both are given, every descriptor column is first scaled to unit
+        ``A``-norm on its shape (as in :func:`fit_functional_map`).
+
+    Returns
+    -------
+    p2p_12 : (N1,) int64
+        ``p2p_12[i]`` is the vertex of shape 2 nearest to vertex ``i`` of shape 1.
+    """
+    d1 = _matrix(desc1, "desc1")
+    d2 = _matrix(desc2, "desc2")
+    if d1.shape[1] != d2.shape[1]:
+        raise ValueError(
+            f"expected the same number of descriptors on both shapes, got {d1.shape[1]} and "
+            f"{d2.shape[1]}"
+        )
+    if (mass1 is None) != (mass2 is None):
+        raise ValueError("expected both mass1 and mass2 or neither, got one")
+    if mass1 is not None and mass2 is not None:
+        for d, m, name in ((d1, mass1, "1"), (d2, mass2, "2")):
+            mm = np.asarray(m, dtype=np.float64)
+            if mm.shape != (d.shape[0],):
+                raise ValueError(f"expected mass{name} of shape ({d.shape[0]},), got {mm.shape}")
+        d1 = d1 / _column_norms(d1, np.asarray(mass1, dtype=np.float64))
+        d2 = d2 / _column_norms(d2, np.asarray(mass2, dtype=np.float64))
+    return _nearest(d1, d2)

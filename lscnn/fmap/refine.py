@@ -1,0 +1,100 @@
+"""Refinement of a functional map by :func:`zoomout` (Melzi et al. 2019), which
+alternates point maps and least-squares functional maps while growing the
+basis, optionally orthogonal and on a sample of the vertices.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from lscnn.fmap._validate import _basis, _check_fmap, _check_k
+from lscnn.fmap.pointmap import _nearest
+
+__all__ = ["zoomout"]
+
+
+def zoomout(
+    C_12: ArrayLike,
+    evecs1: ArrayLike,
+    evecs2: ArrayLike,
+    mass2: ArrayLike,
+    k_end: int,
+    *,
+    k_start: int | None = None,
+    step: int = 1,
+    n_samples: int | None = None,
+    orthogonal: bool = False,
+    seed: int = 0,
+) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+    """ZoomOut (Melzi et al. 2019): refine a functional map while growing its size.
+
+    Starting from the leading ``k_start × k_start`` block of ``C_12``,
+    alternate ``p2p_21 = p2p_from_fmap(C)`` and ``C = Φ2⁺ Π_21 Φ1`` (the
+    ``A2``-weighted least-squares fit of :func:`fmap_from_p2p`) on ``k + step``
+    eigenvectors until the size reaches ``k_end``. The returned point map
+    comes from the final map, on all vertices.
+
+    Parameters
+    ----------
+    C_12 : (k0, k0) float
+    evecs1 : (N1, K1) float
+    evecs2 : (N2, K2) float
+    mass2 : (N2,) float
+    k_end : int
+        Final size, ``k_start <= k_end <= min(K1, K2)``.
+    k_start : int, optional
+        Initial size, ``<= k0``; default ``k0``.
+    step : int
+        Growth of the basis per iteration (the last step may be shorter).
+    n_samples : int, optional
+        Run the iterations on this many vertices of shape 2 (drawn at random
+        without replacement, with probability proportional to ``mass``),
+        matched to all vertices of shape 1; the least-squares fit then
+        weights the samples by their mass. ``None`` (default) uses all
+        vertices. The final point map always covers every vertex.
+    orthogonal : bool
+        Replace every re-estimated map by the nearest orthogonal matrix
+        (``U Vᵀ`` of its SVD), the functional map of an area-preserving
+        correspondence between shapes of equal area. Not in the original
+        algorithm; on FAUST_r it lowers the error markedly (see
+        ``benchmarks/fmap_faust_r.py``).
+    seed : int
+        Seed of the sample draw.
+
+    Returns
+    -------
+    C_12 : (k_end, k_end) float64
+    p2p_21 : (N2,) int64
+        Vertex of shape 1 matched to each vertex of shape 2.
+    """
+    c = _check_fmap(C_12)
+    k0 = c.shape[0] if k_start is None else _check_k(k_start, "k_start")
+    k_end = _check_k(k_end, "k_end")
+    step = _check_k(step, "step")
+    if k0 > c.shape[0]:
+        raise ValueError(f"expected k_start <= {c.shape[0]} (size of C_12), got {k0}")
+    if k_end < k0:
+        raise ValueError(f"expected k_end >= k_start = {k0}, got {k_end}")
+    phi1, _ = _basis(evecs1, None, k_end, "1")
+    phi2, m2 = _basis(evecs2, mass2, k_end, "2")
+    assert m2 is not None
+    full1, full2 = phi1, phi2
+    if n_samples is not None:
+        n_samples = _check_k(n_samples, "n_samples")
+        rng = np.random.default_rng(seed)
+        if n_samples < phi2.shape[0]:
+            pick = rng.choice(phi2.shape[0], n_samples, replace=False, p=m2 / m2.sum())
+            phi2, m2 = phi2[pick], m2[pick]
+    weighted = phi2.T * m2[None, :]  # Φ2ᵀ A2, (k_end, n2)
+    gram = weighted @ phi2
+    c = c[:k0, :k0]
+    k = k0
+    while k < k_end:
+        p2p = _nearest(phi2[:, :k] @ c, phi1[:, :k])
+        k = min(k + step, k_end)
+        c = np.asarray(np.linalg.solve(gram[:k, :k], weighted[:k] @ phi1[p2p, :k]), np.float64)
+        if orthogonal:
+            u, _, vt = np.linalg.svd(c)
+            c = u @ vt
+    return c, _nearest(full2 @ c, full1)
