@@ -311,8 +311,8 @@ def fit_functional_map(
     above). With ``w_orth > 0``, L-BFGS then minimises the full energy from
     there. The orthogonality penalty (an area-preserving map between shapes
     of equal area has an orthogonal functional map) keeps the least-squares
-    fit from shrinking the map where the descriptors say little: on FAUST_r
-    it lowers the error of the fitted map about three times.
+    fit from shrinking the map where the descriptors say little
+    (``benchmarks/fmap_faust_r.py`` measures its effect).
 
     Parameters
     ----------

@@ -57,8 +57,7 @@ def zoomout(
         Replace every re-estimated map by the nearest orthogonal matrix
         (``U Vᵀ`` of its SVD), the functional map of an area-preserving
         correspondence between shapes of equal area. Not in the original
-        algorithm; on FAUST_r it lowers the error markedly (see
-        ``benchmarks/fmap_faust_r.py``).
+        algorithm (``benchmarks/fmap_faust_r.py`` measures its effect).
     seed : int
         Seed of the sample draw.
 

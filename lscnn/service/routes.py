@@ -15,11 +15,11 @@ from lscnn.api import Pipeline
 from lscnn.errors import ShapeError
 from lscnn.io import SUPPORTED_FORMATS, load_shape, sniff_format
 from lscnn.matching import AUTO_MODELS, choose_model
-from lscnn.registry import AUTO, Descriptor, ModelRegistry
+from lscnn.registry import AUTO, Descriptor
+from lscnn.service.deps import MetricsDep, PoolDep, RegistryDep, SettingsDep, StoreDep
 from lscnn.service.encoding import JSON, NPY, PLY, json_bytes, npy_bytes, ply_bytes, wants
 from lscnn.service.errors import ApiError
 from lscnn.service.metrics import Metrics
-from lscnn.service.pool import ComputePool
 from lscnn.service.schemas import (
     CorrespondOut,
     DescriptorsOut,
@@ -30,7 +30,6 @@ from lscnn.service.schemas import (
     ShapeOut,
     SimilarityOut,
 )
-from lscnn.service.settings import Settings, get_settings
 from lscnn.service.store import ShapeStore, valid_id
 from lscnn.shape import Shape
 
@@ -45,33 +44,17 @@ ERRORS: dict[int | str, dict[str, Any]] = {
 }
 
 
-def get_registry(request: Request) -> ModelRegistry:
-    return request.app.state.registry
-
-
-def get_store(request: Request) -> ShapeStore:
-    return request.app.state.store
-
-
-def get_pool(request: Request) -> ComputePool:
-    return request.app.state.pool
-
-
-def get_metrics(request: Request) -> Metrics:
-    return request.app.state.metrics
-
-
 class Core:
     """What a route needs, gathered by dependencies; the maths is :class:`lscnn.api.Pipeline`
     over the service's :class:`~lscnn.service.store.ShapeStore`."""
 
     def __init__(
         self,
-        settings: Annotated[Settings, Depends(get_settings)],
-        registry: Annotated[ModelRegistry, Depends(get_registry)],
-        store: Annotated[ShapeStore, Depends(get_store)],
-        pool: Annotated[ComputePool, Depends(get_pool)],
-        metrics: Annotated[Metrics, Depends(get_metrics)],
+        settings: SettingsDep,
+        registry: RegistryDep,
+        store: StoreDep,
+        pool: PoolDep,
+        metrics: MetricsDep,
     ):
         self.settings, self.registry, self.store = settings, registry, store
         self.pool, self.metrics = pool, metrics
@@ -133,6 +116,9 @@ class Core:
             raise type(exc)(f"{what}: {exc}") from exc
 
 
+CoreDep = Annotated[Core, Depends()]
+
+
 def _respond(accept: str | None, payload: dict[str, Any], arr: NDArray[Any]) -> Response:
     if wants(accept, NPY):
         return Response(npy_bytes(arr), media_type=NPY)
@@ -160,7 +146,7 @@ AcceptHeader = Annotated[str | None, Header()]
     summary="Dense descriptors of one shape ([N, Q]; JSON or .npy)",
 )
 async def descriptors(
-    core: Annotated[Core, Depends()],
+    core: CoreDep,
     file: FileField = None,
     shape_id: IdField = None,
     model: ModelField = None,
@@ -195,7 +181,7 @@ async def descriptors(
     summary="Descriptor distance from given vertices to every vertex (JSON, .npy or PLY)",
 )
 async def similarity(
-    core: Annotated[Core, Depends()],
+    core: CoreDep,
     vertex: Annotated[list[int], Form(description="one or more vertex indices")],
     file: FileField = None,
     shape_id: IdField = None,
@@ -252,7 +238,7 @@ async def similarity(
     summary="Dense correspondence source -> target (nearest neighbour or functional map)",
 )
 async def correspond(
-    core: Annotated[Core, Depends()],
+    core: CoreDep,
     source: FileField = None,
     target: FileField = None,
     source_id: IdField = None,
@@ -317,7 +303,7 @@ def _shape_out(key: str, shape: Shape) -> ShapeOut:
     summary="Store an upload; returns its content-hash id",
 )
 async def put_shape(
-    core: Annotated[Core, Depends()],
+    core: CoreDep,
     file: Annotated[UploadFile, File(description="mesh or point cloud file")],
     format: FormatField = None,
 ) -> ShapeOut:
@@ -326,7 +312,7 @@ async def put_shape(
 
 
 @router.get("/shapes/{shape_id}", response_model=ShapeOut, responses=ERRORS)
-async def get_shape(core: Annotated[Core, Depends()], shape_id: str) -> ShapeOut:
+async def get_shape(core: CoreDep, shape_id: str) -> ShapeOut:
     shape = core.store.get(shape_id)
     if shape is None:
         raise ApiError(404, "shape_not_found", f"no stored shape with id {shape_id!r}")
@@ -334,7 +320,7 @@ async def get_shape(core: Annotated[Core, Depends()], shape_id: str) -> ShapeOut
 
 
 @router.delete("/shapes/{shape_id}", status_code=204, responses=ERRORS)
-async def delete_shape(core: Annotated[Core, Depends()], shape_id: str) -> Response:
+async def delete_shape(core: CoreDep, shape_id: str) -> Response:
     if not valid_id(shape_id):  # checked first: nothing else is looked up or touched
         raise ApiError(
             404,
@@ -347,7 +333,7 @@ async def delete_shape(core: Annotated[Core, Depends()], shape_id: str) -> Respo
 
 
 @router.get("/models", response_model=ModelsOut)
-async def models(registry: Annotated[ModelRegistry, Depends(get_registry)]) -> ModelsOut:
+async def models(registry: RegistryDep) -> ModelsOut:
     support = registry.point_cloud_support()
     picks: dict[str, list[str]] = {}
     for task, kind in AUTO_MODELS:
