@@ -1,7 +1,7 @@
 """Ship trained models: ONNX files, slim checkpoints and the model cards.
 
     python -m lscnn.export.ship --train-set faust_faust_r
-    python -m lscnn.export.ship --fmap-run runs/fmap_supervised --name lscnn2_fmap
+    python -m lscnn.export.ship --fmap-run runs/lscnn2_fmap --name lscnn2_fmap
 
 For each of osd, nn1, lscnn1, lscnn2, lscnn2_oriented in ``runs/<train-set>/``: strip the
 checkpoint to config + weights + history (``lscnn/models/checkpoints/<name>.pt``),

@@ -1,7 +1,9 @@
 """One training configuration dataclass, stored in every checkpoint and in
 every exported model, so that export and serving never copy hyperparameters.
 
-Named configurations (``NAMED_CONFIGS``); the figures behind each choice are in
+Named configurations (``NAMED_CONFIGS``). Each shipped model's is named after it and is
+exactly the config stored in its checkpoint and ONNX file (a test checks), so
+``--config lscnn2`` retrains ``lscnn2``; the figures behind each choice are in
 ``benchmarks/results/experiments/README.md``, "Named training configurations":
 
 ``paper``
@@ -11,27 +13,28 @@ Named configurations (``NAMED_CONFIGS``); the figures behind each choice are in
 ``fast``
     K_out = 32 WFT output frequencies and 2048 vertex pairs per update (the
     WFT's inner products still run over all N vertices), 3000 updates.
-``fast_mu0.98_24k``
-    ``fast`` with μ = 0.98 and 24000 updates: the shipped OSD.
-``fast_stretch0.15x2_mu0.98_36k_anneal24k``
-    μ = 0.98, 36000 updates, the Adadelta learning rate falling along a half
-    cosine from 1 at update 24000 to 0 at 36000, and two copies of every
-    training shape stretched along three random orthogonal axes by up to 15%
-    (``stretch``, not in the paper): the shipped NN1.
-``fast_stretch0.15x2_allpass_mu0.98_36k_anneal24k``
-    The same with a flat (all-pass) window, σ = 100000 over eigenvalues below
-    4500 (the paper's Case II): the shipped LSCNN1.
-``fast_stretch0.15x2_s1600_mu0.98_36k_anneal24k_seed1``
-    The same with σ = 1600 (LSCNN2's initial window) and seed 1: the shipped
-    LSCNN2.
-``fast_stretch0.15x2_s1600_orient6_mu0.98_36k_anneal24k``
-    σ = 1600, seed 0, and ``orientation_scales`` = 6: 15 orientation channels
-    beside the 150 geometry vectors (not in the paper): the shipped
-    ``lscnn2_oriented``.
-``fmap_supervised``, ``fmap_unsupervised``, ``fmap_supervised_faust_r``
+``long``
+    ``fast`` with μ = 0.98 and 24000 updates.
+``osd``
+    ``long`` for the OSD on FAUST + FAUST_r.
+``nn1``
+    NN1 on FAUST + FAUST_r: μ = 0.98, 36000 updates, the Adadelta learning rate
+    falling along a half cosine from 1 at update 24000 to 0 at 36000, and two
+    copies of every training shape stretched along three random orthogonal axes
+    by up to 15% (``stretch``, not in the paper).
+``lscnn1``
+    The same for LSCNN1, with a flat (all-pass) window, σ = 100000 over
+    eigenvalues below 4500 (the paper's Case II).
+``lscnn2``
+    The same for LSCNN2, with σ = 1600 (its initial window) and seed 1.
+``lscnn2_oriented``
+    ``lscnn2`` with seed 0 and ``orientation_scales`` = 6: 15 orientation
+    channels beside the 150 geometry vectors (not in the paper).
+``lscnn2_fmap``, ``lscnn2_fmap_unsupervised``, ``lscnn2_fmap_faust_r``
     ``lscnn2_oriented``'s LSCNN2 with a 64-channel filter bank, trained through
-    the functional-map layer (``lscnn.training.train_fmap``) from the shipped model's
-    weights, with the supervised or unsupervised loss.
+    the functional-map layer (``lscnn.training.train_fmap``) from that model's
+    weights: supervised on FAUST_r + SCAPE_r (shipped), unsupervised, and
+    supervised on FAUST_r alone (the transfer measurement).
 ``tiny``, ``fmap_tiny``
     Smoke runs for the tests: a few updates on whatever data there is.
 """
@@ -294,32 +297,25 @@ def _fmap(name: str, **change: Any) -> TrainConfig:
     return TrainConfig(**base)
 
 
+_BOTH = ("faust", "faust_r")  # the training collections of the siamese shipped models
+
 NAMED_CONFIGS: dict[str, TrainConfig] = {
     "paper": TrainConfig(name="paper", k_out=300, n_pairs=None, updates=25000, val_every=1000),
     "fast": TrainConfig(name="fast"),
-    "fast_mu0.98_24k": TrainConfig(name="fast_mu0.98_24k", mu=0.98, updates=24000),
-    "fast_stretch0.15x2_mu0.98_36k_anneal24k": _stretch36k(
-        "fast_stretch0.15x2_mu0.98_36k_anneal24k"
+    "long": TrainConfig(name="long", mu=0.98, updates=24000),
+    "osd": TrainConfig(name="osd", model="osd", mu=0.98, updates=24000, train_collections=_BOTH),
+    "nn1": _stretch36k("nn1", model="nn1", train_collections=_BOTH),
+    "lscnn1": _stretch36k("lscnn1", model="lscnn1", window_sigma=100000.0, train_collections=_BOTH),
+    "lscnn2": _stretch36k("lscnn2", window_sigma=1600.0, seed=1, train_collections=_BOTH),
+    "lscnn2_oriented": _stretch36k(
+        "lscnn2_oriented", window_sigma=1600.0, orientation_scales=6, train_collections=_BOTH
     ),
-    "fast_stretch0.15x2_allpass_mu0.98_36k_anneal24k": _stretch36k(
-        "fast_stretch0.15x2_allpass_mu0.98_36k_anneal24k", window_sigma=100000.0
+    "lscnn2_fmap": _fmap("lscnn2_fmap", loss="fmap_supervised", updates=3000, lr_anneal_start=2000),
+    "lscnn2_fmap_unsupervised": _fmap(
+        "lscnn2_fmap_unsupervised", loss="fmap_unsupervised", updates=1200, lr_anneal_start=800
     ),
-    "fast_stretch0.15x2_s1600_mu0.98_36k_anneal24k_seed1": _stretch36k(
-        "fast_stretch0.15x2_s1600_mu0.98_36k_anneal24k_seed1", window_sigma=1600.0, seed=1
-    ),
-    "fast_stretch0.15x2_s1600_orient6_mu0.98_36k_anneal24k": _stretch36k(
-        "fast_stretch0.15x2_s1600_orient6_mu0.98_36k_anneal24k",
-        window_sigma=1600.0,
-        orientation_scales=6,
-    ),
-    "fmap_supervised": _fmap(
-        "fmap_supervised", loss="fmap_supervised", updates=3000, lr_anneal_start=2000
-    ),
-    "fmap_unsupervised": _fmap(
-        "fmap_unsupervised", loss="fmap_unsupervised", updates=1200, lr_anneal_start=800
-    ),
-    "fmap_supervised_faust_r": _fmap(
-        "fmap_supervised_faust_r",
+    "lscnn2_fmap_faust_r": _fmap(
+        "lscnn2_fmap_faust_r",
         loss="fmap_supervised",
         updates=3000,
         lr_anneal_start=2000,

@@ -20,20 +20,20 @@ t() {  # train SET MODEL [collections...]
   # the shipped LSCNN2 (seed 1), on stretched copies too, window σ = 1600 at the start: 89 min on one
   # core beside the LSCNN1 run below (about 46 min alone on 2 threads), plus 7 min once for
   # the copies' spectra
-  CONFIG=fast_stretch0.15x2_s1600_mu0.98_36k_anneal24k_seed1 t faust_faust_r lscnn2 faust faust_r
-  CONFIG=fast_mu0.98_24k t scape_r lscnn2 scape_r  # 43 min
+  CONFIG=lscnn2 t faust_faust_r lscnn2 faust faust_r
+  CONFIG=long t scape_r lscnn2 scape_r  # 43 min
   # LSCNN2 with orientation channels (not in the paper; the shipped lscnn2_oriented): the seed-0
   # LSCNN2 config with S = 6 HKS scales of orientation input, 49 min alone on 2 threads
-  python -m lscnn.training.train --config fast_stretch0.15x2_s1600_orient6_mu0.98_36k_anneal24k \
+  python -m lscnn.training.train --config lscnn2_oriented \
     --model lscnn2 --train faust faust_r --val faust --out runs/faust_faust_r/lscnn2_oriented \
     --threads 1 > logs/train_faust_faust_r_lscnn2_oriented.log 2>&1
 ) &
 (
   t faust lscnn1 faust; t faust osd faust; t faust nn1 faust
   # each shipped model's config is the one with its best validation score
-  CONFIG=fast_stretch0.15x2_allpass_mu0.98_36k_anneal24k t faust_faust_r lscnn1 faust faust_r  # 86 min on one core beside the LSCNN2 run (seed 1, measured)
-  CONFIG=fast_mu0.98_24k t faust_faust_r osd faust faust_r
-  CONFIG=fast_stretch0.15x2_mu0.98_36k_anneal24k t faust_faust_r nn1 faust faust_r
+  CONFIG=lscnn1 t faust_faust_r lscnn1 faust faust_r  # 86 min on one core beside the LSCNN2 run (seed 1, measured)
+  CONFIG=osd t faust_faust_r osd faust faust_r
+  CONFIG=nn1 t faust_faust_r nn1 faust faust_r
   t scape_r lscnn1 scape_r; t scape_r osd scape_r; t scape_r nn1 scape_r
 ) &
 wait

@@ -1,6 +1,6 @@
 """Training through a functional-map layer (deep functional maps on an LSCNN).
 
-    python -m lscnn.training.train_fmap --config fmap_supervised --out runs/fmap_sup
+    python -m lscnn.training.train_fmap --config lscnn2_fmap --out runs/lscnn2_fmap
     python -m lscnn.training.train_fmap --resume runs/fmap_sup/last.pt
     python -m lscnn.training.train_fmap --resume runs/fmap_sup/last.pt --set updates=3000 \
         lr_anneal_start=2000
@@ -344,7 +344,7 @@ def make_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
-    parser.add_argument("--config", default="fmap_supervised", choices=sorted(NAMED_CONFIGS))
+    parser.add_argument("--config", default="lscnn2_fmap", choices=sorted(NAMED_CONFIGS))
     parser.add_argument("--out", type=Path, default=None)
     parser.add_argument("--resume", type=Path, default=None)
     parser.add_argument("--set", nargs="*", default=[], metavar="FIELD=VALUE")

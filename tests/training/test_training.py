@@ -83,10 +83,16 @@ SHIPPED = sorted(
 @pytest.mark.parametrize("checkpoint", SHIPPED, ids=[p.stem for p in SHIPPED])
 def test_every_shipped_checkpoint_loads_into_its_config_and_model(checkpoint):
     """Shipped checkpoints store fields since removed (at their default values): the
-    config still loads, its name is a named config, and the weights fit the model."""
+    config still loads, it is exactly the named config of the model's own name (in the
+    checkpoint and in the ONNX file), and the weights fit the model."""
+    from lscnn.registry import OnnxDescriptor
+
     ck = torch.load(checkpoint, map_location="cpu", weights_only=False)
     cfg = TrainConfig.from_dict(ck["config"])
-    assert cfg.name in NAMED_CONFIGS
+    assert cfg.name == checkpoint.stem
+    assert cfg.to_dict() == NAMED_CONFIGS[cfg.name].to_dict()
+    exported = OnnxDescriptor(checkpoint.parents[1] / f"{checkpoint.stem}.onnx")
+    assert TrainConfig.from_dict(exported.metadata["config"]) == NAMED_CONFIGS[cfg.name]
     build_model(cfg).load_state_dict(ck["state_dict"], strict=True)
 
 
