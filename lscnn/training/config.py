@@ -52,14 +52,6 @@ __all__ = ["LOSSES", "NAMED_CONFIGS", "TrainConfig", "named_config"]
 
 LOSSES = ("siamese", "fmap_supervised", "fmap_unsupervised")
 
-REMOVED_FIELDS: dict[str, Any] = {
-    "window_sigma_max": None,
-    "pointwise": False,
-    "mirror_weight": 0.0,
-    "mirror_min_dist": 0.1,
-}
-"""Fields earlier configs stored, with the value that reproduces the current model."""
-
 
 @dataclass(frozen=True)
 class TrainConfig:
@@ -246,14 +238,8 @@ class TrainConfig:
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> TrainConfig:
-        """The config of ``to_dict``; keys of removed fields are dropped when they hold
-        the value that field had by default (a config that set one is refused)."""
+        """The config of ``to_dict``."""
         kw = dict(d)
-        for key, default in REMOVED_FIELDS.items():
-            if key in kw and kw.pop(key) != default:
-                raise ValueError(
-                    f"expected {key}={default!r} (the field was removed), got {d[key]!r}"
-                )
         kw["spectral"] = SpectralSettings.from_dict(kw["spectral"])
         kw["train_collections"] = tuple(kw["train_collections"])
         return cls(**kw)

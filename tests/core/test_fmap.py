@@ -8,8 +8,14 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 import trimesh
-from conftest import bumpy, icosphere, needs_data
-from scipy.spatial import cKDTree
+from conftest import (
+    bumpy,
+    mirror_symmetric,
+    needs_data,
+    permuted,
+    reflected,
+    reflection_permutation,
+)
 
 from lscnn import fmap
 from lscnn.descriptors import wks
@@ -25,45 +31,6 @@ def spectral(shape: Shape, k: int = 40) -> SpectralShape:
 
 def desc(spec: SpectralShape) -> np.ndarray:
     return wks(spec.evals, spec.evecs, q=40)[:, ::2]
-
-
-def permuted(shape: Shape, seed: int = 1) -> tuple[Shape, np.ndarray]:
-    """A copy with vertex ``j`` = vertex ``perm[j]`` of ``shape``; returns it and ``gt_12``."""
-    n = shape.n_vertices
-    perm = np.random.default_rng(seed).permutation(n)
-    inv = np.argsort(perm)
-    assert shape.faces is not None
-    return Shape(shape.vertices[perm], inv[shape.faces]), inv
-
-
-def mirror_symmetric(subdivisions: int = 3, seed: int = 3) -> Shape:
-    """A bumpy ellipsoid whose only symmetry is the reflection x -> -x."""
-    s = icosphere(subdivisions)
-    unit = s.vertices
-    rng = np.random.default_rng(seed)
-    centres = rng.normal(size=(3, 3))
-    centres[:, 0] = np.abs(centres[:, 0]) + 0.3
-    centres /= np.linalg.norm(centres, axis=1, keepdims=True)
-    centres = np.vstack([centres, centres * [-1.0, 1.0, 1.0], [[0.0, 0.6, 0.8]]])
-    heights = np.concatenate([np.tile(rng.uniform(0.15, 0.3, size=3), 2), [0.2]])
-    r = np.ones(len(unit))
-    for c, h in zip(centres, heights, strict=True):
-        r += h * np.exp(-np.sum((unit - c) ** 2, axis=1) / 0.15)
-    return Shape(unit * [1.0, 0.8, 0.6] * r[:, None], s.faces)
-
-
-def reflection_permutation(shape: Shape) -> np.ndarray:
-    """``sigma[i]``: the vertex at the mirror image (x -> -x) of vertex i."""
-    dist, sigma = cKDTree(shape.vertices).query(shape.vertices * [-1.0, 1.0, 1.0])
-    assert dist.max() < 1e-9
-    return sigma
-
-
-def reflected(shape: Shape, *, keep_winding: bool = False) -> Shape:
-    """Mirror image in x; the face winding is reversed (normals stay outward) unless asked."""
-    assert shape.faces is not None
-    faces = shape.faces if keep_winding else shape.faces[:, ::-1].copy()
-    return Shape(shape.vertices * [-1.0, 1.0, 1.0], faces)
 
 
 @pytest.fixture(scope="module")

@@ -4,8 +4,15 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import bumpy, needs_data, random_rotation
-from test_fmap import mirror_symmetric, permuted, reflected, reflection_permutation
+from conftest import (
+    bumpy,
+    mirror_symmetric,
+    needs_data,
+    permuted,
+    random_rotation,
+    reflected,
+    reflection_permutation,
+)
 
 from lscnn.errors import OrientationError
 from lscnn.orientation import (

@@ -235,3 +235,16 @@ def test_training_inputs_beyond_the_spectral_support_are_what_the_registry_serve
     got = m.describe(shape)
     np.testing.assert_allclose(got, ref.numpy(), atol=1e-4 * np.abs(got).max())
     assert restrict_support(item, 1e9, cfg) is item
+
+
+def test_every_shipped_model_re_exports_bit_for_bit(tmp_path):
+    """Each shipped ONNX file is what ``export`` writes from its shipped checkpoint (with
+    the evaluation numbers it carries): the files are a build of the checkpoints."""
+    shipped = sorted(default_model_dir().glob("*.onnx"))
+    with_checkpoint = [p for p in shipped if (p.parent / "checkpoints" / f"{p.stem}.pt").exists()]
+    assert len(with_checkpoint) >= 6
+    for path in with_checkpoint:
+        evaluation = OnnxDescriptor(path).metadata.get("evaluation", {})
+        ck = path.parent / "checkpoints" / f"{path.stem}.pt"
+        again = export(ck, tmp_path / path.name, path.stem, evaluation)
+        assert again.read_bytes() == path.read_bytes(), f"{path.name} is not a build of {ck.name}"

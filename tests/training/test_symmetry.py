@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 pytest.importorskip("torch")
-from test_fmap import mirror_symmetric, reflection_permutation
+from conftest import mirror_symmetric, reflection_permutation
 
 from lscnn.training.symmetry import binned, side_blind_bound
 

@@ -82,8 +82,7 @@ SHIPPED = sorted(
 
 @pytest.mark.parametrize("checkpoint", SHIPPED, ids=[p.stem for p in SHIPPED])
 def test_every_shipped_checkpoint_loads_into_its_config_and_model(checkpoint):
-    """Shipped checkpoints store fields since removed (at their default values): the
-    config still loads, it is exactly the named config of the model's own name (in the
+    """The stored config is exactly the named config of the model's own name (in the
     checkpoint and in the ONNX file), and the weights fit the model."""
     from lscnn.registry import OnnxDescriptor
 
@@ -94,15 +93,6 @@ def test_every_shipped_checkpoint_loads_into_its_config_and_model(checkpoint):
     exported = OnnxDescriptor(checkpoint.parents[1] / f"{checkpoint.stem}.onnx")
     assert TrainConfig.from_dict(exported.metadata["config"]) == NAMED_CONFIGS[cfg.name]
     build_model(cfg).load_state_dict(ck["state_dict"], strict=True)
-
-
-def test_a_removed_field_with_another_value_is_refused():
-    d = named_config("fast").to_dict()
-    assert TrainConfig.from_dict({**d, "pointwise": False, "mirror_weight": 0.0}) == named_config(
-        "fast"
-    )
-    with pytest.raises(ValueError, match="window_sigma_max"):
-        TrainConfig.from_dict({**d, "window_sigma_max": 1600.0})
 
 
 def test_lscnn2_single_sigma_init_is_the_one_window_fit_tiled():
@@ -286,7 +276,7 @@ def test_results_table_names_each_rows_config():
 
 def _mirrored_items(n: int, k: int) -> list[Item]:
     """Deformed copies of a mirror-symmetric mesh, with its reflection as ``t2v_sym``."""
-    from test_fmap import mirror_symmetric, reflection_permutation
+    from conftest import mirror_symmetric, reflection_permutation
 
     base = mirror_symmetric(3)
     return _deformed_items(base, n, k, 200, "faust_r", reflection_permutation(base))
