@@ -7,7 +7,7 @@ on all 190 pairs of the 20 FAUST_r (``--test scape_r``: SCAPE_r) test shapes, 10
 fixed template points per pair, heat-method geodesic errors on the unit-area target (units of
 sqrt(area)), and the share of left/right flips (error > 0.05 but within 0.05
 of the mirrored ground truth). Writes ``benchmarks/results/correspond_<test>.json``.
-The models come from the registry (``LSCNN_MODEL_DIR`` picks another folder).
+The models come from the registry of the shipped models (``--model-dir`` picks another folder).
 
     python benchmarks/correspond_faust_r.py [--models lscnn2 wks] [--pairs 190] [--test scape_r]
         [--split val] [--fits service model wks] [--no-refine]
@@ -56,12 +56,13 @@ def main() -> None:
         "--channels", type=int, default=None, help="fit channels (default: the service's)"
     )
     parser.add_argument("--no-nn", action="store_true", help="skip method=nn")
+    parser.add_argument("--model-dir", type=Path, default=None, help="default: the shipped")
     parser.add_argument("--out", type=Path, default=None, help="default: correspond_<test>.json")
     args = parser.parse_args()
     channels = FIT_CHANNELS if args.channels is None else (args.channels or None)
     tag = args.test if args.split == "test" else f"{args.test}_val"
     out = args.out or ROOT / f"benchmarks/results/correspond_{tag}.json"
-    registry = ModelRegistry.discover()
+    registry = ModelRegistry.discover(args.model_dir)
     items = load_items(split(args.test, args.split), registry.get(args.models[0]).settings)
     rng = np.random.default_rng(0)
     pts = np.sort(rng.choice(items[0].t2v.shape[0], size=args.points, replace=False))

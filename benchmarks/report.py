@@ -1,7 +1,7 @@
 """The performance table, made from the benchmark JSON files.
 
 Reads ``benchmarks/results/{spectral,onnx_stage,service_latency,correspond_speed,
-big_mesh,big_pair,load_4clients,load_16clients}.json`` and writes the table of what
+big_mesh,big_pair,load_4clients,load_16clients,batch}.json`` and writes the table of what
 each measured, with the command behind it, to ``benchmarks/results/performance.md``.
 
     python -m benchmarks.report
@@ -182,6 +182,27 @@ def rows() -> list[tuple[str, str, str]]:
                 ld["command"],
             )
         )
+    batch = _load("batch")
+    if batch is not None:
+        for task, label in (
+            ("describe", "describe"),
+            ("correspond_template", "correspond --template"),
+        ):
+            r = batch[task]
+            engines = ("jobs1", "jobs2", "dask2")
+            rss = max(r[e]["peak_rss_mb_per_worker"] for e in engines)
+            rerun = max(r[e]["rerun_done_seconds"] for e in engines)
+            out.append(
+                (
+                    f"`lscnn batch {label}`, {batch['n_shapes']} FAUST_r + SCAPE_r shapes",
+                    f"{r['jobs1']['shapes_per_minute']:.1f} shapes/min with --jobs 1, "
+                    f"{r['jobs2']['shapes_per_minute']:.1f} with --jobs 2 "
+                    f"({r['speedup_1_to_jobs2']:.2f}x), {r['dask2']['shapes_per_minute']:.1f} on a "
+                    f"two-worker Dask LocalCluster ({r['speedup_1_to_dask2']:.2f}x); peak RSS "
+                    f"{rss:.0f} MB per worker; a rerun with all done {rerun:.1f} s",
+                    batch["command"],
+                )
+            )
     return out
 
 
