@@ -14,7 +14,9 @@ Steps, each applied only where the input needs it and listed in
 
 ``triangulated``
     A point cloud is triangulated by ball pivoting over PCA normals
-    (``pymeshlab``); the triangulation's vertices are the cloud's points.
+    (``pymeshlab``); the triangulation's vertices are the cloud's points. When
+    no triangulation covers at least :data:`MIN_SURFACE_SHARE` of the points
+    in one piece, the cloud stays a point cloud (no step).
 ``largest_component``
     Only the connected component of largest area is kept; vertices of the
     other components and unreferenced vertices read their values from the
@@ -52,6 +54,7 @@ from lscnn.shape import Shape, component_labels, face_areas
 
 __all__ = [
     "MAX_HOLE_EDGES",
+    "MIN_SURFACE_SHARE",
     "TRIANGULATION_TIMEOUT_S",
     "WorkingCopy",
     "boundary_loops",
@@ -90,6 +93,10 @@ sys.stdout.buffer.write(out.getvalue())
 """
 #: Seconds a triangulation may take before its process is killed.
 TRIANGULATION_TIMEOUT_S = 60.0
+#: A triangulation whose largest piece holds fewer than this share of a cloud's points is
+#: no surface through the cloud (scattered or very unevenly sampled points): the cloud is
+#: then used as is, as a point cloud.
+MIN_SURFACE_SHARE = 0.5
 
 
 @dataclass(frozen=True)
@@ -377,6 +384,13 @@ def working_copy(shape: Shape) -> WorkingCopy:
         assert shape.faces is not None
         faces = shape.faces
     keep, n_comp = largest_component(v, faces)
+    if shape.is_point_cloud and keep.size < MIN_SURFACE_SHARE * v.shape[0]:
+        log.info(
+            "ball pivoting's largest piece holds %d of %d points: the point cloud is used as is",
+            keep.size,
+            v.shape[0],
+        )
+        return _identity(shape)
     if n_comp > 1 or keep.size < v.shape[0]:
         steps.append("largest_component")
     remap = np.full(v.shape[0], -1, dtype=np.int64)

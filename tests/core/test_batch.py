@@ -55,6 +55,40 @@ def _argv(no_models, *extra):
     return ["--model", "hks", "--model-dir", str(no_models), *extra]
 
 
+def test_a_truncated_file_a_cloud_for_an_oriented_model_and_a_missing_path(shapes, tmp_path):
+    """With the shipped models: the report names all three failures with their reasons,
+    the good shape is written as the one-by-one command writes it, and the exit status
+    is 1. The cloud is one ball pivoting cannot cover, so it stays a point cloud, which
+    a model with orientation channels refuses."""
+    pytest.importorskip("pymeshlab")
+    folder = tmp_path / "in"
+    folder.mkdir()
+    (folder / "good.off").write_text((shapes / "s0.off").read_text())
+    text = (shapes / "s1.off").read_text()
+    (folder / "truncated.off").write_text(text[: len(text) // 2])
+    points = np.random.default_rng(0).uniform(-1.0, 1.0, size=(800, 3))
+    np.savetxt(folder / "scattered.xyz", points)
+    missing = tmp_path / "nowhere" / "missing.off"
+    out = tmp_path / "out"
+    argv = ["batch", "describe", str(folder), str(missing), "-o", str(out)]
+    assert main([*argv, "--model", "lscnn2_oriented"]) == 1
+    status = {
+        os.path.basename(i["name"]): i
+        for i in json.loads((out / "report.json").read_text())["items"]
+    }
+    assert status["good.off"]["status"] == "done"
+    assert "OFF header declares 642 vertices" in status["truncated.off"]["error"]
+    assert "OrientationError" in status["scattered.xyz"]["error"]
+    assert "got a point cloud" in status["scattered.xyz"]["error"]
+    assert "FileNotFoundError" in status["missing.off"]["error"]
+    one = tmp_path / "one.npy"
+    assert (
+        main(["describe", str(folder / "good.off"), "--method", "lscnn2_oriented", "-o", str(one)])
+        == 0
+    )
+    np.testing.assert_allclose(np.load(out / "good.npy"), np.load(one), rtol=1e-5, atol=1e-6)
+
+
 def test_folders_expand_to_supported_files(shapes, tmp_path):
     got = expand_inputs([shapes, tmp_path / "missing.off"])
     assert [p.name for p in got] == ["s0.off", "s1.off", "s2.off", "missing.off"]

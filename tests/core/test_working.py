@@ -13,10 +13,12 @@ from lscnn.shape import Shape
 from lscnn.spectrum import SpectralSettings, SpectralShape
 from lscnn.working import (
     MAX_HOLE_EDGES,
+    MIN_SURFACE_SHARE,
     boundary_loops,
     consistent_winding,
     fill_holes,
     largest_component,
+    triangulate_point_cloud,
     working_copy,
 )
 
@@ -109,6 +111,18 @@ def test_point_cloud_is_triangulated_on_its_own_points():
     assert orientation_sign(wc.shape.vertices, wc.shape.faces) > 0
     # a closed sphere-like cloud is covered almost entirely by the main component
     assert wc.shape.n_vertices >= 0.95 * s.n_vertices
+
+
+def test_a_cloud_ball_pivoting_cannot_cover_stays_a_point_cloud():
+    """Scattered points triangulate into small pieces; dropping all but the largest would
+    throw most of the user's points away, so the cloud is used as it came."""
+    pytest.importorskip("pymeshlab")
+    points = np.random.default_rng(0).uniform(-1.0, 1.0, size=(800, 3))
+    faces = triangulate_point_cloud(points)
+    keep, _ = largest_component(points, faces)
+    assert keep.size < MIN_SURFACE_SHARE * 800  # the premise: no surface through them
+    wc = working_copy(Shape(points))
+    assert wc.steps == () and wc.shape.is_point_cloud and wc.shape.n_vertices == 800
 
 
 def test_map_energy_prefers_the_true_map_to_a_shuffled_one():
