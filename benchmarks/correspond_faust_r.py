@@ -121,6 +121,7 @@ def main() -> None:
         + (" --no-refine" if args.no_refine else "")
         + (" --no-nn" if args.no_nn else "")
         + ("" if args.channels is None else f" --channels {args.channels}")
+        + ("" if args.model_dir is None else f" --model-dir {args.model_dir}")
         + ("" if args.out is None else f" --out {args.out}"),
         "protocol": f"{args.test} {args.split}, pairs (i<j) of its {len(items)} shapes, "
         f"{args.points} fixed template points, heat-method geodesics on unit-area targets",

@@ -95,15 +95,17 @@ def rows() -> list[tuple[str, str, str]]:
         )
     onnx = _load("onnx_stage")
     if onnx is not None:
-        r2 = onnx["results"]["lscnn2"]
-        rates = {n: v["onnx_vertices_per_s"] for n, v in r2.items()}
-        out.append(
-            (
-                "ONNX stage throughput",
-                ", ".join(f"{float(v) / 1e3:.0f}k/s at N = {n}" for n, v in rates.items()),
-                onnx["command"],
+        for model in ("lscnn2_fmap", "lscnn2"):
+            if model not in onnx["results"]:
+                continue
+            rates = {n: v["onnx_vertices_per_s"] for n, v in onnx["results"][model].items()}
+            out.append(
+                (
+                    f"ONNX stage throughput, `{model}`",
+                    ", ".join(f"{float(v) / 1e3:.0f}k/s at N = {n}" for n, v in rates.items()),
+                    onnx["command"],
+                )
             )
-        )
     big = _load("big_mesh")
     if big is not None:
         h = big["http"]
