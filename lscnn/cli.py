@@ -1,6 +1,6 @@
 """Command-line entry point.
 
-    lscnn describe SHAPE --method lscnn2|lscnn2_oriented|lscnn1|nn1|osd|hks|wks|gps|geovec
+    lscnn describe SHAPE [--method auto|lscnn2_fmap|lscnn2|...|hks|wks|gps|geovec]
         -o out.npy|out.txt
     lscnn correspond SOURCE TARGET -o map.txt|map.vts|map.npy [--model auto] [--method fmap|nn]
         [--fmap C_21.npy] [--ply transfer.ply]
@@ -73,8 +73,28 @@ def _suffix(path: str, allowed: tuple[str, ...], flag: str) -> str:
     return ext
 
 
+#: Flags that set the spectrum or the size of a classic descriptor (hks, wks, gps, geovec).
+SPECTRAL_FLAGS = ("k", "q", "operator", "normalization")
+
+
 def _describe(args: argparse.Namespace) -> int:
     ext = _suffix(args.output, ("npy", "txt"), "-o")
+    flags = [f"--{name}" for name in SPECTRAL_FLAGS if getattr(args, name) is not None]
+    if args.method == AUTO and flags:
+        raise UsageError(
+            f"{', '.join(flags)}: expected --method hks, wks, gps or geovec with them, got auto"
+        )
+    if args.method != "geovec" and not flags:
+        # a registered model as the service runs it: working copy, proxy, spectrum, model
+        shape = load_shape(args.shape, args.format, max_vertices=args.max_vertices)
+        pipe = Pipeline(default_registry(args.model_dir))
+        key = pipe.key(shape)
+        chosen = pipe.model(args.method, "describe", (key, shape))
+        _write_descriptors(args.output, ext, pipe.describe(key, shape, chosen))
+        log.info(
+            "%s: %d vertices, %s -> %s", args.shape, shape.n_vertices, chosen.name, args.output
+        )
+        return 0
     registry = ModelRegistry.discover(args.model_dir)
     if args.method == "geovec":
         settings = _settings_from_flags(args, SpectralSettings())
@@ -95,11 +115,7 @@ def _describe(args: argparse.Namespace) -> int:
     shape = load_shape(args.shape, args.format, k=settings.k, max_vertices=args.max_vertices)
     sshape = SpectralShape(shape, settings)
     desc = sshape.geometry_vectors if model is None else model.describe(sshape)
-    desc = np.ascontiguousarray(desc, dtype=np.float32)
-    if ext == "npy":
-        np.save(args.output, desc, allow_pickle=False)
-    else:  # one row per vertex, Q columns; float32 round-trips through 9 digits
-        np.savetxt(args.output, desc, fmt="%.9g")
+    _write_descriptors(args.output, ext, desc)
     log.info(
         "%s: %d vertices, operator %s, %s descriptors of dim %d -> %s",
         args.shape,
@@ -110,6 +126,14 @@ def _describe(args: argparse.Namespace) -> int:
         args.output,
     )
     return 0
+
+
+def _write_descriptors(path: str, ext: str, desc: NDArray) -> None:
+    desc = np.ascontiguousarray(desc, dtype=np.float32)
+    if ext == "npy":
+        np.save(path, desc, allow_pickle=False)
+    else:  # one row per vertex, Q columns; float32 round-trips through 9 digits
+        np.savetxt(path, desc, fmt="%.9g")
 
 
 def position_colors(vertices: NDArray[np.float64]) -> NDArray[np.uint8]:
@@ -268,9 +292,10 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("shape", help="mesh or point cloud file")
     d.add_argument(
         "--method",
-        default="hks",
-        help="a registered model (lscnn2, lscnn2_oriented, lscnn1, nn1, osd, hks, wks, gps) "
-        "or geovec",
+        default=AUTO,
+        help="auto (default: the model the service picks for the input), a registered model "
+        "(lscnn2_fmap, lscnn2, lscnn2_oriented, lscnn1, nn1, osd, hks, wks, gps) or geovec; "
+        "without spectrum flags a model runs as in the service (working copy, proxy)",
     )
     d.add_argument(
         "-o",

@@ -93,7 +93,19 @@ def test_console_script_runs_as_module(mesh_file, tmp_path):
     path, shape = mesh_file
     out = tmp_path / "hks.npy"
     proc = subprocess.run(
-        [sys.executable, "-m", "lscnn.cli", "describe", str(path), "--k", "30", "-o", str(out)],
+        [
+            sys.executable,
+            "-m",
+            "lscnn.cli",
+            "describe",
+            str(path),
+            "--method",
+            "hks",
+            "--k",
+            "30",
+            "-o",
+            str(out),
+        ],
         capture_output=True,
         text=True,
         check=False,
@@ -175,11 +187,14 @@ def test_correspond_refuses_unknown_extensions(pair_files, tmp_path, capsys):
 def test_describe_txt_output_and_refused_extension(mesh_file, tmp_path, capsys):
     path, _ = mesh_file
     npy, txt = tmp_path / "d.npy", tmp_path / "d.txt"
-    assert main(["describe", str(path), "--k", "40", "-o", str(npy)]) == 0
-    assert main(["describe", str(path), "--k", "40", "-o", str(txt)]) == 0
+    assert main(["describe", str(path), "--method", "hks", "--k", "40", "-o", str(npy)]) == 0
+    assert main(["describe", str(path), "--method", "hks", "--k", "40", "-o", str(txt)]) == 0
     assert not (tmp_path / "d.txt.npy").exists()
     np.testing.assert_array_equal(np.loadtxt(txt, dtype=np.float32), np.load(npy))
-    assert main(["describe", str(path), "--k", "40", "-o", str(tmp_path / "d.csv")]) == 2
+    assert (
+        main(["describe", str(path), "--method", "hks", "--k", "40", "-o", str(tmp_path / "d.csv")])
+        == 2
+    )
     err = capsys.readouterr().err
     assert "expected a file name ending in .npy, .txt" in err and "d.csv" in err
     assert not list(tmp_path.glob("d.csv*"))
@@ -267,3 +282,24 @@ def test_the_core_and_its_cli_work_without_the_web_stack_or_torch(tmp_path):
     )
     assert serve.returncode == 2, serve.stderr
     assert "pip install 'lscnn[serve]'" in serve.stderr and "Traceback" not in serve.stderr
+
+
+def test_describe_runs_a_model_as_the_library_and_the_service_do(tmp_path, capsys):
+    """Without spectrum flags ``lscnn describe`` is :func:`lscnn.describe` (``model=auto`` by
+    default; working copy included, so a point cloud gets the triangulated copy's
+    descriptors); with them and no classic method named it refuses."""
+    pytest.importorskip("pymeshlab")
+    import lscnn
+
+    s = bumpy(3)
+    mesh, cloud = tmp_path / "shape.ply", tmp_path / "cloud.xyz"
+    trimesh.Trimesh(s.vertices, s.faces, process=False).export(mesh)
+    np.savetxt(cloud, s.vertices)
+    for path in (mesh, cloud):
+        out = tmp_path / f"{path.stem}.npy"
+        assert main(["describe", str(path), "-o", str(out)]) == 0
+        want = lscnn.describe(str(path))
+        np.testing.assert_allclose(np.load(out), want, rtol=1e-5, atol=1e-6)
+    assert np.load(tmp_path / "shape.npy").shape == (s.n_vertices, 64)  # lscnn2_fmap
+    assert main(["describe", str(mesh), "--k", "40", "-o", str(tmp_path / "x.npy")]) == 2
+    assert "expected --method hks, wks, gps or geovec" in capsys.readouterr().err
