@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import re
 import shutil
@@ -189,3 +190,27 @@ def test_readme_cli_example_runs(tmp_path):
     assert len(list((tmp_path / "out" / "desc").glob("*.npy"))) == 2
     assert len(list((tmp_path / "out" / "maps").glob("*.txt"))) == 2
     assert len(list((tmp_path / "out" / "vts").glob("*.vts"))) == 1
+
+
+def test_readme_cluster_example_runs(tmp_path):
+    """The cluster section, as written, with HOST this machine and a free port: a real
+    ``dask scheduler`` and ``dask worker`` processes, and ``lscnn batch --scheduler``."""
+    pytest.importorskip("dask.distributed")
+    from live_server import free_port
+
+    _meshes(tmp_path, "scans/a.off", "scans/b.off")
+    code = _block("cluster-example").replace("HOST", "127.0.0.1")
+    code = code.replace("8786", str(free_port()))
+    run = subprocess.run(
+        ["bash", "-e", "-c", f"trap 'kill $(jobs -p) 2>/dev/null' EXIT\n{code}"],
+        cwd=tmp_path,
+        env=_bash_env(),
+        capture_output=True,
+        text=True,
+        timeout=300,
+        check=False,
+    )
+    assert run.returncode == 0, run.stderr[-3000:]
+    report = json.loads((tmp_path / "out" / "desc" / "report.json").read_text())
+    assert report["summary"]["done"] == 2 and report["engine"].startswith("dask tcp://")
+    assert np.load(tmp_path / "out" / "desc" / "a.npy").shape == (642, 64)
