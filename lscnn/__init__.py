@@ -15,6 +15,7 @@ from lscnn.errors import (
     EigensolverError,
     EmptyShapeError,
     FaceIndexError,
+    ModelLoadError,
     NonFiniteCoordinatesError,
     OrientationError,
     ShapeError,
@@ -22,6 +23,7 @@ from lscnn.errors import (
     TooFewVerticesError,
     TooManyFacesError,
     TooManyVerticesError,
+    UnknownModelError,
 )
 from lscnn.laplacian import laplacian
 from lscnn.shape import Shape, validate_shape
@@ -38,16 +40,21 @@ __version__ = "0.1.0"
 
 if TYPE_CHECKING:
     from lscnn.api import Correspondence, correspond, describe
+    from lscnn.client import LscnnHTTPError
 
 
 def __getattr__(name: str) -> Any:
     """``lscnn.describe``, ``lscnn.correspond`` and ``lscnn.Correspondence`` from
     :mod:`lscnn.api`, imported on first use (it loads the file readers and the registry,
-    which ``import lscnn`` alone does not need)."""
+    which ``import lscnn`` alone does not need), and the client's ``LscnnHTTPError``."""
     if name in ("Correspondence", "correspond", "describe"):
         from lscnn import api
 
         return getattr(api, name)
+    if name == "LscnnHTTPError":
+        from lscnn.client import LscnnHTTPError
+
+        return LscnnHTTPError
     raise AttributeError(f"module 'lscnn' has no attribute {name!r}")
 
 
@@ -57,6 +64,8 @@ __all__ = [
     "EigensolverError",
     "EmptyShapeError",
     "FaceIndexError",
+    "LscnnHTTPError",
+    "ModelLoadError",
     "NonFiniteCoordinatesError",
     "OrientationError",
     "Shape",
@@ -69,6 +78,7 @@ __all__ = [
     "TooFewVerticesError",
     "TooManyFacesError",
     "TooManyVerticesError",
+    "UnknownModelError",
     "compute_spectrum",
     "correspond",
     "describe",

@@ -1,8 +1,10 @@
 """Errors raised by the core library.
 
 Every problem with a user's input is a :class:`ShapeError`, a ``ValueError``
-subclass, whose message says what was expected and what was found. The service
-maps each subclass to a 4xx response; nothing here is ever an ``assert``.
+subclass, whose message says what was expected and what was found; a model name
+the registry does not have is an :class:`UnknownModelError`, a model file that
+cannot serve a :class:`ModelLoadError`. The service maps each to a 4xx response
+(or refuses to start on a bad model file); nothing here is ever an ``assert``.
 """
 
 from __future__ import annotations
@@ -12,6 +14,7 @@ __all__ = [
     "EigensolverError",
     "EmptyShapeError",
     "FaceIndexError",
+    "ModelLoadError",
     "NonFiniteCoordinatesError",
     "OrientationError",
     "ShapeError",
@@ -19,6 +22,7 @@ __all__ = [
     "TooFewVerticesError",
     "TooManyFacesError",
     "TooManyVerticesError",
+    "UnknownModelError",
 ]
 
 
@@ -69,3 +73,11 @@ class EigensolverError(ShapeError):
 class OrientationError(ShapeError):
     """A model with orientation channels got a shape without a defined outward
     side: a point cloud (no faces) or faces that do not wind consistently."""
+
+
+class ModelLoadError(ValueError):
+    """An ONNX file that cannot serve: unreadable, missing or inconsistent metadata."""
+
+
+class UnknownModelError(ValueError):
+    """A client named a model the registry does not have."""

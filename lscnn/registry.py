@@ -57,6 +57,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from lscnn.descriptors import geometry_vectors, gps, hks, wks
+from lscnn.errors import ModelLoadError, UnknownModelError
 from lscnn.orientation import orientation_channels
 from lscnn.spectrum import SpectralSettings, SpectralShape
 
@@ -86,14 +87,6 @@ DEFAULT_MODEL = "lscnn2"
 #: The name that stands for the best model for the input (resolved by
 #: :func:`lscnn.matching.choose_model`); without an input it is :data:`DEFAULT_MODEL`.
 AUTO = "auto"
-
-
-class ModelLoadError(ValueError):
-    """An ONNX file that cannot serve: unreadable, missing or inconsistent metadata."""
-
-
-class UnknownModelError(ValueError):
-    """A client named a model the registry does not have."""
 
 
 def default_model_dir() -> Path:

@@ -144,3 +144,23 @@ def test_point_clouds_and_bad_inputs(pair, no_models):
         lscnn.correspond(s, s, method="magic", model_dir=no_models)
     with pytest.raises(FileNotFoundError):
         lscnn.describe("/nonexistent/shape.off", model_dir=no_models)
+
+
+def test_the_package_root_exports_every_error():
+    """Every error the library and the client raise to a caller is ``lscnn.<Name>``."""
+    import inspect
+
+    import lscnn.client
+    import lscnn.errors
+
+    found = {
+        name: obj
+        for module in (lscnn.errors, lscnn.client)
+        for name, obj in vars(module).items()
+        if inspect.isclass(obj) and issubclass(obj, Exception) and obj.__module__ == module.__name__
+    }
+    assert {"ShapeError", "OrientationError", "UnknownModelError", "LscnnHTTPError"} <= set(found)
+    for name, cls in found.items():
+        assert name in lscnn.__all__ and getattr(lscnn, name) is cls, name
+    with pytest.raises(lscnn.UnknownModelError, match="nope"):
+        lscnn.describe(np.random.default_rng(0).normal(size=(400, 3)), model="nope")
