@@ -45,6 +45,7 @@ from scipy.spatial import cKDTree
 
 from lscnn import fmap
 from lscnn.cache import LRU
+from lscnn.errors import TooFewVerticesError
 from lscnn.io import load_shape
 from lscnn.limits import compute_checked
 from lscnn.matching import METHODS, Match, choose_model, match
@@ -254,6 +255,18 @@ class Cache:
         self._desc.put((key, model), desc)
 
 
+def _check_working(shape: Shape, wc: WorkingCopy, k: int, what: str = "shape") -> None:
+    """A working copy too small for ``k`` eigenpairs although the user's shape is not: say
+    which step shrank it instead of reporting the working copy's vertex count alone."""
+    n_work, n_user = wc.shape.n_vertices, shape.n_vertices
+    if n_work < k + 1 <= n_user:
+        raise TooFewVerticesError(
+            f"expected the {what}'s largest connected piece to have at least K + 1 = {k + 1} "
+            f"vertices for K = {k} eigenpairs, got {n_work} of its {n_user} "
+            f"(working copy: {', '.join(wc.steps)})"
+        )
+
+
 @lru_cache(maxsize=4)
 def _registry(model_dir: str | None) -> ModelRegistry:
     return ModelRegistry.discover(model_dir)
@@ -413,6 +426,7 @@ class Pipeline:
         if cached is not None:
             return cached
         wkey, wc = self.work(key, shape)
+        _check_working(shape, wc, model.settings.k)
         desc = wc.values_to_user(self.describe_working(wkey, wc.shape, model))
         self.store.put_descriptors(key, model.name, desc)
         return desc
@@ -460,6 +474,8 @@ class Pipeline:
             w2 = pair.submit(self._timed, sec2, self.work, k2, s2)
             (wk1, wc1), (wk2, wc2) = w1.result(), w2.result()
         m = self.model(model, method, (k1, s1), (k2, s2))
+        _check_working(s1, wc1, m.settings.k, "source")
+        _check_working(s2, wc2, m.settings.k, "target")
         if wk1 == wk2:
             e1 = e2 = self._timed(sec1, self.describe_working, wk1, wc1.shape, m)
         else:  # both at once: with worker processes the two eigenbases run in parallel

@@ -164,3 +164,18 @@ def test_the_package_root_exports_every_error():
         assert name in lscnn.__all__ and getattr(lscnn, name) is cls, name
     with pytest.raises(lscnn.UnknownModelError, match="nope"):
         lscnn.describe(np.random.default_rng(0).normal(size=(400, 3)), model="nope")
+
+
+def test_a_working_copy_too_small_says_which_step_shrank_it():
+    """Three separate spheres of 162 vertices: enough vertices in all (486 > K + 1), too few
+    in the largest piece, which is what the working copy keeps."""
+    from conftest import icosphere
+
+    from lscnn.shape import Shape
+
+    s = icosphere(2)
+    shift = np.array([3.0, 0.0, 0.0])
+    parts = [Shape(s.vertices + i * shift, s.faces + i * s.n_vertices) for i in range(3)]
+    three = Shape(np.vstack([p.vertices for p in parts]), np.vstack([p.faces for p in parts]))
+    with pytest.raises(lscnn.TooFewVerticesError, match=r"got 162 of its 486 .*largest_component"):
+        lscnn.describe(three, model="hks")
