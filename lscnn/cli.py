@@ -27,7 +27,7 @@ import numpy as np
 from numpy.typing import NDArray
 from threadpoolctl import threadpool_limits
 
-from lscnn import __version__
+from lscnn import __version__, api
 from lscnn.api import Pipeline, as_shape, default_registry
 from lscnn.atomic import atomic_write
 from lscnn.batch import (
@@ -87,12 +87,14 @@ def _describe(args: argparse.Namespace) -> int:
     if args.method != "geovec" and not flags:
         # a registered model as the service runs it: working copy, proxy, spectrum, model
         shape = load_shape(args.shape, args.format, max_vertices=args.max_vertices)
-        pipe = Pipeline(default_registry(args.model_dir))
-        key = pipe.key(shape)
-        chosen = pipe.model(args.method, "describe", (key, shape))
-        _write_descriptors(args.output, ext, pipe.describe(key, shape, chosen))
+        desc = api.describe(shape, model=args.method, model_dir=args.model_dir)
+        _write_descriptors(args.output, ext, desc)
         log.info(
-            "%s: %d vertices, %s -> %s", args.shape, shape.n_vertices, chosen.name, args.output
+            "%s: %d vertices, model %s -> %s",
+            args.shape,
+            shape.n_vertices,
+            args.method,
+            args.output,
         )
         return 0
     registry = ModelRegistry.discover(args.model_dir)
@@ -249,12 +251,16 @@ def _batch_correspond(args: argparse.Namespace) -> int:
     return _batch_done(report)
 
 
-def _add_engine_flags(p: argparse.ArgumentParser) -> None:
-    p.add_argument("-o", "--output", required=True, help="output folder (created)")
-    p.add_argument("--model", default=AUTO, help="a registered model, or auto (default)")
+def _add_model_dir(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--model-dir", default=None, help="folder of .onnx models (default: the shipped models)"
     )
+
+
+def _add_engine_flags(p: argparse.ArgumentParser) -> None:
+    p.add_argument("-o", "--output", required=True, help="output folder (created)")
+    p.add_argument("--model", default=AUTO, help="a registered model, or auto (default)")
+    _add_model_dir(p)
     p.add_argument("--max-vertices", type=int, default=250_000)
     p.add_argument("--jobs", type=int, default=1, help="worker processes (default 1)")
     p.add_argument("--engine", choices=("local", "dask"), default="local")
@@ -308,9 +314,7 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("--q", type=int, default=None, help="Q for hks/wks/gps (default 16)")
     d.add_argument("--operator", choices=("auto", "cotangent", "robust", "graph"), default=None)
     d.add_argument("--normalization", choices=("area", "diameter", "none"), default=None)
-    d.add_argument(
-        "--model-dir", default=None, help="folder of .onnx models (default: the shipped models)"
-    )
+    _add_model_dir(d)
     d.add_argument("--max-vertices", type=int, default=None)
     d.set_defaults(func=_describe)
 
@@ -336,9 +340,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="also write the target coloured by the source's coordinates through the map "
         "(.ply; computes the map target -> source, as the viewer does)",
     )
-    c.add_argument(
-        "--model-dir", default=None, help="folder of .onnx models (default: the shipped models)"
-    )
+    _add_model_dir(c)
     c.add_argument("--max-vertices", type=int, default=None)
     c.set_defaults(func=_correspond)
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import builtins
 import io
 import os
+import shutil
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -21,6 +22,29 @@ DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data"
 # tests start many apps and servers: spectra in their own threads unless a test asks
 # for worker processes (tests/service/test_workers.py)
 os.environ.setdefault("LSCNN_SPECTRUM_PROCESSES", "0")
+
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def build_context(dest: Path) -> Path:
+    """Copy what the Dockerfile copies (``pyproject.toml``, ``README.md``, ``lscnn/``) to
+    ``dest``: a source tree to build or install from without leaving ``build/`` in the
+    checkout."""
+    shutil.copytree(ROOT / "lscnn", dest / "lscnn", ignore=shutil.ignore_patterns("__pycache__"))
+    for name in ("pyproject.toml", "README.md"):
+        shutil.copy2(ROOT / name, dest / name)
+    return dest
+
+
+def clean_env() -> dict[str, str]:
+    """This process's environment without the virtual environment's and lscnn's variables,
+    as a fresh shell on a user's machine has it."""
+    return {
+        k: v
+        for k, v in os.environ.items()
+        if k not in ("VIRTUAL_ENV", "PYTHONPATH") and not k.startswith("LSCNN_")
+    }
 
 
 def icosphere(subdivisions: int = 3) -> Shape:

@@ -4,9 +4,7 @@ a fresh virtual environment."""
 
 from __future__ import annotations
 
-import os
 import re
-import shutil
 import subprocess
 import sys
 import venv
@@ -14,6 +12,7 @@ import zipfile
 from pathlib import Path
 
 import pytest
+from conftest import build_context, clean_env
 
 yaml = pytest.importorskip("yaml")
 
@@ -58,10 +57,7 @@ def test_wheel_in_a_fresh_venv_serves_the_shipped_models(tmp_path):
     data, without torch: from another folder, with no model folder set, it serves
     lscnn2 and ``lscnn describe --method lscnn2`` works."""
     # the image's build context: what the Dockerfile copies, so no build/ lands in the checkout
-    src, dist = tmp_path / "src", tmp_path / "dist"
-    shutil.copytree(ROOT / "lscnn", src / "lscnn", ignore=shutil.ignore_patterns("__pycache__"))
-    for name in ("pyproject.toml", "README.md"):
-        shutil.copy2(ROOT / name, src / name)
+    src, dist = build_context(tmp_path / "src"), tmp_path / "dist"
     build = subprocess.run(
         [sys.executable, "-m", "pip", "wheel", "--no-deps", "-w", str(dist), str(src)],
         capture_output=True,
@@ -81,11 +77,7 @@ def test_wheel_in_a_fresh_venv_serves_the_shipped_models(tmp_path):
     env_dir = tmp_path / "venv"
     venv.EnvBuilder(with_pip=True).create(env_dir)
     python = env_dir / "bin" / "python"
-    env = {
-        k: v
-        for k, v in os.environ.items()
-        if k not in ("VIRTUAL_ENV", "PYTHONPATH") and not k.startswith("LSCNN_")
-    }
+    env = clean_env()
     env["PATH"] = f"{env_dir / 'bin'}:{env['PATH']}"
     elsewhere = tmp_path / "elsewhere"
     elsewhere.mkdir()

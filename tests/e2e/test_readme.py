@@ -3,30 +3,30 @@
 from __future__ import annotations
 
 import json
-import os
 import re
 import shutil
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import build_context, clean_env
 
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def _readme_test_command() -> str:
+def _block(marker: str, lang: str = "bash") -> str:
+    """The code block the README marks with ``<!-- marker -->``."""
     text = (ROOT / "README.md").read_text()
-    m = re.search(r"<!-- test-command -->\s*```(?:bash|sh)?\n(.+?)\n```", text, re.S)
-    assert m, "README must mark its test command with <!-- test-command -->"
-    return m.group(1).strip()
+    m = re.search(rf"<!-- {marker} -->\s*```{lang}\n(.+?)\n```", text, re.S)
+    assert m, f"README must mark the block with <!-- {marker} -->"
+    return m.group(1)
 
 
 def test_ci_runs_exactly_the_readme_test_command():
     ci = (ROOT / ".ci" / "run").read_text().splitlines()
-    assert _readme_test_command() in [line.strip() for line in ci]
+    assert _block("test-command").strip() in [line.strip() for line in ci]
 
 
 @pytest.mark.parametrize(
@@ -47,12 +47,10 @@ def test_static_checks_are_clean(tool, args):
 
 def test_readme_python_example_runs(tmp_path, monkeypatch):
     """The Python section's library example, as written (it makes its own shapes)."""
-    text = (ROOT / "README.md").read_text()
-    m = re.search(r"<!-- python-example -->\s*```python\n(.+?)\n```", text, re.S)
-    assert m, "README must mark its Python example with <!-- python-example -->"
+    code = _block("python-example", "python")
     monkeypatch.chdir(tmp_path)
     scope: dict[str, object] = {}
-    exec(compile(m.group(1), "README.md", "exec"), scope)
+    exec(compile(code, "README.md", "exec"), scope)
     found = scope["found"]
     p2p = found.p2p_12  # type: ignore[attr-defined]
     assert p2p.shape == (642,) and found.C_21.shape == (100, 100)  # type: ignore[attr-defined]
@@ -76,18 +74,20 @@ def test_readme_lists_every_error_code_the_service_answers():
     assert not missing, f"README's error list lacks {missing}"
 
 
-def _block(marker: str, lang: str = "bash") -> str:
-    text = (ROOT / "README.md").read_text()
-    m = re.search(rf"<!-- {marker} -->\s*```{lang}\n(.+?)\n```", text, re.S)
-    assert m, f"README must mark the block with <!-- {marker} -->"
-    return m.group(1)
-
-
-def _bash_env() -> dict[str, str]:
-    """This interpreter's bin folder first on PATH: its ``python``, ``lscnn`` and ``pip``."""
-    env = {k: v for k, v in os.environ.items() if not k.startswith("LSCNN_")}
+def _bash(code: str, cwd: Path, timeout: float) -> subprocess.CompletedProcess[str]:
+    """``code`` in ``bash -e`` with this interpreter's bin folder first on PATH (its
+    ``python``, ``lscnn``, ``dask`` and ``pip``) and no ``LSCNN_*`` settings."""
+    env = clean_env()
     env["PATH"] = f"{Path(sys.executable).parent}:{env['PATH']}"
-    return env
+    return subprocess.run(
+        ["bash", "-e", "-c", code],
+        cwd=cwd,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        check=False,
+    )
 
 
 def _meshes(folder: Path, *names: str) -> None:
@@ -105,34 +105,20 @@ def test_readme_serve_command_installs_and_serves(tmp_path):
     venv, a regular (not editable) install of ``.[serve]``, and ``lscnn serve`` answering
     with the shipped models (on a free port instead of 8000)."""
     import httpx
-    from live_server import free_port
+    from live_server import free_port, wait_ready
 
     command = _block("serve-command")
     assert command.endswith("&& lscnn serve")
-    src = tmp_path / "src"
-    shutil.copytree(ROOT / "lscnn", src / "lscnn", ignore=shutil.ignore_patterns("__pycache__"))
-    for name in ("pyproject.toml", "README.md"):
-        shutil.copy2(ROOT / name, src / name)
+    src = build_context(tmp_path / "src")
     port = free_port()
-    env = {k: v for k, v in os.environ.items() if k not in ("VIRTUAL_ENV", "PYTHONPATH")}
-    env = {k: v for k, v in env.items() if not k.startswith("LSCNN_")}
-    env["LSCNN_CACHE_DIR"] = str(tmp_path / "cache")
+    env = {**clean_env(), "LSCNN_CACHE_DIR": str(tmp_path / "cache")}
     log = tmp_path / "serve.log"
     with open(log, "wb") as out:
         proc = subprocess.Popen(
             ["bash", "-c", f"{command} --port {port}"], cwd=src, env=env, stdout=out, stderr=out
         )
     try:
-        deadline = time.monotonic() + 600
-        while True:
-            try:
-                if httpx.get(f"http://127.0.0.1:{port}/readyz", timeout=2).status_code == 200:
-                    break
-            except httpx.TransportError:
-                pass
-            assert proc.poll() is None, log.read_text()[-3000:]
-            assert time.monotonic() < deadline, log.read_text()[-3000:]
-            time.sleep(0.5)
+        wait_ready(f"http://127.0.0.1:{port}", proc, 600, lambda: log.read_text()[-3000:])
         names = {m["name"] for m in httpx.get(f"http://127.0.0.1:{port}/models").json()["models"]}
         assert {"lscnn2", "lscnn2_fmap", "hks"} <= names
     finally:
@@ -155,15 +141,7 @@ def test_readme_http_example_runs(tmp_path):
     _meshes(tmp_path, "scan.off", "template.off")
     with LiveServer(tmp_path / "srv", shipped_models=True) as server:
         code = _block("http-example").replace("http://127.0.0.1:8000", server.url)
-        run = subprocess.run(
-            ["bash", "-e", "-c", code],
-            cwd=tmp_path,
-            env=_bash_env(),
-            capture_output=True,
-            text=True,
-            timeout=300,
-            check=False,
-        )
+        run = _bash(code, tmp_path, timeout=300)
     assert run.returncode == 0, run.stderr
     assert '"method":"fmap"' in run.stdout and '"model":"lscnn2_fmap"' in run.stdout
     assert np.load(tmp_path / "desc.npy").shape == (642, 64)
@@ -173,15 +151,7 @@ def test_readme_http_example_runs(tmp_path):
 def test_readme_cli_example_runs(tmp_path):
     """The command-line section, as written, on shapes with the names it uses."""
     _meshes(tmp_path, "scan.off", "template.off", "scans/a.off", "scans/b.off")
-    run = subprocess.run(
-        ["bash", "-e", "-c", _block("cli-example")],
-        cwd=tmp_path,
-        env=_bash_env(),
-        capture_output=True,
-        text=True,
-        timeout=600,
-        check=False,
-    )
+    run = _bash(_block("cli-example"), tmp_path, timeout=600)
     assert run.returncode == 0, run.stderr
     assert np.load(tmp_path / "desc.npy").shape == (642, 64)
     assert len((tmp_path / "map.txt").read_text().split()) == 642
@@ -201,15 +171,7 @@ def test_readme_cluster_example_runs(tmp_path):
     _meshes(tmp_path, "scans/a.off", "scans/b.off")
     code = _block("cluster-example").replace("HOST", "127.0.0.1")
     code = code.replace("8786", str(free_port()))
-    run = subprocess.run(
-        ["bash", "-e", "-c", f"trap 'kill $(jobs -p) 2>/dev/null' EXIT\n{code}"],
-        cwd=tmp_path,
-        env=_bash_env(),
-        capture_output=True,
-        text=True,
-        timeout=300,
-        check=False,
-    )
+    run = _bash(f"trap 'kill $(jobs -p) 2>/dev/null' EXIT\n{code}", tmp_path, timeout=300)
     assert run.returncode == 0, run.stderr[-3000:]
     report = json.loads((tmp_path / "out" / "desc" / "report.json").read_text())
     assert report["summary"]["done"] == 2 and report["engine"].startswith("dask tcp://")
