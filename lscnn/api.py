@@ -343,6 +343,9 @@ class Pipeline:
         proxy of ``proxy_vertices`` vertices.
     on_stage : callable, optional
         ``on_stage(name, seconds)`` after each stage (the service records metrics).
+    match_threads : int
+        Threads the fmap candidates are fitted in (:func:`lscnn.matching.match`): 2 for
+        the latency of one request, 1 where every core already runs a job (batch workers).
     """
 
     def __init__(
@@ -353,6 +356,7 @@ class Pipeline:
         proxy_above: int = PROXY_ABOVE,
         proxy_vertices: int = PROXY_VERTICES,
         on_stage: Callable[[str, float], None] | None = None,
+        match_threads: int = 2,
     ):
         if proxy_vertices >= proxy_above:
             raise ValueError(
@@ -362,6 +366,9 @@ class Pipeline:
         self.store: PipelineStore = store if store is not None else Cache()
         self.proxy_above, self.proxy_vertices = int(proxy_above), int(proxy_vertices)
         self.on_stage = on_stage
+        if match_threads < 1:
+            raise ValueError(f"expected match_threads >= 1, got {match_threads}")
+        self.match_threads = int(match_threads)
         self._local = threading.local()
 
     # -- timing -------------------------------------------------------------
@@ -506,6 +513,7 @@ class Pipeline:
                     sp1, d1, sp2, d2, method="fmap",
                     vertices1=on1.vertices, faces1=None if on1.is_point_cloud else on1.faces,
                     vertices2=on2.vertices, faces2=None if on2.is_point_cloud else on2.faces,
+                    threads=self.match_threads,
                 )  # fmt: skip
                 p2p_on = p2p_w = found.p2p_12
                 if proxy2 is not None:  # proxy target vertex -> nearest working target vertex

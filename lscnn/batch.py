@@ -236,8 +236,11 @@ class Report:
 @lru_cache(maxsize=2)
 def _worker_pipeline(model_dir: str | None, max_entries: int) -> Pipeline:
     """One pipeline per worker process: the registry (ONNX sessions, one thread each) is
-    loaded once, derived data kept for at most ``max_entries`` shapes."""
-    return Pipeline(ModelRegistry.discover(model_dir, threads=1), Cache(max_entries))
+    loaded once, derived data kept for at most ``max_entries`` shapes; one thread per
+    match, since every core runs a worker."""
+    return Pipeline(
+        ModelRegistry.discover(model_dir, threads=1), Cache(max_entries), match_threads=1
+    )
 
 
 def _peak_rss_mb() -> float:

@@ -6,10 +6,14 @@ neighbours in descriptor space (``method="nn"``) or through a functional map
 (``method="fmap"``, :func:`lscnn.fmap.fmap_correspondence` on the descriptors
 plus 20 WKS bands, with the orientation term on triangle meshes and ZoomOut).
 
-For ``fmap`` up to two initialisations are fitted — the model's descriptors
-with the WKS bands, then the WKS bands alone unless the first map's energy is
-already below :data:`ACCEPT_ENERGY` — and the one whose refined map has the
-lowest :func:`map_energy` is returned; :class:`Match` names it. The
+For ``fmap`` two initialisations are fitted — the model's descriptors with
+the WKS bands, and the WKS bands alone — and the first whose refined map has a
+:func:`map_energy` below :data:`ACCEPT_ENERGY` is returned, else the one of
+lowest energy; :class:`Match` names it. With ``threads=2`` (the default) the
+candidates are fitted side by side in threads (NumPy, BLAS and the k-d tree
+release the GIL), which halves the latency on two idle cores; ``threads=1``
+fits them in turn and stops at the first accepted one, which saves the work of
+the others where cores are busy. Both return the same map. The
 energy needs no ground truth: an isometric correspondence between two shapes
 of equal area has an orthogonal functional map that commutes with the
 Laplacians, and a map that folds or tears (a failed initialisation) has not.
@@ -21,6 +25,7 @@ from __future__ import annotations
 
 import logging
 from collections.abc import Mapping
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -211,6 +216,7 @@ def match(
     accept: float = ACCEPT_ENERGY,
     refine: bool = True,
     channels: int | None = FIT_CHANNELS,
+    threads: int = 2,
 ) -> Match:
     """Vertex map from shape 1 to shape 2.
 
@@ -233,6 +239,10 @@ def match(
         ZoomOut after the fit (False: the point map of the fitted map itself).
     channels : int or None
         Descriptor channels the fit uses (:func:`principal_channels`); None: all.
+    threads : int
+        Candidates fitted at once: ``1`` fits them in order and stops at the first
+        accepted one; more fits them side by side and keeps the same one (the
+        energies of all are then reported).
 
     Returns
     -------
@@ -255,22 +265,59 @@ def match(
     unknown = [c for c in candidates if c not in fits]
     if unknown or not candidates:
         raise ValueError(f"expected candidates among {tuple(fits)}, got {candidates}")
-    best: Match | None = None
-    energies: dict[str, float] = {}
-    for name in candidates:
+    if threads < 1:
+        raise ValueError(f"expected threads >= 1, got {threads}")
+    # the orientation operators are linear and per channel: those of every candidate are
+    # rows of the operators of [descriptors | bands], computed once per shape
+    ops: dict[str, tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
+    if (
+        vertices1 is not None
+        and faces1 is not None
+        and vertices2 is not None
+        and faces2 is not None
+    ):
+        q = d1.shape[1]
+        lo = 0 if any(c.startswith("model") for c in candidates) else q
+        hi = q + bands1.shape[1] if any(c.endswith("wks") for c in candidates) else q
+        both = fits["model+wks"]
+        k_ops = min(FIT_K, np.shape(spec1.evecs)[1], np.shape(spec2.evecs)[1])
+        jobs = [
+            (vertices1, faces1, spec1.evecs, both[0][:, lo:hi], k_ops),
+            (vertices2, faces2, spec2.evecs, both[1][:, lo:hi], k_ops),
+        ]
+        with ThreadPoolExecutor(min(threads, 2), "lscnn-fmap") as ex:
+            o1, o2 = ex.map(lambda job: fmap.orientation_operators(*job), jobs)
+        rows = {
+            "model+wks": slice(0, hi - lo),
+            "model": slice(0, q - lo),
+            "wks": slice(q - lo, hi - lo),
+        }
+        ops = {c: (o1[rows[c]], o2[rows[c]]) for c in candidates}
+
+    def refined(name: str) -> tuple[NDArray[np.int64], float]:
         f1, f2 = fits[name]
         p2p = fmap.fmap_correspondence(
             spec1, f1, spec2, f2,
             vertices1=vertices1, faces1=faces1, vertices2=vertices2, faces2=faces2,
-            k_final=REFINED_K if refine else FIT_K,
+            k_final=REFINED_K if refine else FIT_K, orient_ops=ops.get(name),
         )  # fmt: skip
-        energies[name] = map_energy(
-            p2p, spec1.evals, spec1.evecs, spec1.mass, spec2.evals, spec2.evecs
-        )
-        if best is None or energies[name] < energies[best.init]:
-            best = Match(p2p, name)
-        if energies[name] < accept:
-            break
-    assert best is not None
-    log.info("fmap candidates %s: %s wins", energies, best.init)
-    return Match(best.p2p_12, best.init, energies)
+        energy = map_energy(p2p, spec1.evals, spec1.evecs, spec1.mass, spec2.evals, spec2.evecs)
+        return p2p, energy
+
+    maps: dict[str, NDArray[np.int64]] = {}
+    energies: dict[str, float] = {}
+    if threads > 1 and len(candidates) > 1:
+        with ThreadPoolExecutor(min(threads, len(candidates)), "lscnn-fmap") as ex:
+            done = dict(zip(candidates, ex.map(refined, candidates), strict=True))
+    else:
+        done = {}
+        for name in candidates:
+            done[name] = refined(name)
+            if done[name][1] < accept:
+                break
+    for name, (p2p, energy) in done.items():
+        maps[name], energies[name] = p2p, energy
+    accepted = [name for name in energies if energies[name] < accept]
+    best = accepted[0] if accepted else min(energies, key=energies.__getitem__)
+    log.info("fmap candidates %s: %s wins", energies, best)
+    return Match(maps[best], best, energies)

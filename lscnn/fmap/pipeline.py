@@ -64,6 +64,7 @@ def fmap_correspondence(
     n_samples: int | None = 1000,
     orthogonal: bool = True,
     orientation: bool = True,
+    orient_ops: tuple[ArrayLike, ArrayLike] | None = None,
     orient_reversing: bool = False,
     w_desc: float = 1.0,
     w_lap: float = 0.1,
@@ -104,6 +105,11 @@ def fmap_correspondence(
         area, as with area-normalised spectra.
     orientation : bool
         Use the orientation-preserving term (meshes only).
+    orient_ops : ((Q, k1, k1), (Q, k2, k2)) arrays, optional
+        The orientation operators of ``desc1`` on shape 1 and of ``desc2`` on
+        shape 2 (:func:`~lscnn.fmap.orientation_operators`, ``k1, k2 >= k_init``),
+        used instead of computing them from the meshes; ignored without
+        ``orientation``.
     orient_reversing : bool
         Look for an orientation-reversing map instead (e.g. a left–right flip).
     w_desc, w_lap, w_mult, w_orient, w_orth : float
@@ -123,7 +129,9 @@ def fmap_correspondence(
         log.info("k_final %d clamped to the %d eigenpairs available", k_final, available)
         k_final, k_init = available, min(k_init, available)
     ops = None
-    if orientation:
+    if orientation and orient_ops is not None:
+        ops = (orient_ops[1], orient_ops[0])
+    elif orientation:
         v1, f1 = _geometry(spec1, vertices1, faces1)
         v2, f2 = _geometry(spec2, vertices2, faces2)
         if v1 is None or f1 is None or v2 is None or f2 is None:

@@ -63,6 +63,7 @@ class Core:
             store,
             proxy_above=settings.proxy_above,
             proxy_vertices=settings.proxy_vertices,
+            match_threads=settings.match_threads,
             on_stage=lambda name, s: metrics.observe("lscnn_stage_seconds", name, s),
         )
 

@@ -48,6 +48,13 @@ class Settings(BaseSettings):
         description="BLAS threads per process (None: the library's default); 1 keeps "
         "concurrent jobs and onnxruntime from oversubscribing the cores",
     )
+    match_threads: int = Field(
+        2,
+        ge=1,
+        description="threads the functional-map candidates of one /correspond are fitted in "
+        "(2: both at once, lower latency on idle cores; 1: in turn, stopping at the first "
+        "accepted one, less work per request under load); the map is the same",
+    )
     retry_after_s: int = Field(2, ge=1, description="Retry-After on 503")
     spectrum_processes: int = Field(
         2,

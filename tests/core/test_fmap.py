@@ -107,6 +107,24 @@ def test_orientation_operators_are_antisymmetric_and_scale_free(bumpy_spec):
     np.testing.assert_allclose(sub, ops[:, :8, :8], atol=1e-12 * scale)
 
 
+def test_orientation_operators_are_per_channel_and_can_be_passed_in(bumpy_spec):
+    """The operators of a subset of channels are those rows of the operators of all
+    channels, and a map fitted with operators passed in is the one fitted without."""
+    sh = bumpy_spec.shape
+    d = desc(bumpy_spec)
+    ops = fmap.orientation_operators(sh.vertices, sh.faces, bumpy_spec.evecs, d, 20)
+    part = fmap.orientation_operators(sh.vertices, sh.faces, bumpy_spec.evecs, d[:, 3:9], 20)
+    np.testing.assert_allclose(part, ops[3:9], rtol=1e-10, atol=1e-12 * np.abs(ops).max())
+    copy, _ = permuted(sh)
+    spec2 = spectral(copy)
+    d2 = desc(spec2)
+    ops2 = fmap.orientation_operators(copy.vertices, copy.faces, spec2.evecs, d2, 20)
+    kw = dict(k_init=20, k_final=40)
+    computed = fmap.fmap_correspondence(bumpy_spec, d, spec2, d2, **kw)
+    given = fmap.fmap_correspondence(bumpy_spec, d, spec2, d2, orient_ops=(ops, ops2), **kw)
+    np.testing.assert_array_equal(given, computed)
+
+
 def test_orientation_operators_flip_sign_under_reflection(bumpy_spec):
     s = bumpy_spec.shape
     mirror = spectral(reflected(s))  # same intrinsic geometry: same eigenbasis

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import trimesh
-from conftest import bumpy
+from conftest import bumpy, permuted
 
 from lscnn.matching import AUTO_MODELS, choose_model, map_energy, match, principal_channels
 from lscnn.orientation import orientation_sign, winding_consistent
@@ -146,8 +146,8 @@ def test_match_recovers_the_identity_and_names_the_winner():
     assert found.init in ("model+wks", "wks")
     assert set(found.energies) == {"model+wks", "wks"}
     assert found.energies[found.init] == min(found.energies.values())
-    # a map as good as this one is taken at once
-    quick = match(sh.spectrum, d, sh.spectrum, d, method="fmap")
+    # a map as good as this one is taken at once: fitted in turn, the second is skipped
+    quick = match(sh.spectrum, d, sh.spectrum, d, method="fmap", threads=1)
     assert list(quick.energies) == ["model+wks"] and quick.init == "model+wks"
     assert np.mean(found.p2p_12 == np.arange(s.n_vertices)) > 0.9
     nn = match(sh.spectrum, d, sh.spectrum, d, method="nn")
@@ -156,6 +156,29 @@ def test_match_recovers_the_identity_and_names_the_winner():
         match(sh.spectrum, d, sh.spectrum, d, method="zoom")
     with pytest.raises(ValueError, match="expected candidates"):
         match(sh.spectrum, d, sh.spectrum, d, candidates=("hks",))
+    with pytest.raises(ValueError, match="expected threads >= 1"):
+        match(sh.spectrum, d, sh.spectrum, d, threads=0)
+
+
+@pytest.mark.parametrize("accept", [0.0, 1.0])
+def test_candidates_fitted_side_by_side_give_the_map_fitted_in_turn(accept):
+    """Threads change the work done, never the answer: the same map and winner, with the
+    orientation operators of every candidate cut from one computation per shape."""
+    s = bumpy(3)
+    copy, gt_12 = permuted(s)
+    sh1, sh2 = SpectralShape(s, SpectralSettings(k=60)), SpectralShape(copy, SpectralSettings(k=60))
+    geometry = dict(
+        vertices1=s.vertices, faces1=s.faces, vertices2=copy.vertices, faces2=copy.faces
+    )
+    args = (sh1.spectrum, sh1.hks(), sh2.spectrum, sh2.hks())
+    in_turn = match(*args, **geometry, accept=accept, threads=1)
+    side_by_side = match(*args, **geometry, accept=accept, threads=2)
+    np.testing.assert_array_equal(side_by_side.p2p_12, in_turn.p2p_12)
+    assert side_by_side.init == in_turn.init
+    assert set(side_by_side.energies) == {"model+wks", "wks"}
+    for name, energy in in_turn.energies.items():
+        assert side_by_side.energies[name] == pytest.approx(energy, rel=1e-9, abs=1e-12)
+    assert np.mean(in_turn.p2p_12 == gt_12) > 0.9
 
 
 def test_principal_channels_keep_corresponding_values_and_the_leading_variance():
