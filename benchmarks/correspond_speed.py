@@ -18,7 +18,7 @@ vertices each), uploaded as their OFF files.
 Quality for both: mean geodesic error (unit area, heat method) of the map at
 1000 fixed template points (``.vts`` ground truth), in units of sqrt(area).
 
-    python -m benchmarks.correspond_speed [--pairs 10]
+    python -m benchmarks.correspond_speed [--pairs 10] [--match-threads 1] [--no-pyfm]
 """
 
 from __future__ import annotations
@@ -63,6 +63,9 @@ def main() -> None:
     parser.add_argument("--points", type=int, default=1000)
     parser.add_argument("--no-pyfm", action="store_true")
     parser.add_argument(
+        "--match-threads", type=int, default=None, help="LSCNN_MATCH_THREADS (default: its)"
+    )
+    parser.add_argument(
         "--out", type=Path, default=ROOT / "benchmarks/results/correspond_speed.json"
     )
     args = parser.parse_args()
@@ -81,11 +84,14 @@ def main() -> None:
         return float(np.mean(geo[np.arange(len(pts)), p2p_12[s.t2v[pts]]]))
 
     res: dict[str, Any] = {
-        "command": f"python -m benchmarks.correspond_speed --pairs {args.pairs}",
+        "command": f"python -m benchmarks.correspond_speed --pairs {args.pairs}"
+        + ("" if args.match_threads is None else f" --match-threads {args.match_threads}")
+        + (" --no-pyfm" if args.no_pyfm else ""),
         "pairs": [(a.name, b.name) for a, b in pairs],
     }
     cold, warm, err_ours, n_vertices = [], [], [], []
-    with server() as (base, _), httpx.Client(base_url=base, timeout=300) as client:
+    env = {} if args.match_threads is None else {"LSCNN_MATCH_THREADS": str(args.match_threads)}
+    with server(env) as (base, _), httpx.Client(base_url=base, timeout=300) as client:
         res["model"] = client.get("/models").json()["default"]
         for a, b in pairs:
             files = {"source": (a.path.name, a.path.read_bytes())}
