@@ -16,7 +16,10 @@ The models come from the registry of the shipped models (``--model-dir`` picks a
 default), or one fixed candidate of :func:`lscnn.matching.match` (``model+wks``, ``model``,
 ``wks``, or several joined by commas, tried in that order with the lower-energy map
 kept); each is reported as ``<model>/fmap[<fit>]`` (``service``: ``<model>/fmap``).
-``--no-refine`` skips ZoomOut (``.../raw``); ``--channels C`` fits on C principal
+``--fits oracle`` is the refinement's ceiling: ZoomOut (as the service runs it) from the
+ground-truth functional map on the first 30 eigenpairs (least squares over all template
+correspondences), with ``--zoomout-samples N`` sampled vertices (0: all; default the
+service's 1000). ``--no-refine`` skips ZoomOut (``.../raw``); ``--channels C`` fits on C principal
 channels of the descriptors (0: all) instead of the service's ``FIT_CHANNELS``.
 ``--split val`` scores the validation shapes (all their pairs), for choosing models and
 settings; test pairs are for reporting.
@@ -38,7 +41,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def main() -> None:
     from lscnn import fmap
-    from lscnn.matching import FIT_CHANNELS, match
+    from lscnn.matching import FIT_CHANNELS, FIT_K, REFINED_K, match
     from lscnn.registry import ModelRegistry
     from lscnn.spectrum import SpectralShape, SpectrumCache
     from lscnn.training.data import CACHE_DIR, load_items, split
@@ -56,6 +59,7 @@ def main() -> None:
         "--channels", type=int, default=None, help="fit channels (default: the service's)"
     )
     parser.add_argument("--no-nn", action="store_true", help="skip method=nn")
+    parser.add_argument("--zoomout-samples", type=int, default=1000, help="oracle fit only")
     parser.add_argument("--model-dir", type=Path, default=None, help="default: the shipped")
     parser.add_argument("--out", type=Path, default=None, help="default: correspond_<test>.json")
     args = parser.parse_args()
@@ -88,6 +92,15 @@ def main() -> None:
                 t0 = time.perf_counter()
                 if fit == "nn":
                     p2p = fmap.nn_correspondence(desc[i], desc[j])
+                elif fit == "oracle":  # ZoomOut from the true C_21 on FIT_K eigenpairs
+                    si, sj = shapes[i].spectrum, shapes[j].spectrum
+                    phi_i = si.evecs[items[i].t2v, :FIT_K]
+                    c_21 = np.linalg.lstsq(phi_i, sj.evecs[items[j].t2v, :FIT_K], rcond=None)[0]
+                    k_end = FIT_K if args.no_refine else REFINED_K
+                    _, p2p = fmap.zoomout(
+                        c_21, sj.evecs, si.evecs, si.mass, k_end, step=10,
+                        n_samples=args.zoomout_samples or None, orthogonal=True,
+                    )  # fmt: skip
                 else:  # the service's matching stage, or one fixed initialisation
                     si, sj = shapes[i].spectrum, shapes[j].spectrum
                     cand = ("model+wks", "wks") if fit == "service" else tuple(fit.split(","))
@@ -121,6 +134,7 @@ def main() -> None:
         + (" --no-refine" if args.no_refine else "")
         + (" --no-nn" if args.no_nn else "")
         + ("" if args.channels is None else f" --channels {args.channels}")
+        + ("" if args.zoomout_samples == 1000 else f" --zoomout-samples {args.zoomout_samples}")
         + ("" if args.model_dir is None else f" --model-dir {args.model_dir}")
         + ("" if args.out is None else f" --out {args.out}"),
         "protocol": f"{args.test} {args.split}, pairs (i<j) of its {len(items)} shapes, "
