@@ -116,7 +116,7 @@ class Match:
         ``"descriptors"`` (nearest neighbours), or the winning fmap initialisation:
         ``"model+wks"`` or ``"wks"``.
     energies : dict
-        :func:`map_energy` of every fmap candidate.
+        :func:`map_energy` of every fmap candidate fitted.
     """
 
     p2p_12: NDArray[np.int64]
