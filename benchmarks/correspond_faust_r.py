@@ -19,7 +19,7 @@ kept); each is reported as ``<model>/fmap[<fit>]`` (``service``: ``<model>/fmap`
 ``--fits oracle`` is the refinement's ceiling: ZoomOut (as the service runs it) from the
 ground-truth functional map on the first 30 eigenpairs (least squares over all template
 correspondences), with ``--zoomout-samples N`` sampled vertices (0: all; default the
-service's 1000). ``--no-refine`` skips ZoomOut (``.../raw``); ``--channels C`` fits on C principal
+service's). ``--no-refine`` skips ZoomOut (``.../raw``); ``--channels C`` fits on C principal
 channels of the descriptors (0: all) instead of the service's ``FIT_CHANNELS``.
 ``--split val`` scores the validation shapes (all their pairs), for choosing models and
 settings; test pairs are for reporting.
@@ -28,6 +28,7 @@ settings; test pairs are for reporting.
 from __future__ import annotations
 
 import argparse
+import inspect
 import json
 import statistics
 import time
@@ -59,11 +60,18 @@ def main() -> None:
         "--channels", type=int, default=None, help="fit channels (default: the service's)"
     )
     parser.add_argument("--no-nn", action="store_true", help="skip method=nn")
-    parser.add_argument("--zoomout-samples", type=int, default=1000, help="oracle fit only")
+    parser.add_argument(
+        "--zoomout-samples", type=int, default=None, help="oracle fit only (0: all vertices)"
+    )
     parser.add_argument("--model-dir", type=Path, default=None, help="default: the shipped")
     parser.add_argument("--out", type=Path, default=None, help="default: correspond_<test>.json")
     args = parser.parse_args()
     channels = FIT_CHANNELS if args.channels is None else (args.channels or None)
+    # ZoomOut as the service's fmap_correspondence runs it (its defaults), for the oracle
+    served = inspect.signature(fmap.fmap_correspondence).parameters
+    zoomout_settings = {k: served[k].default for k in ("step", "n_samples", "orthogonal")}
+    if args.zoomout_samples is not None:
+        zoomout_settings["n_samples"] = args.zoomout_samples or None
     tag = args.test if args.split == "test" else f"{args.test}_val"
     out = args.out or ROOT / f"benchmarks/results/correspond_{tag}.json"
     registry = ModelRegistry.discover(args.model_dir)
@@ -90,19 +98,17 @@ def main() -> None:
             errs, flips, times = [], [], []
             for i, j in pairs:
                 t0 = time.perf_counter()
+                si, sj = shapes[i].spectrum, shapes[j].spectrum
                 if fit == "nn":
                     p2p = fmap.nn_correspondence(desc[i], desc[j])
                 elif fit == "oracle":  # ZoomOut from the true C_21 on FIT_K eigenpairs
-                    si, sj = shapes[i].spectrum, shapes[j].spectrum
                     phi_i = si.evecs[items[i].t2v, :FIT_K]
                     c_21 = np.linalg.lstsq(phi_i, sj.evecs[items[j].t2v, :FIT_K], rcond=None)[0]
                     k_end = FIT_K if args.no_refine else REFINED_K
                     _, p2p = fmap.zoomout(
-                        c_21, sj.evecs, si.evecs, si.mass, k_end, step=10,
-                        n_samples=args.zoomout_samples or None, orthogonal=True,
-                    )  # fmt: skip
+                        c_21, sj.evecs, si.evecs, si.mass, k_end, **zoomout_settings
+                    )
                 else:  # the service's matching stage, or one fixed initialisation
-                    si, sj = shapes[i].spectrum, shapes[j].spectrum
                     cand = ("model+wks", "wks") if fit == "service" else tuple(fit.split(","))
                     p2p = match(
                         si, desc[i], sj, desc[j],
@@ -134,7 +140,7 @@ def main() -> None:
         + (" --no-refine" if args.no_refine else "")
         + (" --no-nn" if args.no_nn else "")
         + ("" if args.channels is None else f" --channels {args.channels}")
-        + ("" if args.zoomout_samples == 1000 else f" --zoomout-samples {args.zoomout_samples}")
+        + ("" if args.zoomout_samples is None else f" --zoomout-samples {args.zoomout_samples}")
         + ("" if args.model_dir is None else f" --model-dir {args.model_dir}")
         + ("" if args.out is None else f" --out {args.out}"),
         "protocol": f"{args.test} {args.split}, pairs (i<j) of its {len(items)} shapes, "

@@ -257,18 +257,17 @@ def match(
     d1, d2 = np.asarray(desc1, np.float64), np.asarray(desc2, np.float64)
     if channels is not None:
         d1, d2 = principal_channels(d1, spec1.mass, d2, spec2.mass, channels)
-    fits = {
-        "model+wks": (np.hstack([d1, bands1]), np.hstack([d2, bands2])),
-        "model": (d1, d2),
-        "wks": (bands1, bands2),
-    }
-    unknown = [c for c in candidates if c not in fits]
+    # every candidate fits a run of the columns [descriptors | bands]
+    q, width = d1.shape[1], d1.shape[1] + bands1.shape[1]
+    columns = {"model+wks": slice(0, width), "model": slice(0, q), "wks": slice(q, width)}
+    unknown = [c for c in candidates if c not in columns]
     if unknown or not candidates:
-        raise ValueError(f"expected candidates among {tuple(fits)}, got {candidates}")
+        raise ValueError(f"expected candidates among {tuple(columns)}, got {candidates}")
     if threads < 1:
         raise ValueError(f"expected threads >= 1, got {threads}")
+    full1, full2 = np.hstack([d1, bands1]), np.hstack([d2, bands2])
     # the orientation operators are linear and per channel: those of every candidate are
-    # rows of the operators of [descriptors | bands], computed once per shape
+    # rows of the operators of the columns any candidate uses, computed once per shape
     ops: dict[str, tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
     if (
         vertices1 is not None
@@ -276,36 +275,29 @@ def match(
         and vertices2 is not None
         and faces2 is not None
     ):
-        q = d1.shape[1]
-        lo = 0 if any(c.startswith("model") for c in candidates) else q
-        hi = q + bands1.shape[1] if any(c.endswith("wks") for c in candidates) else q
-        both = fits["model+wks"]
+        lo = min(columns[c].start for c in candidates)
+        hi = max(columns[c].stop for c in candidates)
         k_ops = min(FIT_K, np.shape(spec1.evecs)[1], np.shape(spec2.evecs)[1])
         jobs = [
-            (vertices1, faces1, spec1.evecs, both[0][:, lo:hi], k_ops),
-            (vertices2, faces2, spec2.evecs, both[1][:, lo:hi], k_ops),
+            (vertices1, faces1, spec1.evecs, full1[:, lo:hi], k_ops),
+            (vertices2, faces2, spec2.evecs, full2[:, lo:hi], k_ops),
         ]
         with ThreadPoolExecutor(min(threads, 2), "lscnn-fmap") as ex:
             o1, o2 = ex.map(lambda job: fmap.orientation_operators(*job), jobs)
-        rows = {
-            "model+wks": slice(0, hi - lo),
-            "model": slice(0, q - lo),
-            "wks": slice(q - lo, hi - lo),
-        }
-        ops = {c: (o1[rows[c]], o2[rows[c]]) for c in candidates}
+        for c in candidates:
+            rows = slice(columns[c].start - lo, columns[c].stop - lo)
+            ops[c] = (o1[rows], o2[rows])
 
     def refined(name: str) -> tuple[NDArray[np.int64], float]:
-        f1, f2 = fits[name]
+        cols = columns[name]
         p2p = fmap.fmap_correspondence(
-            spec1, f1, spec2, f2,
+            spec1, full1[:, cols], spec2, full2[:, cols],
             vertices1=vertices1, faces1=faces1, vertices2=vertices2, faces2=faces2,
             k_final=REFINED_K if refine else FIT_K, orient_ops=ops.get(name),
         )  # fmt: skip
         energy = map_energy(p2p, spec1.evals, spec1.evecs, spec1.mass, spec2.evals, spec2.evecs)
         return p2p, energy
 
-    maps: dict[str, NDArray[np.int64]] = {}
-    energies: dict[str, float] = {}
     if threads > 1 and len(candidates) > 1:
         with ThreadPoolExecutor(min(threads, len(candidates)), "lscnn-fmap") as ex:
             done = dict(zip(candidates, ex.map(refined, candidates), strict=True))
@@ -315,9 +307,8 @@ def match(
             done[name] = refined(name)
             if done[name][1] < accept:
                 break
-    for name, (p2p, energy) in done.items():
-        maps[name], energies[name] = p2p, energy
+    energies = {name: energy for name, (_, energy) in done.items()}
     accepted = [name for name in energies if energies[name] < accept]
     best = accepted[0] if accepted else min(energies, key=energies.__getitem__)
     log.info("fmap candidates %s: %s wins", energies, best)
-    return Match(maps[best], best, energies)
+    return Match(done[best][0], best, energies)
