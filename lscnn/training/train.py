@@ -27,7 +27,7 @@ import shutil
 import time
 from dataclasses import dataclass, fields, replace
 from pathlib import Path
-from typing import Any
+from typing import IO, Any
 
 import numpy as np
 import torch
@@ -137,6 +137,48 @@ def _save(path: Path, state: dict[str, Any]) -> None:
     tmp = path.with_suffix(".tmp")
     torch.save(state, tmp)
     tmp.replace(path)
+
+
+def _record(
+    out: Path,
+    rec: dict[str, Any],
+    history: list[dict[str, Any]],
+    log_file: IO[str],
+    bar: Any,
+    state: dict[str, Any],
+    *,
+    improved: bool,
+) -> None:
+    """One validation point: appended to ``history`` and the JSONL log, shown under the
+    progress bar; ``last.pt`` always and ``best.pt`` when ``improved`` get ``state``."""
+    history.append(rec)
+    log_file.write(json.dumps(rec) + "\n")
+    log_file.flush()
+    if improved:
+        _save(out / "best.pt", state)
+    _save(out / "last.pt", state)
+    bar.write(json.dumps(rec))
+
+
+def _summary(
+    out: Path,
+    cfg: TrainConfig,
+    steps: int,
+    t_start: float,
+    history: list[dict[str, Any]],
+    best: dict[str, float],
+) -> dict[str, Any]:
+    """The run's ``summary.json`` (config, steps, wall clock, ``best``, history), written
+    and returned."""
+    summary = {
+        "config": cfg.to_dict(),
+        "steps": steps,
+        "wall_clock_s": time.perf_counter() - t_start,
+        **best,
+        "history": history,
+    }
+    (out / "summary.json").write_text(json.dumps(summary, indent=2))
+    return summary
 
 
 EXTENDABLE = ("updates", "name", "lr_anneal_start", "lr_anneal_to")
@@ -366,25 +408,12 @@ def train(
                 "elapsed_s": elapsed,
                 **metrics,
             }
-            history.append(rec)
-            log_file.write(json.dumps(rec) + "\n")
-            log_file.flush()
-            if metrics["val_acc_r005_euclid"] > best:
-                best = metrics["val_acc_r005_euclid"]
-                _save(out / "best.pt", state())
-            _save(out / "last.pt", state())
-            bar.write(json.dumps(rec))
+            improved = metrics["val_acc_r005_euclid"] > best
+            best = max(best, metrics["val_acc_r005_euclid"])
+            _record(out, rec, history, log_file, bar, state(), improved=improved)
     bar.close()
     log_file.close()
-    summary = {
-        "config": cfg.to_dict(),
-        "steps": step,
-        "wall_clock_s": time.perf_counter() - t_start,
-        "best_val_acc_r005_euclid": best,
-        "history": history,
-    }
-    (out / "summary.json").write_text(json.dumps(summary, indent=2))
-    return summary
+    return _summary(out, cfg, step, t_start, history, {"best_val_acc_r005_euclid": best})
 
 
 def parse_overrides(specs: list[str]) -> dict[str, Any]:

@@ -30,7 +30,6 @@ the collections, ``last.pt`` allows resuming; both embed the
 from __future__ import annotations
 
 import argparse
-import json
 import logging
 import time
 from dataclasses import replace
@@ -58,7 +57,8 @@ from lscnn.training.fmap_layer import (
 from lscnn.training.models import build_model
 from lscnn.training.train import (
     Tensors,
-    _save,
+    _record,
+    _summary,
     checkpoint_state,
     input_stats,
     load_resume,
@@ -319,25 +319,12 @@ def train_fmap(
             metrics = validator(model)
             rec = {"step": step, "loss": float(np.mean(running[-cfg.val_every :])), **parts,
                    "elapsed_s": elapsed, **metrics}  # fmt: skip
-            history.append(rec)
-            log_file.write(json.dumps(rec) + "\n")
-            log_file.flush()
-            if metrics["val_err"] < best:
-                best = metrics["val_err"]
-                _save(out / "best.pt", state())
-            _save(out / "last.pt", state())
-            bar.write(json.dumps(rec))
+            improved = metrics["val_err"] < best
+            best = min(best, metrics["val_err"])
+            _record(out, rec, history, log_file, bar, state(), improved=improved)
     bar.close()
     log_file.close()
-    summary = {
-        "config": cfg.to_dict(),
-        "steps": step,
-        "wall_clock_s": time.perf_counter() - t_start,
-        "best_val_err": best,
-        "history": history,
-    }
-    (out / "summary.json").write_text(json.dumps(summary, indent=2))
-    return summary
+    return _summary(out, cfg, step, t_start, history, {"best_val_err": best})
 
 
 def make_parser() -> argparse.ArgumentParser:
