@@ -664,7 +664,8 @@ components:
           type: string
           title: Init
           description: 'nn: descriptors; fmap: the initialisation whose refined map
-            won (model+wks or wks)'
+            won (model+wks, model+wks@20 or wks: descriptors and WKS bands fitted
+            on 30 or 20 eigenpairs, or the WKS bands alone)'
         source_id:
           type: string
           title: Source Id

@@ -1,8 +1,9 @@
 """``/correspond`` quality on FAUST_r (or SCAPE_r) test pairs: ``nn`` against ``fmap``.
 
 Runs the code path of the route on clean meshes (registry model -> descriptors ->
-``lscnn.matching.match``, whose fmap fits the model's descriptors with 20 WKS bands and the
-WKS bands alone and keeps the map of lower energy)
+``lscnn.matching.match``, whose fmap tries the initialisations of
+``lscnn.matching.CANDIDATES`` in order and keeps the first accepted map, else the one of
+lowest energy)
 on all 190 pairs of the 20 FAUST_r (``--test scape_r``: SCAPE_r) test shapes, 1000
 fixed template points per pair, heat-method geodesic errors on the unit-area target (units of
 sqrt(area)), and the share of left/right flips (error > 0.05 but within 0.05
@@ -14,8 +15,9 @@ The models come from the registry of the shipped models (``--model-dir`` picks a
 
 ``--fits`` names the fmap initialisations: ``service`` (what ``/correspond`` does, the
 default), or one fixed candidate of :func:`lscnn.matching.match` (``model+wks``, ``model``,
-``wks``, or several joined by commas, tried in that order with the lower-energy map
-kept); each is reported as ``<model>/fmap[<fit>]`` (``service``: ``<model>/fmap``).
+``wks``, each optionally ``@<k>`` for its fit's basis size, or several joined by commas,
+tried in that order as the service tries its own); each is reported as
+``<model>/fmap[<fit>]`` (``service``: ``<model>/fmap``).
 ``--fits oracle`` is the refinement's ceiling: ZoomOut (as the service runs it) from the
 ground-truth functional map on the first 30 eigenpairs (least squares over all template
 correspondences), with ``--zoomout-samples N`` sampled vertices (0: all; default the
@@ -42,7 +44,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def main() -> None:
     from lscnn import fmap
-    from lscnn.matching import FIT_CHANNELS, FIT_K, REFINED_K, match
+    from lscnn.matching import CANDIDATES, FIT_CHANNELS, FIT_K, REFINED_K, match
     from lscnn.registry import ModelRegistry
     from lscnn.spectrum import SpectralShape, SpectrumCache
     from lscnn.training.data import CACHE_DIR, load_items, split
@@ -109,7 +111,7 @@ def main() -> None:
                         c_21, sj.evecs, si.evecs, si.mass, k_end, **zoomout_settings
                     )
                 else:  # the service's matching stage, or one fixed initialisation
-                    cand = ("model+wks", "wks") if fit == "service" else tuple(fit.split(","))
+                    cand = CANDIDATES if fit == "service" else tuple(fit.split(","))
                     p2p = match(
                         si, desc[i], sj, desc[j],
                         vertices1=items[i].shape.vertices, faces1=items[i].shape.faces,

@@ -26,12 +26,14 @@ Resumable: every finished (set, variant, method, pair) lands in ``<out>.jsonl``;
 rerun skips those already there (but retries transport errors and 503s) and
 aggregates the file into ``<out>`` (JSON) and ``<out>.png`` (the plot). The key
 is (set, variant, method, pair, points, builder version), not the server's code:
-after changing the server, rerun with ``--fresh``.
+after changing the server, rerun with ``--fresh``, or with ``--redo LABEL ...`` to
+measure only those methods again (their new rows supersede the old ones, the other
+labels' rows stay).
 
     python -m benchmarks.robustness [--sets faust_r scape_r] [--pairs 40]
         [--variants clean decimate_2k ...] [--methods default hks wks lscnn2_oriented]
         [--pyfm-pairs 10] [--points 1000] [--out benchmarks/results/robustness.json]
-        [--fresh] [--plot-only] [--also lscnn2/fmap pyfm ...]
+        [--fresh] [--redo default/fmap ...] [--plot-only] [--also lscnn2/fmap pyfm ...]
 """
 
 from __future__ import annotations
@@ -900,6 +902,14 @@ def main(argv: Sequence[str] | None = None) -> None:
         action="store_true",
         help="start a new JSONL (the old one is kept as .jsonl.old): after changing the server",
     )
+    parser.add_argument(
+        "--redo",
+        nargs="*",
+        default=[],
+        metavar="LABEL",
+        help="run these labels (e.g. default/fmap) again although the JSONL has them: after "
+        "changing what they do",
+    )
     argv = list(sys.argv[1:] if argv is None else argv)
     args = parser.parse_args(argv)
     png = args.out.with_suffix(".png")
@@ -920,8 +930,15 @@ def main(argv: Sequence[str] | None = None) -> None:
     args.out.parent.mkdir(parents=True, exist_ok=True)
     if args.fresh and jsonl.exists():
         jsonl.replace(jsonl.with_suffix(".jsonl.old"))
-    done = {k: r for k, r in read_jsonl(jsonl).items() if r["status"] not in RETRY_STATUSES}
+    done = {
+        k: r
+        for k, r in read_jsonl(jsonl).items()
+        if r["status"] not in RETRY_STATUSES and r["method"] not in args.redo
+    }
     labels = method_labels(args.methods, args.pyfm_pairs > 0)
+    unknown = [m for m in args.redo if m not in labels]
+    if unknown:
+        parser.error(f"--redo {unknown}: expected labels this run measures, among {labels}")
     pts = template_points(5000, args.points)
     names: dict[str, list[str]] = {}
     pair_lists: dict[str, list[tuple[int, int]]] = {}

@@ -6,14 +6,15 @@ neighbours in descriptor space (``method="nn"``) or through a functional map
 (``method="fmap"``, :func:`lscnn.fmap.fmap_correspondence` on the descriptors
 plus 20 WKS bands, with the orientation term on triangle meshes and ZoomOut).
 
-For ``fmap`` two initialisations are fitted — the model's descriptors with
-the WKS bands, and the WKS bands alone — and the first whose refined map has a
-:func:`map_energy` below :data:`ACCEPT_ENERGY` is returned, else the one of
-lowest energy; :class:`Match` names it. With ``threads=2`` (the default) the
-candidates are fitted side by side in threads (NumPy, BLAS and the k-d tree
-release the GIL), which halves the latency on two idle cores; ``threads=1``
-fits them in turn and stops at the first accepted one, which saves the work of
-the others where cores are busy. Both return the same map. The
+For ``fmap`` the initialisations of :data:`CANDIDATES` are fitted in order —
+the model's descriptors with the WKS bands on 30 and on 20 eigenpairs, then the
+WKS bands alone — and the first whose refined map has a :func:`map_energy`
+below :data:`ACCEPT_ENERGY` is returned, else the one of lowest energy;
+:class:`Match` names it. With ``threads=2`` (the default) they are fitted two
+side by side in threads (NumPy, BLAS and the k-d tree release the GIL), which
+halves the latency on two idle cores, and the third only when neither of the
+first two is accepted; ``threads=1`` fits them in turn and stops at the first
+accepted one, which saves work where cores are busy. Both return the same map. The
 energy needs no ground truth: an isometric correspondence between two shapes
 of equal area has an orthogonal functional map that commutes with the
 Laplacians, and a map that folds or tears (a failed initialisation) has not.
@@ -38,6 +39,7 @@ __all__ = [
     "ACCEPT_ENERGY",
     "AUTO",
     "AUTO_MODELS",
+    "CANDIDATES",
     "FIT_CHANNELS",
     "METHODS",
     "Match",
@@ -71,6 +73,14 @@ FIT_K, REFINED_K = 30, 100
 #: their leading principal components (:func:`principal_channels`), which bounds the
 #: cost of the fit's per-channel operators.
 FIT_CHANNELS = 16
+
+#: The fmap initialisations of the service, tried in this order (see :func:`match`): the
+#: descriptors with 20 WKS bands on FIT_K and on 20 eigenpairs, then the WKS bands alone.
+#: The smaller fit lands where the larger one takes a limb or a side wrong (a
+#: coarser map has fewer ways to fold); on the validation splits the three give 0.0244
+#: (FAUST_r) and 0.0405 (SCAPE_r) against 0.0278 and 0.0584 without the second
+#: (``benchmarks/results/val/correspond_*_candidates.json``).
+CANDIDATES = ("model+wks", "model+wks@20", "wks")
 
 #: Basis size at which :func:`map_energy` compares candidate maps.
 ENERGY_K = 50
@@ -113,8 +123,8 @@ class Match:
     p2p_12 : (N1,) int64
         ``p2p_12[i]`` is the vertex of shape 2 matched to vertex ``i`` of shape 1.
     init : str
-        ``"descriptors"`` (nearest neighbours), or the winning fmap initialisation:
-        ``"model+wks"`` or ``"wks"``.
+        ``"descriptors"`` (nearest neighbours), or the winning fmap initialisation,
+        one of :data:`CANDIDATES`.
     energies : dict
         :func:`map_energy` of every fmap candidate fitted.
     """
@@ -122,6 +132,20 @@ class Match:
     p2p_12: NDArray[np.int64]
     init: str
     energies: dict[str, float] = field(default_factory=dict)
+
+
+def _candidate(name: str, columns: Mapping[str, slice], available: int) -> tuple[slice, int]:
+    """The columns and fit basis size of a candidate ``"<columns>"`` or ``"<columns>@<k>"``."""
+    head, sep, size = name.partition("@")
+    k = FIT_K
+    if sep:
+        k = int(size) if size.isdigit() else 0
+    if head not in columns or k < 2:
+        raise ValueError(
+            f"expected candidates among {tuple(columns)}, each optionally followed by @<k> "
+            f"with k >= 2 (the fit's basis size), got {name!r}"
+        )
+    return columns[head], min(k, available)
 
 
 def principal_channels(
@@ -212,7 +236,7 @@ def match(
     faces1: NDArray | None = None,
     vertices2: NDArray | None = None,
     faces2: NDArray | None = None,
-    candidates: tuple[str, ...] = ("model+wks", "wks"),
+    candidates: tuple[str, ...] = CANDIDATES,
     accept: float = ACCEPT_ENERGY,
     refine: bool = True,
     channels: int | None = FIT_CHANNELS,
@@ -232,7 +256,8 @@ def match(
     candidates : tuple of str
         fmap initialisations to try, in order: ``"model+wks"`` (the descriptors and
         20 WKS bands), ``"model"`` (the descriptors alone) and ``"wks"`` (the WKS
-        bands alone).
+        bands alone), each fitted on :data:`FIT_K` eigenpairs or, written
+        ``"<name>@<k>"``, on ``k`` (then refined by ZoomOut to ``REFINED_K`` as well).
     accept : float
         Stop at the first candidate whose map energy is below this (0: fit all).
     refine : bool
@@ -241,8 +266,9 @@ def match(
         Descriptor channels the fit uses (:func:`principal_channels`); None: all.
     threads : int
         Candidates fitted at once: ``1`` fits them in order and stops at the first
-        accepted one; more fits them side by side and keeps the same one (the
-        energies of all are then reported).
+        accepted one; ``t > 1`` fits them in waves of ``t`` side by side, stops after
+        the first wave that holds an accepted one and keeps the same winner (the
+        energies of every candidate fitted are reported).
 
     Returns
     -------
@@ -252,6 +278,8 @@ def match(
         raise ValueError(f"expected method in {METHODS}, got {method!r}")
     if method == "nn":
         return Match(fmap.nn_correspondence(desc1, desc2), "descriptors")
+    if threads < 1:
+        raise ValueError(f"expected threads >= 1, got {threads}")
     bands1 = fmap.wks_bands(spec1.evals, spec1.evecs)
     bands2 = fmap.wks_bands(spec2.evals, spec2.evecs)
     d1, d2 = np.asarray(desc1, np.float64), np.asarray(desc2, np.float64)
@@ -260,14 +288,14 @@ def match(
     # every candidate fits a run of the columns [descriptors | bands]
     q, width = d1.shape[1], d1.shape[1] + bands1.shape[1]
     columns = {"model+wks": slice(0, width), "model": slice(0, q), "wks": slice(q, width)}
-    unknown = [c for c in candidates if c not in columns]
-    if unknown or not candidates:
-        raise ValueError(f"expected candidates among {tuple(columns)}, got {candidates}")
-    if threads < 1:
-        raise ValueError(f"expected threads >= 1, got {threads}")
+    available = min(np.shape(spec1.evecs)[1], np.shape(spec2.evecs)[1])
+    fits = {name: _candidate(name, columns, available) for name in candidates}
+    if not fits:
+        raise ValueError(f"expected at least one candidate among {tuple(columns)}, got none")
     full1, full2 = np.hstack([d1, bands1]), np.hstack([d2, bands2])
-    # the orientation operators are linear and per channel: those of every candidate are
-    # rows of the operators of the columns any candidate uses, computed once per shape
+    # the orientation operators are linear and per channel, and those of a sub-basis are
+    # their leading blocks: every candidate's are a block of the operators of the columns
+    # any candidate uses on the largest basis any fits, computed once per shape
     ops: dict[str, tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
     if (
         vertices1 is not None
@@ -275,37 +303,38 @@ def match(
         and vertices2 is not None
         and faces2 is not None
     ):
-        lo = min(columns[c].start for c in candidates)
-        hi = max(columns[c].stop for c in candidates)
-        k_ops = min(FIT_K, np.shape(spec1.evecs)[1], np.shape(spec2.evecs)[1])
+        lo = min(cols.start for cols, _ in fits.values())
+        hi = max(cols.stop for cols, _ in fits.values())
+        k_ops = max(k for _, k in fits.values())
         jobs = [
             (vertices1, faces1, spec1.evecs, full1[:, lo:hi], k_ops),
             (vertices2, faces2, spec2.evecs, full2[:, lo:hi], k_ops),
         ]
         with ThreadPoolExecutor(min(threads, 2), "lscnn-fmap") as ex:
             o1, o2 = ex.map(lambda job: fmap.orientation_operators(*job), jobs)
-        for c in candidates:
-            rows = slice(columns[c].start - lo, columns[c].stop - lo)
-            ops[c] = (o1[rows], o2[rows])
+        for name, (cols, k) in fits.items():
+            rows = slice(cols.start - lo, cols.stop - lo)
+            ops[name] = (o1[rows, :k, :k], o2[rows, :k, :k])
 
     def refined(name: str) -> tuple[NDArray[np.int64], float]:
-        cols = columns[name]
+        cols, k = fits[name]
         p2p = fmap.fmap_correspondence(
             spec1, full1[:, cols], spec2, full2[:, cols],
             vertices1=vertices1, faces1=faces1, vertices2=vertices2, faces2=faces2,
-            k_final=REFINED_K if refine else FIT_K, orient_ops=ops.get(name),
+            k_init=k, k_final=max(k, REFINED_K) if refine else k, orient_ops=ops.get(name),
         )  # fmt: skip
         energy = map_energy(p2p, spec1.evals, spec1.evecs, spec1.mass, spec2.evals, spec2.evecs)
         return p2p, energy
 
-    if threads > 1 and len(candidates) > 1:
-        with ThreadPoolExecutor(min(threads, len(candidates)), "lscnn-fmap") as ex:
-            done = dict(zip(candidates, ex.map(refined, candidates), strict=True))
-    else:
-        done = {}
-        for name in candidates:
-            done[name] = refined(name)
-            if done[name][1] < accept:
+    # waves of ``threads`` candidates in order, until a wave holds an accepted one: the
+    # winner is the first accepted in order (else the lowest energy), as when fitted in turn
+    order = list(fits)
+    done: dict[str, tuple[NDArray[np.int64], float]] = {}
+    with ThreadPoolExecutor(max(1, min(threads, len(order))), "lscnn-fmap") as ex:
+        for start in range(0, len(order), threads):
+            wave = order[start : start + threads]
+            done.update(zip(wave, ex.map(refined, wave), strict=True))
+            if any(done[name][1] < accept for name in wave):
                 break
     energies = {name: energy for name, (_, energy) in done.items()}
     accepted = [name for name in energies if energies[name] < accept]

@@ -45,7 +45,8 @@ class CorrespondOut(BaseModel):
     method: str
     init: str = Field(
         description="nn: descriptors; fmap: the initialisation whose refined map won "
-        "(model+wks or wks)"
+        "(model+wks, model+wks@20 or wks: descriptors and WKS bands fitted on 30 or 20 "
+        "eigenpairs, or the WKS bands alone)"
     )
     source_id: str
     target_id: str

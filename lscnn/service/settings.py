@@ -52,7 +52,7 @@ class Settings(BaseSettings):
         2,
         ge=1,
         description="threads the functional-map candidates of one /correspond are fitted in "
-        "(2: both at once, lower latency on idle cores; 1: in turn, stopping at the first "
+        "(2: two at a time, lower latency on idle cores; 1: in turn, stopping at the first "
         "accepted one, less work per request under load); the map is the same",
     )
     retry_after_s: int = Field(2, ge=1, description="Retry-After on 503")

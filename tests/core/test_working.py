@@ -7,7 +7,15 @@ import pytest
 import trimesh
 from conftest import bumpy, permuted
 
-from lscnn.matching import AUTO_MODELS, choose_model, map_energy, match, principal_channels
+from lscnn.matching import (
+    AUTO_MODELS,
+    CANDIDATES,
+    FIT_K,
+    choose_model,
+    map_energy,
+    match,
+    principal_channels,
+)
 from lscnn.orientation import orientation_sign, winding_consistent
 from lscnn.shape import Shape
 from lscnn.spectrum import SpectralSettings, SpectralShape
@@ -143,8 +151,8 @@ def test_match_recovers_the_identity_and_names_the_winner():
     sh = SpectralShape(s, SpectralSettings(k=60))
     d = sh.hks()
     found = match(sh.spectrum, d, sh.spectrum, d, method="fmap", accept=0.0)
-    assert found.init in ("model+wks", "wks")
-    assert set(found.energies) == {"model+wks", "wks"}
+    assert found.init in CANDIDATES
+    assert set(found.energies) == set(CANDIDATES)
     assert found.energies[found.init] == min(found.energies.values())
     # a map as good as this one is taken at once: fitted in turn, the second is skipped
     quick = match(sh.spectrum, d, sh.spectrum, d, method="fmap", threads=1)
@@ -162,8 +170,9 @@ def test_match_recovers_the_identity_and_names_the_winner():
 
 @pytest.mark.parametrize("accept", [0.0, 1.0])
 def test_candidates_fitted_side_by_side_give_the_map_fitted_in_turn(accept):
-    """Threads change the work done, never the answer: the same map and winner, with the
-    orientation operators of every candidate cut from one computation per shape."""
+    """Threads change the work done, never the answer: the same map and winner in waves
+    of any width, with the orientation operators of every candidate (and basis size) cut
+    from one computation per shape."""
     s = bumpy(3)
     copy, gt_12 = permuted(s)
     sh1, sh2 = SpectralShape(s, SpectralSettings(k=60)), SpectralShape(copy, SpectralSettings(k=60))
@@ -171,14 +180,40 @@ def test_candidates_fitted_side_by_side_give_the_map_fitted_in_turn(accept):
         vertices1=s.vertices, faces1=s.faces, vertices2=copy.vertices, faces2=copy.faces
     )
     args = (sh1.spectrum, sh1.hks(), sh2.spectrum, sh2.hks())
-    in_turn = match(*args, **geometry, accept=accept, threads=1)
-    side_by_side = match(*args, **geometry, accept=accept, threads=2)
-    np.testing.assert_array_equal(side_by_side.p2p_12, in_turn.p2p_12)
-    assert side_by_side.init == in_turn.init
-    assert set(side_by_side.energies) == {"model+wks", "wks"}
-    for name, energy in in_turn.energies.items():
-        assert side_by_side.energies[name] == pytest.approx(energy, rel=1e-9, abs=1e-12)
+    three = ("model+wks", "wks", "model+wks@20")
+    in_turn = match(*args, **geometry, candidates=three, accept=accept, threads=1)
+    for threads in (2, 3):
+        side_by_side = match(*args, **geometry, candidates=three, accept=accept, threads=threads)
+        np.testing.assert_array_equal(side_by_side.p2p_12, in_turn.p2p_12)
+        assert side_by_side.init == in_turn.init
+        fitted = set(three) if accept == 0.0 else set(three[:threads])
+        assert set(side_by_side.energies) == fitted
+        for name, energy in in_turn.energies.items():
+            assert side_by_side.energies[name] == pytest.approx(energy, rel=1e-9, abs=1e-12)
     assert np.mean(in_turn.p2p_12 == gt_12) > 0.9
+
+
+def test_a_candidate_names_its_fit_basis_size():
+    """``name@k`` fits on k eigenpairs: ``@FIT_K`` is the plain name, another k another map
+    fit; a size that is no integer of at least 2, or an unknown name, is refused."""
+    s = bumpy(3)
+    copy, _ = permuted(s)
+    noise = np.random.default_rng(0).normal(scale=0.03, size=copy.vertices.shape)
+    copy = Shape(copy.vertices + noise, copy.faces)  # not isometric: fits of any size differ
+    sh1, sh2 = SpectralShape(s, SpectralSettings(k=60)), SpectralShape(copy, SpectralSettings(k=60))
+    args = (sh1.spectrum, sh1.hks(), sh2.spectrum, sh2.hks())
+    geometry = dict(
+        vertices1=s.vertices, faces1=s.faces, vertices2=copy.vertices, faces2=copy.faces
+    )
+    plain = match(*args, **geometry, candidates=("wks",), refine=False)
+    sized = match(*args, **geometry, candidates=(f"wks@{FIT_K}",), refine=False)
+    np.testing.assert_array_equal(sized.p2p_12, plain.p2p_12)
+    small = match(*args, **geometry, candidates=("wks@8",), refine=False)
+    assert list(small.energies) == ["wks@8"]
+    assert not np.array_equal(small.p2p_12, plain.p2p_12)
+    for bad in ("wks@1", "wks@x", "model@", "hks@20"):
+        with pytest.raises(ValueError, match="expected candidates"):
+            match(*args, candidates=(bad,))
 
 
 def test_principal_channels_keep_corresponding_values_and_the_leading_variance():

@@ -17,6 +17,7 @@ import lscnn
 from lscnn.api import shape_key
 from lscnn.client import Client, LscnnHTTPError, StoredShape
 from lscnn.io import load_shape
+from lscnn.matching import CANDIDATES
 
 
 @pytest.fixture(scope="module")
@@ -56,7 +57,7 @@ def test_describe_correspond_similarity_and_shapes(server, shapes, tmp_path):
     found = api.correspond(stored, t, model="wks", method="fmap")
     assert found.p2p_12.dtype == np.int64 and found.p2p_12.shape == (s.n_vertices,)
     assert np.mean(found.p2p_12 == inv) > 0.9 and found.model == "wks"
-    assert found.source_id == stored.shape_id and found.init in ("model+wks", "wks")
+    assert found.source_id == stored.shape_id and found.init in CANDIDATES
     models = api.models()
     assert {"hks", "wks", "gps"} <= {m["name"] for m in models["models"]}
     api.delete_shape(stored)

@@ -11,6 +11,7 @@ import trimesh
 from conftest import bumpy
 from fastapi.testclient import TestClient
 
+from lscnn.matching import CANDIDATES
 from lscnn.service.app import create_app
 from lscnn.service.settings import Settings
 
@@ -232,7 +233,7 @@ def test_correspond_on_a_damaged_copy_is_indexed_by_the_vertices_sent(client):
         body = r.json()
         assert body["source_working_copy"] == []
         assert body["target_working_copy"] == ["largest_component", "winding_repaired"]
-        assert body["init"] in (("descriptors",) if method == "nn" else ("model+wks", "wks"))
+        assert body["init"] in (("descriptors",) if method == "nn" else CANDIDATES)
         p2p = np.array(body["map"])
         assert p2p.shape == (642,) and p2p.min() >= 0 and p2p.max() < len(v)
         assert np.mean(p2p == np.arange(642) + nf) > 0.9, method
@@ -240,7 +241,7 @@ def test_correspond_on_a_damaged_copy_is_indexed_by_the_vertices_sent(client):
     r = client.post("/correspond", files={"source": ("a.ply", _ply(s)), "target": ("b.ply", tgt)})
     assert r.status_code == 200, r.text
     assert r.json()["model"] == "lscnn2" and r.json()["method"] == "fmap"
-    assert r.json()["init"] in ("model+wks", "wks")
+    assert r.json()["init"] in CANDIDATES
 
 
 def test_correspond_parses_both_uploads_and_names_the_bad_one(client, mesh_bytes):
