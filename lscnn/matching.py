@@ -76,8 +76,8 @@ FIT_CHANNELS = 16
 
 #: The fmap initialisations of the service, tried in this order (see :func:`match`): the
 #: descriptors with 20 WKS bands on FIT_K and on 20 eigenpairs, then the WKS bands alone.
-#: The smaller fit lands where the larger one takes a limb or a side wrong (a
-#: coarser map has fewer ways to fold); on the validation splits the three give 0.0244
+#: The smaller fit lands on validation pairs where the larger one takes a limb or a
+#: side wrong, with a lower map energy; on the validation splits the three give 0.0244
 #: (FAUST_r) and 0.0405 (SCAPE_r) against 0.0278 and 0.0584 without the second
 #: (``benchmarks/results/val/correspond_*_candidates.json``).
 CANDIDATES = ("model+wks", "model+wks@20", "wks")
