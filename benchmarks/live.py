@@ -9,7 +9,7 @@ import subprocess
 import sys
 import tempfile
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -35,6 +35,25 @@ def free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         return int(s.getsockname()[1])
+
+
+def wait_ready(
+    url: str, proc: subprocess.Popen[bytes], timeout: float, log: Callable[[], str]
+) -> None:
+    """Until ``url/readyz`` answers 200; RuntimeError with the server's log when ``proc``
+    exits first or ``timeout`` seconds pass (the benchmarks' and the tests' servers)."""
+    deadline = time.monotonic() + timeout
+    while True:
+        try:
+            if httpx.get(f"{url}/readyz", timeout=2).status_code == 200:
+                return
+        except httpx.TransportError:
+            pass
+        if proc.poll() is not None:
+            raise RuntimeError(f"server exited with {proc.returncode}:\n{log()}")
+        if time.monotonic() > deadline:
+            raise RuntimeError(f"server not ready after {timeout} s:\n{log()}")
+        time.sleep(0.2)
 
 
 def peak_rss_bytes(pid: int) -> int:
@@ -67,23 +86,11 @@ def server(
             proc = subprocess.Popen(cmd, env=full_env, cwd=root, stdout=out, stderr=out)
         base = f"http://127.0.0.1:{port}"
 
-        def failed(why: str) -> RuntimeError:
-            tail = log_path.read_text(errors="replace")[-4000:] if log_path else ""
-            return RuntimeError(f"{why}\n{tail}".rstrip())
+        def tail() -> str:
+            return log_path.read_text(errors="replace")[-4000:] if log_path else ""
 
         try:
-            deadline = time.monotonic() + timeout
-            while True:
-                try:
-                    if httpx.get(f"{base}/readyz", timeout=2).status_code == 200:
-                        break
-                except httpx.TransportError:
-                    pass
-                if proc.poll() is not None:
-                    raise failed(f"server exited with {proc.returncode}")
-                if time.monotonic() > deadline:
-                    raise failed(f"server did not become ready in {timeout:g} s")
-                time.sleep(0.2)
+            wait_ready(base, proc, timeout, tail)
             yield base, proc
         finally:
             proc.terminate()

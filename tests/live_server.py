@@ -13,42 +13,14 @@ from __future__ import annotations
 
 import os
 import signal
-import socket
 import subprocess
 import sys
-import time
-from collections.abc import Callable
 from pathlib import Path
 from types import TracebackType
 
-import httpx
+from benchmarks.live import free_port, wait_ready
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
-
-
-def wait_ready(
-    url: str, proc: subprocess.Popen[bytes], timeout: float, log: Callable[[], str]
-) -> None:
-    """Until ``url/readyz`` answers 200; RuntimeError with the server's log when ``proc``
-    exits first or ``timeout`` seconds pass."""
-    deadline = time.monotonic() + timeout
-    while True:
-        try:
-            if httpx.get(f"{url}/readyz", timeout=2).status_code == 200:
-                return
-        except httpx.TransportError:
-            pass
-        if proc.poll() is not None:
-            raise RuntimeError(f"server exited with {proc.returncode}:\n{log()}")
-        if time.monotonic() > deadline:
-            raise RuntimeError(f"server not ready after {timeout} s:\n{log()}")
-        time.sleep(0.2)
 
 
 class LiveServer:

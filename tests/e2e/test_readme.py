@@ -105,7 +105,8 @@ def test_readme_serve_command_installs_and_serves(tmp_path):
     venv, a regular (not editable) install of ``.[serve]``, and ``lscnn serve`` answering
     with the shipped models (on a free port instead of 8000)."""
     import httpx
-    from live_server import free_port, wait_ready
+
+    from benchmarks.live import free_port, wait_ready
 
     command = _block("serve-command")
     assert command.endswith("&& lscnn serve")
@@ -166,7 +167,7 @@ def test_readme_cluster_example_runs(tmp_path):
     """The cluster section, as written, with HOST this machine and a free port: a real
     ``dask scheduler`` and ``dask worker`` processes, and ``lscnn batch --scheduler``."""
     pytest.importorskip("dask.distributed")
-    from live_server import free_port
+    from benchmarks.live import free_port
 
     _meshes(tmp_path, "scans/a.off", "scans/b.off")
     code = _block("cluster-example").replace("HOST", "127.0.0.1")
