@@ -925,6 +925,10 @@ def main(argv: Sequence[str] | None = None) -> None:
 
     from benchmarks.live import peak_rss_bytes, server
 
+    labels = method_labels(args.methods, args.pyfm_pairs > 0)
+    unknown = [m for m in args.redo if m not in labels]
+    if unknown:
+        parser.error(f"--redo {unknown}: expected labels this run measures, among {labels}")
     t_start = time.perf_counter()
     jsonl = args.out.with_suffix(".jsonl")
     args.out.parent.mkdir(parents=True, exist_ok=True)
@@ -935,10 +939,6 @@ def main(argv: Sequence[str] | None = None) -> None:
         for k, r in read_jsonl(jsonl).items()
         if r["status"] not in RETRY_STATUSES and r["method"] not in args.redo
     }
-    labels = method_labels(args.methods, args.pyfm_pairs > 0)
-    unknown = [m for m in args.redo if m not in labels]
-    if unknown:
-        parser.error(f"--redo {unknown}: expected labels this run measures, among {labels}")
     pts = template_points(5000, args.points)
     names: dict[str, list[str]] = {}
     pair_lists: dict[str, list[tuple[int, int]]] = {}
