@@ -1442,8 +1442,10 @@ def load_shape(
       ignored; negative (relative) OBJ indices are resolved.
     * STL: the file lists three vertices per triangle, so a mesh with ``F``
       triangles has ``3 F`` vertices in file order and ``faces`` is
-      ``[[0, 1, 2], [3, 4, 5], ...]``. Shared corners are *not* merged: that
-      is what the file says, and merging would invent connectivity.
+      ``[[0, 1, 2], [3, 4, 5], ...]``. Shared corners are *not* merged here: the
+      shape is what the file says (the service's working copy welds
+      coincident corners, :func:`lscnn.working.weld_coincident`, and answers
+      per corner sent).
     * glTF / GLB: the mesh instances of the default scene (``scene``, else
       scene 0) are concatenated with their world transforms applied, in
       depth-first pre-order: scene roots in listed order, each node before its

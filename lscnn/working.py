@@ -12,6 +12,11 @@ own vertices. The user's arrays are never modified.
 Steps, each applied only where the input needs it and listed in
 :attr:`WorkingCopy.steps`:
 
+``welded``
+    Vertices at exactly the same position are one vertex (a triangle soup such
+    as every STL file, or a mesh split along its texture seams, becomes the
+    surface it describes); faces left with fewer than three distinct corners,
+    or listing the same corners as another face, are dropped.
 ``triangulated``
     A point cloud is triangulated by ball pivoting over PCA normals
     (``pymeshlab``); the triangulation's vertices are the cloud's points. When
@@ -50,6 +55,8 @@ from numpy.typing import NDArray
 from scipy.sparse.csgraph import breadth_first_order, connected_components
 from scipy.spatial import cKDTree
 
+from lscnn.errors import DegenerateShapeError
+from lscnn.limits import check_face_structure
 from lscnn.shape import Shape, component_labels, face_areas
 
 __all__ = [
@@ -62,6 +69,7 @@ __all__ = [
     "fill_holes",
     "largest_component",
     "triangulate_point_cloud",
+    "weld_coincident",
     "working_copy",
 ]
 
@@ -140,6 +148,42 @@ def _identity(shape: Shape) -> WorkingCopy:
 
 
 # --------------------------------------------------------------------------- steps
+
+
+def weld_coincident(vertices: NDArray[np.float64]) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
+    """One vertex per distinct position.
+
+    Positions are compared exactly (``-0.0`` equals ``0.0``): the corners a
+    triangle soup repeats are bit-identical copies, and a tolerance would merge
+    vertices a fine mesh keeps apart.
+
+    Parameters
+    ----------
+    vertices : (N, 3) float
+
+    Returns
+    -------
+    rep : (N,) int64
+        For each vertex, the welded vertex it is.
+    first : (Nw,) int64
+        For each welded vertex, the lowest id among the vertices it stands for;
+        increasing, so that without coincident vertices ``rep`` and ``first`` are
+        the identity.
+    """
+    v = np.asarray(vertices, dtype=np.float64) + 0.0  # -0.0 + 0.0 is 0.0
+    _, first, inverse = np.unique(v, axis=0, return_index=True, return_inverse=True)
+    order = np.argsort(first)
+    rank = np.empty_like(order)
+    rank[order] = np.arange(order.size)
+    return rank[inverse.ravel()].astype(np.int64), first[order].astype(np.int64)
+
+
+def _welded_faces(rep: NDArray[np.int64], faces: NDArray[np.int64]) -> NDArray[np.int64]:
+    """``faces`` on the welded vertices, without collapsed or repeated triangles."""
+    f = rep[faces]
+    f = f[(f[:, 0] != f[:, 1]) & (f[:, 1] != f[:, 2]) & (f[:, 2] != f[:, 0])]
+    _, once = np.unique(np.sort(f, axis=1), axis=0, return_index=True)
+    return f[np.sort(once)]
 
 
 def triangulate_point_cloud(points: NDArray[np.float64]) -> NDArray[np.int64]:
@@ -368,8 +412,10 @@ def working_copy(shape: Shape) -> WorkingCopy:
     -------
     WorkingCopy
     """
-    v = np.asarray(shape.vertices, dtype=np.float64)
-    steps: list[str] = []
+    rep, first = weld_coincident(shape.vertices)
+    welded = first.size < shape.n_vertices
+    v = np.asarray(shape.vertices, dtype=np.float64)[first]
+    steps: list[str] = ["welded"] if welded else []
     if shape.is_point_cloud:
         try:
             faces = triangulate_point_cloud(v)
@@ -383,6 +429,14 @@ def working_copy(shape: Shape) -> WorkingCopy:
     else:
         assert shape.faces is not None
         faces = shape.faces
+        if welded:
+            faces = _welded_faces(rep, faces)
+            if faces.shape[0] == 0:
+                raise DegenerateShapeError(
+                    "expected faces with three distinct corners once coincident vertices are "
+                    f"merged, got none ({shape.n_vertices} vertices at {first.size} positions)"
+                )
+            check_face_structure(v.shape[0], faces)
     keep, n_comp = largest_component(v, faces)
     if shape.is_point_cloud and keep.size < MIN_SURFACE_SHARE * v.shape[0]:
         log.info(
@@ -413,6 +467,9 @@ def working_copy(shape: Shape) -> WorkingCopy:
     to_user = keep
     if holes:  # a hole's centre stands for the user vertex nearest it
         to_user = np.concatenate([keep, keep[cKDTree(vk).query(vf[vk.shape[0] :])[1]]])
+    # welded ids -> the user's: every copy of a position reads its welded vertex, and a
+    # welded vertex stands for the first copy
+    to_work, to_user = to_work[rep], first[to_user]
     work = Shape(np.ascontiguousarray(vf), np.ascontiguousarray(fixed))
     log.info("working copy: %s (%d of %d vertices)", ", ".join(steps), keep.size, v.shape[0])
     return WorkingCopy(work, to_work.astype(np.int64), to_user.astype(np.int64), tuple(steps))

@@ -7,6 +7,7 @@ import pytest
 import trimesh
 from conftest import bumpy, permuted
 
+from lscnn.errors import DegenerateShapeError
 from lscnn.matching import (
     AUTO_MODELS,
     CANDIDATES,
@@ -27,6 +28,7 @@ from lscnn.working import (
     fill_holes,
     largest_component,
     triangulate_point_cloud,
+    weld_coincident,
     working_copy,
 )
 
@@ -104,6 +106,78 @@ def test_working_copy_keeps_the_largest_component_and_maps_the_rest_by_proximity
     )
     values = np.arange(wc.shape.n_vertices, dtype=float)
     assert wc.values_to_user(values).shape == (user.n_vertices,)
+
+
+def _soup(shape: Shape) -> Shape:
+    """Three vertices of its own per triangle, as an STL file lists them."""
+    assert shape.faces is not None
+    return Shape(
+        shape.vertices[shape.faces.ravel()], np.arange(3 * len(shape.faces)).reshape(-1, 3)
+    )
+
+
+def test_a_triangle_soup_is_welded_into_the_surface_it_lists():
+    s = bumpy(3)
+    soup = _soup(s)
+    wc = working_copy(soup)
+    assert wc.steps == ("welded",)
+    assert wc.shape.n_vertices == s.n_vertices and wc.shape.faces.shape == s.faces.shape
+    # every corner reads from the welded vertex at its own position, and back
+    np.testing.assert_array_equal(wc.shape.vertices[wc.to_work], soup.vertices)
+    np.testing.assert_array_equal(soup.vertices[wc.to_user], wc.shape.vertices)
+    # the same surface: the same triangles, up to the numbering of their vertices
+    tri = np.sort(wc.shape.vertices[wc.shape.faces].reshape(len(s.faces), -1), axis=0)
+    np.testing.assert_array_equal(
+        tri, np.sort(s.vertices[s.faces].reshape(len(s.faces), -1), axis=0)
+    )
+    # the spectrum is the indexed mesh's, and each corner gets its vertex's values
+    settings = SpectralSettings(k=20)
+    sp_soup, sp_mesh = (
+        SpectralShape(wc.shape, settings).spectrum,
+        SpectralShape(s, settings).spectrum,
+    )
+    np.testing.assert_allclose(sp_soup.evals, sp_mesh.evals, rtol=1e-9, atol=1e-9)
+    heat_soup = wc.values_to_user(np.sum(sp_soup.evecs**2, axis=1))  # sign-free, per corner
+    heat_mesh = np.sum(sp_mesh.evecs**2, axis=1)[s.faces.ravel()]
+    np.testing.assert_allclose(heat_soup, heat_mesh, rtol=1e-6)
+
+
+def test_welding_merges_only_identical_positions_and_keeps_the_order():
+    v = np.array([[0.0, 0, 0], [1, 0, 0], [-0.0, 0, 0], [1, 0, 1e-12], [0, 1, 0], [1, 0, 0]])
+    rep, first = weld_coincident(v)
+    np.testing.assert_array_equal(rep, [0, 1, 0, 2, 3, 1])  # -0.0 is 0.0; 1e-12 is not 0
+    np.testing.assert_array_equal(first, [0, 1, 3, 4])
+    rep, first = weld_coincident(bumpy(2).vertices)  # nothing coincides: the identity
+    np.testing.assert_array_equal(rep, np.arange(len(rep)))
+    np.testing.assert_array_equal(first, np.arange(len(rep)))
+
+
+def test_welding_composes_with_the_other_steps():
+    body, frag = bumpy(3), bumpy(1)
+    frag_v = frag.vertices * 0.05 + [2.0, 0, 0]
+    soup = _soup(
+        Shape(np.vstack([frag_v, body.vertices]), np.vstack([frag.faces, body.faces + len(frag_v)]))
+    )
+    # one triangle listed twice and one collapsed by the weld: both dropped
+    extra_v = np.vstack([soup.vertices[:3], soup.vertices[[0, 0, 1]]])
+    user = Shape(
+        np.vstack([soup.vertices, extra_v]),
+        np.vstack([soup.faces, len(soup.vertices) + np.arange(6).reshape(2, 3)]),
+    )
+    wc = working_copy(user)
+    assert wc.steps == ("welded", "largest_component")
+    assert wc.shape.n_vertices == body.n_vertices and len(wc.shape.faces) == len(body.faces)
+    np.testing.assert_array_equal(user.vertices[wc.to_user], wc.shape.vertices)
+    on_body = np.arange(user.n_vertices) >= 3 * len(frag.faces)
+    on_body[len(soup.vertices) :] = False
+    np.testing.assert_array_equal(wc.shape.vertices[wc.to_work[on_body]], user.vertices[on_body])
+
+
+def test_a_soup_whose_weld_leaves_no_triangle_is_refused():
+    v = np.zeros((6, 3))
+    v[:, 0] = [0, 0, 1, 0, 1, 1]
+    with pytest.raises(DegenerateShapeError, match="three distinct corners"):
+        working_copy(Shape(v, np.arange(6).reshape(2, 3)))
 
 
 def test_point_cloud_is_triangulated_on_its_own_points():

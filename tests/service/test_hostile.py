@@ -312,11 +312,15 @@ def test_upload_over_the_limit_is_refused(client: TestClient) -> None:
 
 
 def test_triangle_soup_descriptors_never_500(client: TestClient) -> None:
-    """An STL lists 3 unshared vertices per triangle: K or more components, all λ = 0.
+    """Disjoint triangles (each shrunk towards its centre, so no two share a corner):
+    K or more components, all λ = 0.
 
     This was an HTTP 500 (a bare ValueError from the HKS scales).
     """
-    stl = _export(_mesh(*(lambda s: (s.vertices, s.faces))(bumpy(2))), "stl")  # 320 triangles
+    b = bumpy(2)  # 320 triangles
+    tri = b.vertices[b.faces]
+    tri = 0.9 * tri + 0.1 * tri.mean(axis=1, keepdims=True)
+    stl = _export(_mesh(tri.reshape(-1, 3), np.arange(tri.shape[0] * 3).reshape(-1, 3)), "stl")
     for model in ("hks", "wks", "gps"):
         r = client.post("/descriptors", files={"file": ("soup.stl", stl)}, data={"model": model})
         assert r.status_code in (200, 422), r.text

@@ -208,6 +208,36 @@ def test_correspond_nn_and_fmap_on_a_permuted_copy(client):
     assert r.status_code == 422 and r.json()["error"] == "bad_method"
 
 
+def test_an_stl_upload_is_the_surface_it_lists(client):
+    """An STL file repeats every corner (three unshared vertices per triangle): the working
+    copy welds them, and every corner sent gets the descriptors and the match of the vertex
+    it is a copy of."""
+    s = bumpy(3)
+    stl = trimesh.Trimesh(s.vertices, s.faces, process=False).export(file_type="stl")
+    corner_of = s.faces.ravel()  # STL vertex c is a copy of mesh vertex corner_of[c]
+    r = client.post("/descriptors", files={"file": ("a.stl", stl)}, data={"model": "hks"})
+    assert r.status_code == 200, r.text
+    assert r.json()["working_copy"] == ["welded"] and r.json()["n_vertices"] == 3 * len(s.faces)
+    r_off = client.post("/descriptors", files={"file": ("a.ply", _ply(s))}, data={"model": "hks"})
+    np.testing.assert_allclose(
+        np.array(r.json()["descriptors"]),
+        np.array(r_off.json()["descriptors"])[corner_of],
+        rtol=1e-4,
+        atol=1e-6,
+    )
+    r = client.post(
+        "/correspond",
+        files={"source": ("a.ply", _ply(s)), "target": ("b.stl", stl)},
+        data={"method": "fmap", "model": "wks"},
+    )
+    assert r.status_code == 200, r.text
+    body = r.json()
+    assert body["source_working_copy"] == [] and body["target_working_copy"] == ["welded"]
+    p2p = np.array(body["map"])  # into the STL's corners: the copy of the same vertex
+    assert p2p.shape == (642,) and p2p.max() < 3 * len(s.faces)
+    assert np.mean(corner_of[p2p] == np.arange(642)) > 0.9
+
+
 def test_correspond_on_a_damaged_copy_is_indexed_by_the_vertices_sent(client):
     """Target: the source with 30% of its faces wound the wrong way, a floating fragment
     first in the file and a loose vertex; the map still covers every source vertex, points
