@@ -21,10 +21,16 @@ tried in that order as the service tries its own); each is reported as
 ``--fits oracle`` is the refinement's ceiling: ZoomOut (as the service runs it) from the
 ground-truth functional map on the first 30 eigenpairs (least squares over all template
 correspondences), with ``--zoomout-samples N`` sampled vertices (0: all; default the
-service's). ``--no-refine`` skips ZoomOut (``.../raw``); ``--channels C`` fits on C principal
-channels of the descriptors (0: all) instead of the service's ``FIT_CHANNELS``.
+service's). ``--no-refine`` skips ZoomOut (``.../raw``), ``--no-polish`` only the
+chosen map's all-vertex ZoomOut (:data:`lscnn.matching.POLISH_K`); ``--channels C`` fits on
+C principal channels of the descriptors (0: all) instead of the service's ``FIT_CHANNELS``.
 ``--split val`` scores the validation shapes (all their pairs), for choosing models and
 settings; test pairs are for reporting.
+``--choice`` also records, per pair, every fit's mean error and the map energy
+(:func:`lscnn.matching.map_energy`) of its refined map, and scores two choices among the
+fits run (``<model>/choice[...]``): the one of lowest energy on each pair (what more
+candidates could give with the service's criterion) and the one of lowest error (the best
+any criterion could pick from those fits).
 """
 
 from __future__ import annotations
@@ -59,6 +65,9 @@ def main() -> None:
     parser.add_argument("--fits", nargs="+", default=["service"])
     parser.add_argument("--no-refine", action="store_true")
     parser.add_argument(
+        "--no-polish", action="store_true", help="skip the chosen map's all-vertex ZoomOut"
+    )
+    parser.add_argument(
         "--channels", type=int, default=None, help="fit channels (default: the service's)"
     )
     parser.add_argument("--no-nn", action="store_true", help="skip method=nn")
@@ -67,6 +76,9 @@ def main() -> None:
     )
     parser.add_argument("--model-dir", type=Path, default=None, help="default: the shipped")
     parser.add_argument("--out", type=Path, default=None, help="default: correspond_<test>.json")
+    parser.add_argument(
+        "--choice", action="store_true", help="per-pair errors and energies, choices among fits"
+    )
     args = parser.parse_args()
     channels = FIT_CHANNELS if args.channels is None else (args.channels or None)
     # ZoomOut as the service's fmap_correspondence runs it (its defaults), for the oracle
@@ -96,6 +108,7 @@ def main() -> None:
         for fit in args.fits:
             key = "fmap" if fit == "service" else f"fmap[{fit}]"
             runs.append((key + ("/raw" if args.no_refine else ""), fit))
+        per_pair: dict[str, list[tuple[float, float]]] = {}  # fit -> (error, energy) per pair
         for method, fit in runs:
             errs, flips, times = [], [], []
             for i, j in pairs:
@@ -112,18 +125,24 @@ def main() -> None:
                     )
                 else:  # the service's matching stage, or one fixed initialisation
                     cand = CANDIDATES if fit == "service" else tuple(fit.split(","))
-                    p2p = match(
+                    found = match(
                         si, desc[i], sj, desc[j],
                         vertices1=items[i].shape.vertices, faces1=items[i].shape.faces,
                         vertices2=items[j].shape.vertices, faces2=items[j].shape.faces,
                         refine=not args.no_refine, candidates=cand, channels=channels,
-                    ).p2p_12  # fmt: skip
+                        polish=not args.no_polish,
+                    )  # fmt: skip
+                    p2p = found.p2p_12
                 times.append(time.perf_counter() - t0)
                 hit = p2p[items[i].t2v[pts]]
                 e = geo[j][np.arange(args.points), hit]
                 es = geo_sym[j][np.arange(args.points), hit]
                 errs.append(e)
                 flips.append((e > 0.05) & (es <= 0.05))
+                if args.choice and fit not in ("nn", "oracle"):
+                    per_pair.setdefault(fit, []).append(
+                        (float(e.mean()), float(found.energies[found.init]))
+                    )
             e_all = np.concatenate(errs)
             results[f"{name}/{method}"] = {
                 "mean_geodesic_error": float(e_all.mean()),
@@ -133,6 +152,30 @@ def main() -> None:
                 "pairs": len(pairs),
             }
             print(name, method, {k: round(v, 4) for k, v in results[f"{name}/{method}"].items()})
+        if args.choice and per_pair:
+            fits = list(per_pair)
+            table = np.array([per_pair[f] for f in fits])  # (fits, pairs, [error, energy])
+            lowest_energy = table[np.argmin(table[:, :, 1], axis=0), np.arange(len(pairs)), 0]
+            results[f"{name}/choice[{','.join(fits)}]"] = {
+                "lowest_energy_mean_error": float(lowest_energy.mean()),
+                "best_of_fits_mean_error": float(table[:, :, 0].min(axis=0).mean()),
+                "pairs": len(pairs),
+                "per_pair": {
+                    f"{items[i].ref.name}-{items[j].ref.name}": {
+                        f: {"error": per_pair[f][p][0], "energy": per_pair[f][p][1]} for f in fits
+                    }
+                    for p, (i, j) in enumerate(pairs)
+                },
+            }
+            print(
+                name,
+                "choice",
+                {
+                    k: v
+                    for k, v in results[f"{name}/choice[{','.join(fits)}]"].items()
+                    if k != "per_pair"
+                },
+            )
     report = {
         "command": "python benchmarks/correspond_faust_r.py "
         + " ".join(["--models", *args.models, "--pairs", str(args.pairs)])
@@ -140,7 +183,9 @@ def main() -> None:
         + ("" if args.split == "test" else " --split val")
         + ("" if args.fits == ["service"] else " --fits " + " ".join(args.fits))
         + (" --no-refine" if args.no_refine else "")
+        + (" --no-polish" if args.no_polish else "")
         + (" --no-nn" if args.no_nn else "")
+        + (" --choice" if args.choice else "")
         + ("" if args.channels is None else f" --channels {args.channels}")
         + ("" if args.zoomout_samples is None else f" --zoomout-samples {args.zoomout_samples}")
         + ("" if args.model_dir is None else f" --model-dir {args.model_dir}")

@@ -9,7 +9,7 @@ plus 20 WKS bands, with the orientation term on triangle meshes and ZoomOut).
 For ``fmap`` the initialisations of :data:`CANDIDATES` are fitted in order —
 the model's descriptors with the WKS bands on 30 and on 20 eigenpairs, then the
 WKS bands alone — and the first whose refined map has a :func:`map_energy`
-below :data:`ACCEPT_ENERGY` is returned, else the one of lowest energy;
+below :data:`ACCEPT_ENERGY` is chosen, else the one of lowest energy;
 :class:`Match` names it. With ``threads=2`` (the default) they are fitted two
 side by side in threads (NumPy, BLAS and the k-d tree release the GIL), which
 halves the latency on two idle cores, and the third only when neither of the
@@ -18,6 +18,11 @@ accepted one, which saves work where cores are busy. Both return the same map. T
 energy needs no ground truth: an isometric correspondence between two shapes
 of equal area has an orthogonal functional map that commutes with the
 Laplacians, and a map that folds or tears (a failed initialisation) has not.
+
+The candidates' ZoomOut runs on a sample of the vertices, which is enough to rank
+them; the chosen map is then refined once more by ZoomOut on every vertex, from its
+functional map on :data:`POLISH_K` eigenpairs up to :data:`REFINED_K`
+(:func:`lscnn.fmap.zoomout_p2p`, its searches on ``threads`` threads).
 
 :func:`choose_model` resolves ``model="auto"``.
 """
@@ -42,6 +47,7 @@ __all__ = [
     "CANDIDATES",
     "FIT_CHANNELS",
     "METHODS",
+    "POLISH_K",
     "Match",
     "choose_model",
     "map_energy",
@@ -68,6 +74,13 @@ AUTO_MODELS: Mapping[tuple[str, str], tuple[str, ...]] = {
 
 #: Basis size of the fitted map and of ZoomOut's last step.
 FIT_K, REFINED_K = 30, 100
+
+#: The chosen map's all-vertex ZoomOut starts from its functional map on this many
+#: eigenpairs (steps of 10). On the validation splits it lowers the service's error from
+#: 0.0244 to 0.0224 (FAUST_r) and from 0.0405 to 0.0390 (SCAPE_r); from 30 eigenpairs, or
+#: in fewer, larger steps, it gains less
+#: (``benchmarks/results/val/correspond_*_polish.json``).
+POLISH_K = 50
 
 #: Descriptor channels a functional map is fitted on: wider descriptors are reduced to
 #: their leading principal components (:func:`principal_channels`), which bounds the
@@ -126,7 +139,8 @@ class Match:
         ``"descriptors"`` (nearest neighbours), or the winning fmap initialisation,
         one of :data:`CANDIDATES`.
     energies : dict
-        :func:`map_energy` of every fmap candidate fitted.
+        :func:`map_energy` of every fmap candidate fitted (their maps as ranked, before
+        the chosen one's all-vertex ZoomOut).
     """
 
     p2p_12: NDArray[np.int64]
@@ -239,6 +253,7 @@ def match(
     candidates: tuple[str, ...] = CANDIDATES,
     accept: float = ACCEPT_ENERGY,
     refine: bool = True,
+    polish: bool = True,
     channels: int | None = FIT_CHANNELS,
     threads: int = 2,
 ) -> Match:
@@ -262,6 +277,9 @@ def match(
         Stop at the first candidate whose map energy is below this (0: fit all).
     refine : bool
         ZoomOut after the fit (False: the point map of the fitted map itself).
+    polish : bool
+        With ``refine``, ZoomOut on every vertex for the chosen map (see the module
+        docstring); False returns the chosen candidate's map as it was ranked.
     channels : int or None
         Descriptor channels the fit uses (:func:`principal_channels`); None: all.
     threads : int
@@ -340,4 +358,11 @@ def match(
     accepted = [name for name in energies if energies[name] < accept]
     best = accepted[0] if accepted else min(energies, key=energies.__getitem__)
     log.info("fmap candidates %s: %s wins", energies, best)
-    return Match(done[best][0], best, energies)
+    p2p_12 = done[best][0]
+    if refine and polish:
+        k_end = min(REFINED_K, available)
+        p2p_12 = fmap.zoomout_p2p(
+            p2p_12, spec2.evecs, spec1.evecs, spec1.mass, min(POLISH_K, k_end), k_end,
+            step=10, orthogonal=True, workers=threads,
+        )  # fmt: skip
+    return Match(p2p_12, best, energies)

@@ -7,7 +7,8 @@ Laplacian commutativity, commutativity with the descriptors' multiplication
 operators (Nogneng & Ovsjanikov 2017), for triangle meshes the
 orientation-preserving term of Ren, Poulenard, Wonka & Ovsjanikov
 (SIGGRAPH Asia 2018), and a soft orthogonality penalty ``||CᵀC - I||²``.
-:func:`zoomout` (Melzi et al. 2019) refines it while growing the basis and
+:func:`zoomout` (Melzi et al. 2019) refines it while growing the basis (from a
+point map: :func:`zoomout_p2p`) and
 :func:`p2p_from_fmap` turns it into a vertex-to-vertex map;
 :func:`fmap_correspondence` runs the whole pipeline.
 
@@ -68,7 +69,7 @@ from :mod:`lscnn.fmap`.
     Point maps and functional maps, one into the other, and
     :func:`nn_correspondence`.
 :mod:`lscnn.fmap.refine`
-    :func:`zoomout`.
+    :func:`zoomout`, :func:`zoomout_p2p`.
 :mod:`lscnn.fmap.pipeline`
     :func:`fmap_correspondence` and :class:`SpectralBasis`.
 """
@@ -83,7 +84,7 @@ from lscnn.fmap.operators import (
 )
 from lscnn.fmap.pipeline import SpectralBasis, fmap_correspondence
 from lscnn.fmap.pointmap import fmap_from_p2p, nn_correspondence, p2p_from_fmap
-from lscnn.fmap.refine import zoomout
+from lscnn.fmap.refine import zoomout, zoomout_p2p
 
 __all__ = [
     "SpectralBasis",
@@ -99,4 +100,5 @@ __all__ = [
     "p2p_from_fmap",
     "wks_bands",
     "zoomout",
+    "zoomout_p2p",
 ]

@@ -8,6 +8,8 @@ brute force above).
 
 from __future__ import annotations
 
+from concurrent.futures import ThreadPoolExecutor
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.spatial import cKDTree
@@ -22,14 +24,17 @@ __all__ = ["fmap_from_p2p", "nn_correspondence", "p2p_from_fmap"]
 KDTREE_MAX_DIM = 24
 
 
-def _nearest(queries: NDArray[np.float64], points: NDArray[np.float64]) -> NDArray[np.int64]:
+def _nearest(
+    queries: NDArray[np.float64], points: NDArray[np.float64], workers: int = 1
+) -> NDArray[np.int64]:
     """Index of the nearest row of ``points`` for every row of ``queries``.
 
     A k-d tree for up to :data:`KDTREE_MAX_DIM` dimensions, chunked brute force
     (BLAS, float32) above, where the tree degenerates into a slower linear scan.
+    ``workers`` threads share the queries (the result does not depend on it).
     """
     if points.shape[1] <= KDTREE_MAX_DIM:
-        _, idx = cKDTree(points).query(queries, k=1)
+        _, idx = cKDTree(points).query(queries, k=1, workers=workers)
         return np.asarray(idx, dtype=np.int64)
     # float32 products: half the memory traffic of the GEMM; spectral embeddings come
     # from float32 storage, so the extra rounding only reorders exact near-ties
@@ -38,11 +43,20 @@ def _nearest(queries: NDArray[np.float64], points: NDArray[np.float64]) -> NDArr
     half = (0.5 * np.einsum("ij,ij->i", points, points)).astype(np.float32)
     out = np.empty(queries.shape[0], dtype=np.int64)
     chunk = max(1, int(2**22 // max(points.shape[0], 1)))
-    for start in range(0, queries.shape[0], chunk):
+
+    def block(start: int) -> None:
         # argmin_j |q - p_j|² = argmin_j (|p_j|²/2 - q·p_j), in place on the product
         prod = q32[start : start + chunk] @ pts32.T
         np.subtract(half[None, :], prod, out=prod)
         out[start : start + chunk] = np.argmin(prod, axis=1)
+
+    starts = range(0, queries.shape[0], chunk)
+    if workers > 1 and len(starts) > 1:  # BLAS and argmin release the GIL
+        with ThreadPoolExecutor(workers, "lscnn-nearest") as ex:
+            list(ex.map(block, starts))
+    else:
+        for start in starts:
+            block(start)
     return out
 
 

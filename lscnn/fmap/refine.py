@@ -1,6 +1,7 @@
 """Refinement of a functional map by :func:`zoomout` (Melzi et al. 2019), which
 alternates point maps and least-squares functional maps while growing the
-basis, optionally orthogonal and on a sample of the vertices.
+basis, optionally orthogonal and on a sample of the vertices; :func:`zoomout_p2p`
+starts it from a point map.
 """
 
 from __future__ import annotations
@@ -9,9 +10,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from lscnn.fmap._validate import _basis, _check_fmap, _check_k
-from lscnn.fmap.pointmap import _nearest
+from lscnn.fmap.pointmap import _nearest, fmap_from_p2p
 
-__all__ = ["zoomout"]
+__all__ = ["zoomout", "zoomout_p2p"]
 
 
 def zoomout(
@@ -26,6 +27,7 @@ def zoomout(
     n_samples: int | None = None,
     orthogonal: bool = False,
     seed: int = 0,
+    workers: int = 1,
 ) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
     """ZoomOut (Melzi et al. 2019): refine a functional map while growing its size.
 
@@ -60,6 +62,8 @@ def zoomout(
         algorithm (``benchmarks/fmap_faust_r.py`` measures its effect).
     seed : int
         Seed of the sample draw.
+    workers : int
+        Threads of the nearest-neighbour searches (the result does not depend on it).
 
     Returns
     -------
@@ -90,10 +94,50 @@ def zoomout(
     c = c[:k0, :k0]
     k = k0
     while k < k_end:
-        p2p = _nearest(phi2[:, :k] @ c, phi1[:, :k])
+        p2p = _nearest(phi2[:, :k] @ c, phi1[:, :k], workers)
         k = min(k + step, k_end)
         c = np.asarray(np.linalg.solve(gram[:k, :k], weighted[:k] @ phi1[p2p, :k]), np.float64)
         if orthogonal:
             u, _, vt = np.linalg.svd(c)
             c = u @ vt
-    return c, _nearest(full2 @ c, full1)
+    return c, _nearest(full2 @ c, full1, workers)
+
+
+def zoomout_p2p(
+    p2p_21: ArrayLike,
+    evecs1: ArrayLike,
+    evecs2: ArrayLike,
+    mass2: ArrayLike,
+    k_start: int,
+    k_end: int,
+    *,
+    step: int = 1,
+    n_samples: int | None = None,
+    orthogonal: bool = False,
+    workers: int = 1,
+) -> NDArray[np.int64]:
+    """ZoomOut started from a point map: its least-squares functional map on ``k_start``
+    eigenvectors (:func:`fmap_from_p2p`), refined by :func:`zoomout` up to ``k_end``.
+
+    Parameters
+    ----------
+    p2p_21 : (N2,) int
+        Vertex of shape 1 matched to each vertex of shape 2.
+    evecs1 : (N1, K1) float
+    evecs2 : (N2, K2) float
+    mass2 : (N2,) float
+    k_start, k_end : int
+        ``k_start <= k_end <= min(K1, K2)``.
+    step, n_samples, orthogonal, workers
+        As for :func:`zoomout`.
+
+    Returns
+    -------
+    p2p_21 : (N2,) int64
+        The refined map.
+    """
+    c = fmap_from_p2p(p2p_21, evecs1, evecs2, mass2, _check_k(k_start, "k_start"))
+    return zoomout(
+        c, evecs1, evecs2, mass2, k_end,
+        step=step, n_samples=n_samples, orthogonal=orthogonal, workers=workers,
+    )[1]  # fmt: skip

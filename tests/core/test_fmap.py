@@ -226,6 +226,47 @@ def test_zoomout_does_not_increase_the_error_on_a_near_isometric_pair(bumpy_spec
         assert after < 0.02 * np.sqrt(area)
 
 
+def test_zoomout_from_a_point_map_repairs_scattered_errors(bumpy_spec):
+    """A permuted copy's true map with 15% of its entries sent to random vertices: ZoomOut
+    started from that point map recovers the permutation, on any number of threads."""
+    copy, gt_12 = permuted(bumpy_spec.shape, seed=3)
+    spec2 = spectral(copy)
+    rng = np.random.default_rng(0)
+    noisy = gt_12.copy()
+    wrong = rng.random(len(noisy)) < 0.15
+    noisy[wrong] = rng.integers(0, copy.n_vertices, int(wrong.sum()))
+    assert np.mean(noisy == gt_12) < 0.9
+    # p2p_12 is the map "p2p_21" of the zoomout whose shape 2 is our shape 1
+    runs = [
+        fmap.zoomout_p2p(
+            noisy,
+            spec2.evecs,
+            bumpy_spec.evecs,
+            bumpy_spec.mass,
+            10,
+            40,
+            step=5,
+            orthogonal=True,
+            workers=workers,
+        )
+        for workers in (1, 2)
+    ]
+    assert np.mean(runs[0] == gt_12) > 0.99
+    np.testing.assert_array_equal(runs[0], runs[1])
+
+
+@pytest.mark.parametrize("dim", [3, 60])
+def test_nearest_neighbours_do_not_depend_on_the_threads(dim):
+    from lscnn.fmap.pointmap import _nearest
+
+    rng = np.random.default_rng(dim)
+    points, queries = rng.normal(size=(3000, dim)), rng.normal(size=(5000, dim))
+    one = _nearest(queries, points)
+    np.testing.assert_array_equal(one, _nearest(queries, points, workers=2))
+    sq = ((queries[:50, None, :] - points[None, :, :]) ** 2).sum(-1)
+    np.testing.assert_array_equal(one[:50], sq.argmin(axis=1))
+
+
 def test_point_clouds_skip_the_orientation_term(bumpy_spec, caplog):
     copy, gt_12 = permuted(bumpy_spec.shape)
     spec2 = spectral(copy)
