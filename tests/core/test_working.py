@@ -195,6 +195,18 @@ def test_point_cloud_is_triangulated_on_its_own_points():
     assert wc.shape.n_vertices >= 0.95 * s.n_vertices
 
 
+def test_a_cloud_with_repeated_points_is_triangulated_once_per_position():
+    pytest.importorskip("pymeshlab")
+    s = bumpy(3)
+    twice = Shape(np.vstack([s.vertices, s.vertices[::2]]))  # every other point sent twice
+    wc, once = working_copy(twice), working_copy(Shape(s.vertices))
+    assert wc.steps[:2] == ("welded", "triangulated") and wc.steps[2:] == once.steps[1:]
+    np.testing.assert_array_equal(wc.shape.vertices, once.shape.vertices)
+    np.testing.assert_array_equal(wc.shape.faces, once.shape.faces)
+    # a repeated point reads from the same working vertex as its first copy
+    np.testing.assert_array_equal(wc.to_work[s.n_vertices :], wc.to_work[: s.n_vertices : 2])
+
+
 def test_a_cloud_ball_pivoting_cannot_cover_stays_a_point_cloud():
     """Scattered points triangulate into small pieces; dropping all but the largest would
     throw most of the user's points away, so the cloud is used as it came."""
