@@ -41,6 +41,7 @@ from __future__ import annotations
 import argparse
 import collections
 import json
+import os
 import statistics
 import sys
 import time
@@ -868,8 +869,18 @@ def plot(report: dict[str, Any], path: Path) -> None:
 
 
 # -- main -------------------------------------------------------------------------------------
+#: ``LSCNN_*`` variables that locate files rather than change what the server does.
+_PATH_VARIABLES = ("LSCNN_DATA", "LSCNN_CACHE_DIR", "LSCNN_MODEL_DIR")
+
+
 def _command(argv: Sequence[str]) -> str:
-    return "python -m benchmarks.robustness " + " ".join(argv)
+    """The command line, with the ``LSCNN_*`` settings the server inherited in front."""
+    env = [
+        f"{k}={v}"
+        for k, v in sorted(os.environ.items())
+        if k.startswith("LSCNN_") and k not in _PATH_VARIABLES
+    ]
+    return " ".join([*env, "python -m benchmarks.robustness", *argv])
 
 
 def main(argv: Sequence[str] | None = None) -> None:

@@ -187,3 +187,17 @@ def test_pairs_and_points_are_fixed():
     assert rb.chosen_pairs(500) == rb.all_pairs()
     pts = rb.template_points(5000, 1000)
     assert len(np.unique(pts)) == 1000 and np.array_equal(pts, rb.template_points(5000, 1000))
+
+
+def test_the_recorded_command_carries_the_server_settings(monkeypatch: pytest.MonkeyPatch) -> None:
+    from benchmarks.robustness import _command
+
+    import os
+
+    for key in [k for k in os.environ if k.startswith("LSCNN_")]:
+        monkeypatch.delenv(key)
+    monkeypatch.setenv("LSCNN_PROXY_ABOVE", "12000")
+    monkeypatch.setenv("LSCNN_DATA", "/somewhere")
+    cmd = _command(["--split", "val"])
+    assert cmd.startswith("LSCNN_PROXY_ABOVE=12000 python -m benchmarks.robustness --split val")
+    assert "/somewhere" not in cmd
