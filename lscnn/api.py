@@ -304,8 +304,8 @@ class Correspondence:
         ``"fmap"`` or ``"nn"``.
     init : str
         ``"descriptors"`` for ``nn``; the winning fmap initialisation (one of
-        :data:`lscnn.matching.CANDIDATES`: ``"model+wks"``, ``"model+wks@20"``, ``"wks"``)
-        for ``fmap``.
+        :data:`lscnn.matching.CANDIDATES`: ``"model+wks"``, ``"model+wks@20"``, ``"wks"``,
+        ``"model"``) for ``fmap``.
     seconds : dict
         Seconds per stage: ``working_copy``, ``proxy``, ``spectrum``, ``descriptor``,
         ``match`` (only the stages that ran; cache hits take ~0).

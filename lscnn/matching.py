@@ -8,11 +8,11 @@ plus 20 WKS bands, with the orientation term on triangle meshes and ZoomOut).
 
 For ``fmap`` the initialisations of :data:`CANDIDATES` are fitted in order —
 the model's descriptors with the WKS bands on 30 and on 20 eigenpairs, then the
-WKS bands alone — and the first whose refined map has a :func:`map_energy`
+WKS bands alone and the descriptors alone — and the first whose refined map has a :func:`map_energy`
 below :data:`ACCEPT_ENERGY` is chosen, else the one of lowest energy;
 :class:`Match` names it. With ``threads=2`` (the default) they are fitted two
 side by side in threads (NumPy, BLAS and the k-d tree release the GIL), which
-halves the latency on two idle cores, and the third only when neither of the
+halves the latency on two idle cores, and the next two only when neither of the
 first two is accepted; ``threads=1`` fits them in turn and stops at the first
 accepted one, which saves work where cores are busy. Both return the same map. The
 energy needs no ground truth: an isometric correspondence between two shapes
@@ -88,12 +88,15 @@ POLISH_K = 50
 FIT_CHANNELS = 16
 
 #: The fmap initialisations of the service, tried in this order (see :func:`match`): the
-#: descriptors with 20 WKS bands on FIT_K and on 20 eigenpairs, then the WKS bands alone.
-#: The smaller fit lands on validation pairs where the larger one takes a limb or a
-#: side wrong, with a lower map energy; on the validation splits the three give 0.0244
-#: (FAUST_r) and 0.0405 (SCAPE_r) against 0.0278 and 0.0584 without the second
-#: (``benchmarks/results/val/correspond_*_candidates.json``).
-CANDIDATES = ("model+wks", "model+wks@20", "wks")
+#: descriptors with 20 WKS bands on FIT_K and on 20 eigenpairs, then the WKS bands alone
+#: and the descriptors alone (the second wave, fitted side by side when neither of the
+#: first two is accepted). The smaller fit lands on validation pairs where the larger one
+#: takes a limb or a side wrong, with a lower map energy; on the validation splits the
+#: first three give 0.0244 (FAUST_r) and 0.0405 (SCAPE_r) against 0.0278 and 0.0584
+#: without the second (``benchmarks/results/val/correspond_*_candidates.json``, before the
+#: polish). The fourth costs no time on two idle cores and gives, with the polish, 0.0226
+#: and 0.0376 against 0.0224 and 0.0390 (``val/correspond_*_fourth.json``).
+CANDIDATES = ("model+wks", "model+wks@20", "wks", "model")
 
 #: Basis size at which :func:`map_energy` compares candidate maps.
 ENERGY_K = 50

@@ -190,9 +190,9 @@ def test_pairs_and_points_are_fixed():
 
 
 def test_the_recorded_command_carries_the_server_settings(monkeypatch: pytest.MonkeyPatch) -> None:
-    from benchmarks.robustness import _command
-
     import os
+
+    from benchmarks.robustness import _command
 
     for key in [k for k in os.environ if k.startswith("LSCNN_")]:
         monkeypatch.delenv(key)
