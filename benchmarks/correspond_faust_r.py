@@ -156,10 +156,14 @@ def main() -> None:
             fits = list(per_pair)
             table = np.array([per_pair[f] for f in fits])  # (fits, pairs, [error, energy])
             lowest_energy = table[np.argmin(table[:, :, 1], axis=0), np.arange(len(pairs)), 0]
-            results[f"{name}/choice[{','.join(fits)}]"] = {
+            summary = {
                 "lowest_energy_mean_error": float(lowest_energy.mean()),
                 "best_of_fits_mean_error": float(table[:, :, 0].min(axis=0).mean()),
                 "pairs": len(pairs),
+            }
+            print(name, "choice", summary)
+            results[f"{name}/choice[{','.join(fits)}]"] = {
+                **summary,
                 "per_pair": {
                     f"{items[i].ref.name}-{items[j].ref.name}": {
                         f: {"error": per_pair[f][p][0], "energy": per_pair[f][p][1]} for f in fits
@@ -167,15 +171,6 @@ def main() -> None:
                     for p, (i, j) in enumerate(pairs)
                 },
             }
-            print(
-                name,
-                "choice",
-                {
-                    k: v
-                    for k, v in results[f"{name}/choice[{','.join(fits)}]"].items()
-                    if k != "per_pair"
-                },
-            )
     report = {
         "command": "python benchmarks/correspond_faust_r.py "
         + " ".join(["--models", *args.models, "--pairs", str(args.pairs)])

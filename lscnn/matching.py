@@ -8,8 +8,8 @@ plus 20 WKS bands, with the orientation term on triangle meshes and ZoomOut).
 
 For ``fmap`` the initialisations of :data:`CANDIDATES` are fitted in order —
 the model's descriptors with the WKS bands on 30 and on 20 eigenpairs, then the
-WKS bands alone and the descriptors alone — and the first whose refined map has a :func:`map_energy`
-below :data:`ACCEPT_ENERGY` is chosen, else the one of lowest energy;
+WKS bands alone and the descriptors alone — and the first whose refined map has a
+:func:`map_energy` below :data:`ACCEPT_ENERGY` is chosen, else the one of lowest energy;
 :class:`Match` names it. With ``threads=2`` (the default) they are fitted two
 side by side in threads (NumPy, BLAS and the k-d tree release the GIL), which
 halves the latency on two idle cores, and the next two only when neither of the

@@ -171,11 +171,22 @@ def weld_coincident(vertices: NDArray[np.float64]) -> tuple[NDArray[np.int64], N
         the identity.
     """
     v = np.asarray(vertices, dtype=np.float64) + 0.0  # -0.0 + 0.0 is 0.0
-    _, first, inverse = np.unique(v, axis=0, return_index=True, return_inverse=True)
-    order = np.argsort(first)
-    rank = np.empty_like(order)
-    rank[order] = np.arange(order.size)
-    return rank[inverse.ravel()].astype(np.int64), first[order].astype(np.int64)
+    n = v.shape[0]
+    # equal rows are neighbours in lexicographic order; the stable sort keeps each run's
+    # vertices in increasing id, so a run's first entry is its lowest id
+    order = np.lexsort(v.T[::-1])
+    sv = v[order]
+    starts = np.r_[True, np.any(sv[1:] != sv[:-1], axis=1)]
+    if starts.all():
+        ids = np.arange(n, dtype=np.int64)
+        return ids, ids.copy()
+    run = np.cumsum(starts) - 1  # run of each sorted vertex
+    first_of_run = order[starts]
+    rank = np.empty(first_of_run.size, dtype=np.int64)
+    rank[np.argsort(first_of_run)] = np.arange(first_of_run.size)
+    rep = np.empty(n, dtype=np.int64)
+    rep[order] = rank[run]
+    return rep, np.sort(first_of_run).astype(np.int64)
 
 
 def _welded_faces(rep: NDArray[np.int64], faces: NDArray[np.int64]) -> NDArray[np.int64]:
@@ -414,7 +425,9 @@ def working_copy(shape: Shape) -> WorkingCopy:
     """
     rep, first = weld_coincident(shape.vertices)
     welded = first.size < shape.n_vertices
-    v = np.asarray(shape.vertices, dtype=np.float64)[first]
+    v = np.asarray(shape.vertices, dtype=np.float64)
+    if welded:
+        v = v[first]
     steps: list[str] = ["welded"] if welded else []
     if shape.is_point_cloud:
         try:
