@@ -749,7 +749,7 @@ components:
           type: array
           title: Working Copy
           description: 'what the working copy the spectrum was computed on did to
-            the shape (welded, triangulated, largest_component, winding_repaired,
+            the shape (welded, triangulated, bridged, largest_component, winding_repaired,
             holes_filled); empty: the shape as sent. The descriptors are always one
             row per vertex sent'
         dim:

@@ -22,6 +22,12 @@ Steps, each applied only where the input needs it and listed in
     (``pymeshlab``); the triangulation's vertices are the cloud's points. When
     no triangulation covers at least :data:`MIN_SURFACE_SHARE` of the points
     in one piece, the cloud stays a point cloud (no step).
+``bridged``
+    A separate part of at least :data:`BRIDGE_MIN_SHARE` of the area (a limb
+    that a scan's gap cut off) whose boundary loop faces one of the main part's
+    across a gap of at most :data:`BRIDGE_MAX_GAP` loop radii, with a radius
+    within :data:`BRIDGE_MAX_RADIUS_RATIO` of it, is joined to it by a strip
+    of faces between the two loops (:func:`bridge_parts`); no vertex is added.
 ``largest_component``
     Only the connected component of largest area is kept; vertices of the
     other components and unreferenced vertices read their values from the
@@ -60,11 +66,15 @@ from lscnn.limits import check_face_structure
 from lscnn.shape import Shape, component_labels, face_areas
 
 __all__ = [
+    "BRIDGE_MAX_GAP",
+    "BRIDGE_MAX_RADIUS_RATIO",
+    "BRIDGE_MIN_SHARE",
     "MAX_HOLE_EDGES",
     "MIN_SURFACE_SHARE",
     "TRIANGULATION_TIMEOUT_S",
     "WorkingCopy",
     "boundary_loops",
+    "bridge_parts",
     "consistent_winding",
     "fill_holes",
     "largest_component",
@@ -78,6 +88,20 @@ log = logging.getLogger(__name__)
 #: Boundary loops of at most this many edges are closed on the working copy (holes
 #: in a scan); longer ones (the border of a partial scan) are kept.
 MAX_HOLE_EDGES = 100
+
+#: A separate part is bridged only when its area is at least this share of the shape's
+#: (smaller pieces are fragments: the largest-component step drops them).
+BRIDGE_MIN_SHARE = 0.005
+#: Largest mean distance between a part's loop and the main part's loop it is bridged
+#: to, in loop radii (a loop's radius: the mean distance of its vertices from their
+#: centroid, which a jagged border does not inflate; the mean of the two).
+BRIDGE_MAX_GAP = 2.0
+#: Largest ratio of the two loops' radii.
+BRIDGE_MAX_RADIUS_RATIO = 1.6
+#: At most this many parts (the largest) are considered for bridging, with at most
+#: this many boundary loops (the largest) of the main part and of the parts, and at most
+#: this many pairs of loops (the closest by their centres) aligned per part joined.
+BRIDGE_MAX_PARTS, BRIDGE_MAX_LOOPS, BRIDGE_MAX_PAIRS = 32, 256, 64
 
 # pymeshlab (native MeshLab) runs in a child process of its own: it is not thread-safe and
 # was seen to corrupt the heap of the process that calls it (an abort later, in unrelated
@@ -375,6 +399,139 @@ def boundary_loops(faces: NDArray[np.int64]) -> list[NDArray[np.int64]]:
     return loops
 
 
+def _zipper(
+    a: NDArray[np.int64], b: NDArray[np.int64], vertices: NDArray[np.float64]
+) -> NDArray[np.int64]:
+    """A strip of ``len(a) + len(b)`` faces between two closed loops, both walked
+    forward from their first vertex; each step takes the shorter new diagonal."""
+    na, nb = a.size, b.size
+    tri = []
+    i = j = 0
+    while i < na or j < nb:
+        ai, ai1 = a[i % na], a[(i + 1) % na]
+        bj, bj1 = b[j % nb], b[(j + 1) % nb]
+        step_a = j == nb or (
+            i < na
+            and np.sum((vertices[ai1] - vertices[bj]) ** 2)
+            <= np.sum((vertices[ai] - vertices[bj1]) ** 2)
+        )
+        if step_a:
+            tri.append((ai, ai1, bj))
+            i += 1
+        else:
+            tri.append((ai, bj1, bj))
+            j += 1
+    return np.asarray(tri, dtype=np.int64)
+
+
+def _aligned(
+    a: NDArray[np.int64], b: NDArray[np.int64], vertices: NDArray[np.float64]
+) -> tuple[NDArray[np.int64], float]:
+    """Loop ``b`` started at its vertex nearest ``a[0]`` and walked in the direction
+    that follows ``a``, and the mean distance between the loops so paired."""
+    pa, pb = vertices[a], vertices[b]
+    s = int(np.argmin(np.sum((pb - pa[0]) ** 2, axis=1)))
+    k = np.rint(np.arange(a.size) * (b.size / a.size)).astype(np.int64)
+    best: tuple[NDArray[np.int64], float] | None = None
+    for d in (1, -1):
+        seq = b[(s + d * np.arange(b.size)) % b.size]
+        gap = float(np.mean(np.linalg.norm(pa - vertices[seq[k % b.size]], axis=1)))
+        if best is None or gap < best[1]:
+            best = (seq, gap)
+    assert best is not None
+    return best
+
+
+def bridge_parts(
+    vertices: NDArray[np.float64], faces: NDArray[np.int64]
+) -> tuple[NDArray[np.int64], int]:
+    """Join separate parts to the main part across the gaps between their boundaries.
+
+    The main part is the component of largest area. A part of at least
+    :data:`BRIDGE_MIN_SHARE` of the total area is joined to the growing main part
+    (closest pair of loops first) when one of its boundary loops and a free loop of
+    the main part have radii within :data:`BRIDGE_MAX_RADIUS_RATIO` and a
+    mean distance, paired point by point, of at most :data:`BRIDGE_MAX_GAP` times
+    their mean radius; the two loops are then closed off by a strip of faces. Each
+    loop is used once. The strips are wound like the main part (a part wound the other
+    way is re-wound by :func:`consistent_winding` afterwards).
+
+    Parameters
+    ----------
+    vertices : (N, 3) float
+    faces : (F, 3) int
+
+    Returns
+    -------
+    faces : (F + added, 3) int64
+        The input faces, then the strips.
+    bridged : int
+        Parts joined.
+    """
+    label = component_labels(vertices.shape[0], faces)
+    face_label = label[faces[:, 0]]
+    area = np.bincount(face_label, weights=face_areas(vertices, faces), minlength=label.max() + 1)
+    main = int(np.argmax(area))
+    parts = np.flatnonzero(area >= BRIDGE_MIN_SHARE * area.sum())
+    parts = parts[parts != main]
+    if parts.size == 0:
+        return faces, 0
+    parts = parts[np.argsort(-area[parts])][:BRIDGE_MAX_PARTS]
+    sel = np.isin(face_label, np.r_[main, parts])
+    loops = boundary_loops(consistent_winding(faces[sel], vertices))
+    if not loops:
+        return faces, 0
+    owner = np.array([label[lp[0]] for lp in loops])
+    centre = np.stack([vertices[lp].mean(axis=0) for lp in loops])
+    size = np.array(
+        [
+            np.linalg.norm(vertices[lp] - c, axis=1).mean()
+            for lp, c in zip(loops, centre, strict=True)
+        ]
+    )
+    # the largest loops of each side (a gap's loops are large; bounded work)
+    order = np.argsort(-size, kind="stable")
+    on_main = owner[order] == main
+    pick = np.r_[order[on_main][:BRIDGE_MAX_LOOPS], order[~on_main][:BRIDGE_MAX_LOOPS]]
+    loops = [loops[i] for i in pick]
+    owner, centre, size = owner[pick], centre[pick], size[pick]
+    joined, used = {main}, np.zeros(len(loops), dtype=bool)
+    strips: list[NDArray[np.int64]] = []
+    while True:
+        best: tuple[float, int, int, NDArray[np.int64]] | None = None
+        inside = np.isin(owner, list(joined))
+        ii, jj = np.flatnonzero(inside & ~used), np.flatnonzero(~inside & ~used)
+        ratio = size[ii][:, None] / np.maximum(size[jj][None, :], 1e-300)
+        radius = 0.5 * (size[ii][:, None] + size[jj][None, :])
+        apart = np.linalg.norm(centre[ii][:, None] - centre[jj][None, :], axis=2)
+        near = (
+            (ratio >= 1 / BRIDGE_MAX_RADIUS_RATIO)
+            & (ratio <= BRIDGE_MAX_RADIUS_RATIO)
+            & (apart <= (BRIDGE_MAX_GAP + 1) * radius)
+        )
+        rows, cols = np.nonzero(near)
+        closest = np.argsort(apart[rows, cols] / radius[rows, cols], kind="stable")
+        for r, c in zip(
+            rows[closest][:BRIDGE_MAX_PAIRS], cols[closest][:BRIDGE_MAX_PAIRS], strict=True
+        ):
+            i, j = int(ii[r]), int(jj[c])
+            seq, gap = _aligned(loops[i], loops[j], vertices)
+            if gap <= BRIDGE_MAX_GAP * radius[r, c] and (
+                best is None or gap / radius[r, c] < best[0]
+            ):
+                best = (float(gap / radius[r, c]), i, j, seq)
+        if best is None:
+            break
+        _, i, j, seq = best
+        # the main part's faces walk its loop forward: the strip walks it backward
+        strips.append(_zipper(loops[i], seq, vertices)[:, ::-1])
+        used[i] = used[j] = True
+        joined.add(int(owner[j]))
+    if not strips:
+        return faces, 0
+    return np.vstack([faces, *strips]).astype(np.int64), len(strips)
+
+
 def fill_holes(
     vertices: NDArray[np.float64], faces: NDArray[np.int64], max_edges: int = MAX_HOLE_EDGES
 ) -> tuple[NDArray[np.float64], NDArray[np.int64], int]:
@@ -450,6 +607,9 @@ def working_copy(shape: Shape) -> WorkingCopy:
                     f"merged, got none ({shape.n_vertices} vertices at {first.size} positions)"
                 )
             check_face_structure(v.shape[0], faces)
+    faces, bridged = bridge_parts(v, faces)
+    if bridged:
+        steps.append("bridged")
     keep, n_comp = largest_component(v, faces)
     if shape.is_point_cloud and keep.size < MIN_SURFACE_SHARE * v.shape[0]:
         log.info(

@@ -23,8 +23,8 @@ class DescriptorsOut(BaseModel):
     working_copy: list[str] = Field(
         default_factory=list,
         description="what the working copy the spectrum was computed on did to the shape "
-        "(welded, triangulated, largest_component, winding_repaired, holes_filled); empty: "
-        "the shape as sent. The descriptors are always one row per vertex sent",
+        "(welded, triangulated, bridged, largest_component, winding_repaired, holes_filled); "
+        "empty: the shape as sent. The descriptors are always one row per vertex sent",
     )
     dim: int
     descriptors: list[list[float]] = Field(description="[N, Q] float32 values")

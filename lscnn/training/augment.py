@@ -5,7 +5,8 @@ Each variant is built by the robustness benchmark's builders
 the variant's template map is ``t2v' = vertex_map[t2v]`` (-1 where the
 template point's vertex was removed). A variant is a decimation to a random
 2000–4500 vertices (other connectivity and resolution), then, each with its
-own probability, Gaussian noise of σ = 0.1–0.5% of √area, 5 holes, and a cut
+own probability, Gaussian noise of σ = 0.1% of √area up to a maximum (0.5% by
+default), 5 holes, and a cut
 by a random plane keeping 80–95% of the vertices; last, the service's working
 copy (:func:`lscnn.working.working_copy`: windings made consistent, small
 holes closed), which is what descriptors are computed on. Everything depends only on
@@ -28,11 +29,17 @@ from lscnn.working import working_copy
 
 __all__ = ["variant", "variant_items"]
 
-P_NOISE, P_HOLES, P_CUT = 0.5, 0.3, 0.3
+P_HOLES, P_CUT = 0.3, 0.3
 
 
-def variant(item: Item, copy: int, seed: int) -> tuple[Shape, np.ndarray]:
-    """One variant of ``item``: the shape and its vertex map ``(N,) int`` (-1 = removed)."""
+def variant(
+    item: Item, copy: int, seed: int, *, p_noise: float = 0.5, noise_max: float = 0.5
+) -> tuple[Shape, np.ndarray]:
+    """One variant of ``item``: the shape and its vertex map ``(N,) int`` (-1 = removed).
+
+    ``p_noise`` is the probability of vertex noise, ``noise_max`` its largest σ in
+    percent of √area (σ is drawn uniformly from 0.1 to it).
+    """
     from benchmarks.robustness import add_noise, cut_plane, decimate, punch_holes
 
     tag = zlib.crc32(f"{item.ref.collection}/{item.ref.name}".encode())
@@ -43,8 +50,10 @@ def variant(item: Item, copy: int, seed: int) -> tuple[Shape, np.ndarray]:
     built = decimate(v, f, rng, n_vertices=int(rng.integers(2000, 4500)))
     vmap = built.vertex_map
     steps = []
-    if rng.random() < P_NOISE:
-        steps.append(lambda b: add_noise(b.vertices, b.faces, rng, float(rng.uniform(0.1, 0.5))))
+    if rng.random() < p_noise:  # σ drawn when the step runs, after the other draws
+        steps.append(
+            lambda b: add_noise(b.vertices, b.faces, rng, float(rng.uniform(0.1, noise_max)))
+        )
     if rng.random() < P_HOLES:
         steps.append(lambda b: punch_holes(b.vertices, b.faces, rng, holes=5))
     if rng.random() < P_CUT:
@@ -68,14 +77,18 @@ def variant_items(
     cache_dir: Path = CACHE_DIR,
     workers: int = 1,
     progress: bool = True,
+    p_noise: float = 0.5,
+    noise_max: float = 0.5,
 ) -> list[Item]:
-    """``copies`` variants of each item (:func:`variant`), spectra cached.
+    """``copies`` variants of each item (:func:`variant`, with ``p_noise`` and
+    ``noise_max``), spectra cached.
 
     A variant is named ``<name>~v<copy>``; its ``t2v`` is -1 at template
     points whose vertex was removed (:func:`lscnn.training.data.correspondence`
     callers must drop those).
     """
     return derived_items(
-        items, copies, lambda it, c: variant(it, c, seed), "v", settings,
+        items, copies, lambda it, c: variant(it, c, seed, p_noise=p_noise, noise_max=noise_max),
+        "v", settings,
         cache_dir=cache_dir, workers=workers, progress=progress, desc="variants",
     )  # fmt: skip

@@ -141,6 +141,10 @@ class TrainConfig:
         Robustness variants of every training shape
         (``lscnn.training.augment``: decimation to 2K–4.5K vertices, noise, holes,
         plane cuts, each with the source's ground truth); 0 = none.
+    augment_noise : float
+        Probability that a variant gets Gaussian vertex noise.
+    augment_noise_max : float
+        Largest noise σ of a variant, in percent of √area (drawn from 0.1 to it).
     optimizer : {"adadelta", "adam"}
     """
 
@@ -179,6 +183,8 @@ class TrainConfig:
     coupling_tau: float = 0.07
     coupling_rows: int = 1000
     augment_copies: int = 0
+    augment_noise: float = 0.5
+    augment_noise_max: float = 0.5
     optimizer: str = "adadelta"
     name: str = "fast"
 
@@ -199,6 +205,11 @@ class TrainConfig:
             raise ValueError(f"expected optimizer adadelta or adam, got {self.optimizer!r}")
         if self.loss != "siamese" and not 2 <= self.fmap_k <= self.spectral.k:
             raise ValueError(f"expected 2 <= fmap_k <= K = {self.spectral.k}, got {self.fmap_k}")
+        if not 0.0 <= self.augment_noise <= 1.0 or self.augment_noise_max < 0.1:
+            raise ValueError(
+                "expected 0 <= augment_noise <= 1 and augment_noise_max >= 0.1, got "
+                f"augment_noise={self.augment_noise}, augment_noise_max={self.augment_noise_max}"
+            )
         orientation_channels(self.orientation_scales)  # raises on 1 or < 0
         if self.orientation_scales and not 1 <= self.orientation_smooth <= self.spectral.k:
             raise ValueError(

@@ -18,12 +18,14 @@ from lscnn.matching import (
     principal_channels,
 )
 from lscnn.orientation import orientation_sign, winding_consistent
-from lscnn.shape import Shape
+from lscnn.shape import Shape, face_areas
 from lscnn.spectrum import SpectralSettings, SpectralShape
 from lscnn.working import (
+    BRIDGE_MIN_SHARE,
     MAX_HOLE_EDGES,
     MIN_SURFACE_SHARE,
     boundary_loops,
+    bridge_parts,
     consistent_winding,
     fill_holes,
     largest_component,
@@ -368,3 +370,64 @@ def test_fill_holes_winds_the_fan_like_its_neighbours():
     assert holes == 1 and v.shape[0] == s.n_vertices + 1
     assert winding_consistent(f)
     assert orientation_sign(v, f) > 0
+
+
+def _ellipsoid_cut(lo: float = 1.9, hi: float = 2.1) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """An ellipsoid (semi-axes 1, 1, 3), and its faces without the band lo < z < hi:
+    a main part and a cap, separated by a gap a third of the loops' radius wide."""
+    m = trimesh.creation.icosphere(subdivisions=4)
+    v = np.asarray(m.vertices) * [1.0, 1.0, 3.0]
+    f = np.asarray(m.faces, dtype=np.int64)
+    z = v[f].mean(axis=1)[:, 2]
+    return v, f, f[~((z > lo) & (z < hi))]
+
+
+def _low_spectrum(shape: Shape, k: int = 6) -> np.ndarray:
+    """The first ``k`` Laplace–Beltrami eigenvalues of a shape scaled to unit area."""
+    spec = SpectralShape(shape, SpectralSettings(k=k)).spectrum
+    return np.asarray(spec.evals, dtype=np.float64)
+
+
+def test_a_cut_off_part_is_bridged_back_and_the_spectrum_returns():
+    v, f, cut = _ellipsoid_cut()
+    whole = _low_spectrum(Shape(v, f))
+    faces, bridged = bridge_parts(v, cut)
+    assert bridged == 1
+    # a strip of faces between the two loops, no vertex added: the surface is closed again
+    np.testing.assert_array_equal(faces[: len(cut)], cut)
+    assert len(boundary_loops(faces)) == 0
+    assert winding_consistent(faces) and orientation_sign(v, faces) > 0
+    wc = working_copy(Shape(v, cut))
+    # vertices inside the band lost their faces: they read from the nearest kept one
+    assert wc.steps == ("bridged", "largest_component")
+    assert wc.shape.n_vertices == np.unique(cut).size
+    # the bridged copy's spectrum is the whole shape's, nearly; the main part alone is not
+    bridged_evals = _low_spectrum(wc.shape)
+    kept, _ = largest_component(v, cut)
+    main_faces = cut[np.isin(cut, kept).all(axis=1)]
+    main_evals = _low_spectrum(working_copy(Shape(v, main_faces)).shape)
+    rel_bridged = np.abs(bridged_evals[1:] - whole[1:]) / whole[1:]
+    rel_main = np.abs(main_evals[1:] - whole[1:]) / whole[1:]
+    assert rel_bridged.max() < 0.03, rel_bridged
+    assert rel_main.max() > 3 * rel_bridged.max(), (rel_main, rel_bridged)
+
+
+def test_parts_too_far_too_small_or_of_another_size_are_not_bridged():
+    v, _, cut = _ellipsoid_cut()
+    cap = np.unique(cut[v[cut].mean(axis=1)[:, 2] > 2.0])
+    # moved away along the axis: the gap is ten loop radii
+    far = v.copy()
+    far[cap] += [0.0, 0.0, 8.0]
+    assert bridge_parts(far, cut)[1] == 0
+    assert working_copy(Shape(far, cut)).steps[0] == "largest_component"
+    # scaled about its own loop's centre: the radii differ by a factor of 2.5
+    wide = v.copy()
+    centre = v[cap].mean(axis=0)
+    wide[cap] = centre + 2.5 * (v[cap] - centre)
+    assert bridge_parts(wide, cut)[1] == 0
+    # a cap of less than BRIDGE_MIN_SHARE of the area is a fragment
+    v2, _, tiny = _ellipsoid_cut(2.93, 2.96)
+    area = face_areas(v2, tiny)
+    share = area[v2[tiny].mean(axis=1)[:, 2] > 2.96].sum() / area.sum()
+    assert 0 < share < BRIDGE_MIN_SHARE
+    assert bridge_parts(v2, tiny)[1] == 0

@@ -122,6 +122,10 @@ def test_configs_refuse_unknown_losses():
         named_config("fmap_tiny", loss="triplet")
     with pytest.raises(ValueError, match="fmap_k"):
         named_config("fmap_tiny", fmap_k=1000)
+    with pytest.raises(ValueError, match="augment_noise"):
+        named_config("fmap_tiny", augment_noise=1.5)
+    with pytest.raises(ValueError, match="augment_noise_max"):
+        named_config("fmap_tiny", augment_noise_max=0.05)
 
 
 def test_gt_fmap_stays_bounded_when_shape_1_is_partial():
