@@ -357,9 +357,11 @@ def consistent_winding(
 def boundary_loops(faces: NDArray[np.int64]) -> list[NDArray[np.int64]]:
     """The closed boundary loops of a consistently wound mesh, each in the winding direction.
 
-    A boundary half-edge ``a -> b`` belongs to exactly one face; the loops
-    follow them from vertex to vertex. Vertices where two loops touch (more
-    than one outgoing boundary half-edge) end their loops, which are dropped.
+    A boundary half-edge ``a -> b`` belongs to exactly one face. The half-edges
+    are followed from vertex to vertex; where two loops touch at a vertex (two
+    holes sharing a corner) the closed walk through it is split there into
+    simple loops, so each loop visits every vertex once. Walks that do not close
+    (boundaries through non-manifold edges) are dropped.
 
     Parameters
     ----------
@@ -377,25 +379,47 @@ def boundary_loops(faces: NDArray[np.int64]) -> list[NDArray[np.int64]]:
     _, inverse, counts = np.unique(key, return_inverse=True, return_counts=True)
     single = counts[inverse] == 1
     ba, bb = a[single], b[single]
-    out_count = np.bincount(ba, minlength=n)
-    nxt = np.full(n, -1, dtype=np.int64)
-    simple = out_count[ba] == 1
-    nxt[ba[simple]] = bb[simple]
+    by_tail = np.argsort(ba, kind="stable")
+    first_out = np.searchsorted(ba[by_tail], np.arange(n + 1))
+    nxt_free = first_out[:-1].tolist()  # per vertex: its next outgoing half-edge not yet walked
+    end_out = first_out[1:].tolist()
+    tails, heads, out_ids = ba.tolist(), bb.tolist(), by_tail.tolist()
+    used = [False] * len(tails)
     loops: list[NDArray[np.int64]] = []
-    seen = np.zeros(n, dtype=bool)
-    nxt_list = nxt.tolist()
-    for start in ba[simple].tolist():
-        if seen[start]:
+    for h0 in range(len(tails)):
+        if used[h0]:
             continue
-        loop = [start]
-        seen[start] = True
-        v = nxt_list[start]
-        while v != -1 and v != start and not seen[v] and len(loop) <= n:
-            loop.append(v)
-            seen[v] = True
-            v = nxt_list[v]
-        if v == start and len(loop) >= 3:
-            loops.append(np.asarray(loop, dtype=np.int64))
+        walk: list[int] = []
+        h: int | None = h0
+        v = -1
+        while h is not None and not used[h]:
+            used[h] = True
+            walk.append(tails[h])
+            v = heads[h]
+            h = None
+            while nxt_free[v] < end_out[v]:
+                cand = out_ids[nxt_free[v]]
+                nxt_free[v] += 1
+                if not used[cand]:
+                    h = cand
+                    break
+        if v != tails[h0]:  # the walk ended away from its start: an open chain
+            continue
+        # split the closed walk into simple loops at the vertices it visits twice
+        stack: list[int] = []
+        at: dict[int, int] = {}
+        for u in [*walk, walk[0]]:
+            i = at.get(u)
+            if i is None:
+                at[u] = len(stack)
+                stack.append(u)
+                continue
+            cycle = stack[i:]
+            for w in cycle[1:]:
+                del at[w]
+            del stack[i + 1 :]
+            if len(cycle) >= 3:
+                loops.append(np.asarray(cycle, dtype=np.int64))
     return loops
 
 

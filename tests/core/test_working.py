@@ -363,6 +363,23 @@ def test_small_holes_are_filled_and_long_borders_kept():
     assert "holes_filled" not in working_copy(half).steps
 
 
+def test_holes_that_share_a_corner_are_two_loops_and_both_filled():
+    s = bumpy(3)
+    # two faces around vertex 0 that share only that vertex: two triangular holes touching
+    ring = np.flatnonzero(np.any(s.faces == 0, axis=1))
+    one = ring[0]
+    other = next(r for r in ring[1:] if np.intersect1d(s.faces[r], s.faces[one]).size == 1)
+    faces = np.delete(s.faces, [one, other], axis=0)
+    loops = boundary_loops(faces)
+    assert sorted(len(lp) for lp in loops) == [3, 3]
+    for lp in loops:
+        assert len(set(lp.tolist())) == 3 and 0 in lp
+    v, f, holes = fill_holes(s.vertices, faces)
+    assert holes == 2
+    assert boundary_loops(f) == [] and winding_consistent(f)
+    assert orientation_sign(v, f) > 0
+
+
 def test_fill_holes_winds_the_fan_like_its_neighbours():
     s = bumpy(2)
     ring = np.any(s.faces == 5, axis=1)
