@@ -498,7 +498,7 @@ def bridge_parts(
     main = int(np.argmax(area))
     parts = np.flatnonzero(area >= BRIDGE_MIN_SHARE * area.sum())
     parts = parts[parts != main]
-    if parts.size == 0:
+    if parts.size == 0 or not area.sum() > 0:
         return faces, 0
     parts = parts[np.argsort(-area[parts])][:BRIDGE_MAX_PARTS]
     sel = np.isin(face_label, np.r_[main, parts])
