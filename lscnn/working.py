@@ -500,7 +500,7 @@ def bridge_parts(
     parts = parts[parts != main]
     if parts.size == 0 or not area.sum() > 0:
         return faces, 0
-    parts = parts[np.argsort(-area[parts])][:BRIDGE_MAX_PARTS]
+    parts = parts[np.argsort(-area[parts], kind="stable")][:BRIDGE_MAX_PARTS]
     sel = np.isin(face_label, np.r_[main, parts])
     loops = boundary_loops(consistent_winding(faces[sel], vertices))
     if not loops:

@@ -18,9 +18,10 @@ from lscnn.matching import (
     principal_channels,
 )
 from lscnn.orientation import orientation_sign, winding_consistent
-from lscnn.shape import Shape, face_areas
+from lscnn.shape import Shape, component_labels, face_areas
 from lscnn.spectrum import SpectralSettings, SpectralShape
 from lscnn.working import (
+    BRIDGE_MAX_PARTS,
     BRIDGE_MIN_SHARE,
     MAX_HOLE_EDGES,
     MIN_SURFACE_SHARE,
@@ -448,3 +449,34 @@ def test_parts_too_far_too_small_or_of_another_size_are_not_bridged():
     share = area[v2[tiny].mean(axis=1)[:, 2] > 2.96].sum() / area.sum()
     assert 0 < share < BRIDGE_MIN_SHARE
     assert bridge_parts(v2, tiny)[1] == 0
+
+
+def _tube_chain(n_tubes: int, rings: int = 6, around: int = 16) -> tuple[np.ndarray, np.ndarray]:
+    """``n_tubes`` open tubes of length 1 along z, each 0.3 apart from the next; the k-th
+    of radius 1 - 0.005 k (so the areas decrease along the chain)."""
+    t = np.linspace(0, 2 * np.pi, around, endpoint=False)
+    verts, faces = [], []
+    for k in range(n_tubes):
+        z0 = 1.3 * k
+        base = k * rings * around
+        for r in range(rings):
+            z = z0 + r / (rings - 1)
+            radius = 1.0 - 0.005 * k
+            verts.extend(np.stack([radius * np.cos(t), radius * np.sin(t), np.full(around, z)], 1))
+        for r in range(rings - 1):
+            for a in range(around):
+                p, q = base + r * around + a, base + r * around + (a + 1) % around
+                faces += [(p, q, q + around), (p, q + around, p + around)]
+    return np.asarray(verts, dtype=np.float64), np.asarray(faces, dtype=np.int64)
+
+
+def test_a_chain_of_parts_is_bridged_part_by_part_up_to_the_cap():
+    v, f = _tube_chain(6)
+    faces, bridged = bridge_parts(v, f)
+    assert bridged == 5
+    assert np.unique(component_labels(len(v), faces)).size == 1
+    # the ends stay open: the first and the last tube's outer loops
+    assert len(boundary_loops(consistent_winding(faces, v))) == 2
+    # more parts than the cap: the largest, the first along the chain, are joined, no more
+    v, f = _tube_chain(BRIDGE_MAX_PARTS + 9)
+    assert bridge_parts(v, f)[1] == BRIDGE_MAX_PARTS
