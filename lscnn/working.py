@@ -257,6 +257,17 @@ def triangulate_point_cloud(points: NDArray[np.float64]) -> NDArray[np.int64]:
     return np.load(io.BytesIO(done.stdout), allow_pickle=False)
 
 
+def _component_areas(
+    vertices: NDArray[np.float64], faces: NDArray[np.int64]
+) -> tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.float64]]:
+    """Component label of every vertex ``(N,)`` and of every face ``(F,)``, and the area
+    of every component ``(C,)`` (0 for unreferenced vertices)."""
+    label = component_labels(vertices.shape[0], faces)
+    face_label = label[faces[:, 0]]
+    area = np.bincount(face_label, weights=face_areas(vertices, faces), minlength=label.max() + 1)
+    return label, face_label, area.astype(np.float64)
+
+
 def largest_component(
     vertices: NDArray[np.float64], faces: NDArray[np.int64]
 ) -> tuple[NDArray[np.int64], int]:
@@ -274,10 +285,8 @@ def largest_component(
     n_components : int
         Components that have faces (unreferenced vertices are not counted).
     """
-    label = component_labels(vertices.shape[0], faces)
-    face_label = label[faces[:, 0]]
+    label, face_label, area = _component_areas(vertices, faces)
     used = np.unique(face_label)
-    area = np.bincount(face_label, weights=face_areas(vertices, faces), minlength=label.max() + 1)
     best = int(used[np.argmax(area[used])])
     return np.flatnonzero(label == best).astype(np.int64), int(used.size)
 
@@ -492,9 +501,7 @@ def bridge_parts(
     bridged : int
         Parts joined.
     """
-    label = component_labels(vertices.shape[0], faces)
-    face_label = label[faces[:, 0]]
-    area = np.bincount(face_label, weights=face_areas(vertices, faces), minlength=label.max() + 1)
+    label, face_label, area = _component_areas(vertices, faces)
     main = int(np.argmax(area))
     parts = np.flatnonzero(area >= BRIDGE_MIN_SHARE * area.sum())
     parts = parts[parts != main]

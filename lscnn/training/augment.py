@@ -5,13 +5,12 @@ Each variant is built by the robustness benchmark's builders
 the variant's template map is ``t2v' = vertex_map[t2v]`` (-1 where the
 template point's vertex was removed). A variant is a decimation to a random
 2000–4500 vertices (other connectivity and resolution), then, each with its
-own probability, Gaussian noise of σ = 0.1% of √area up to a maximum (0.5% by
-default), 5 holes, and a cut
-by a random plane keeping 80–95% of the vertices; last, the service's working
-copy (:func:`lscnn.working.working_copy`: windings made consistent, small
-holes closed), which is what descriptors are computed on. Everything depends only on
-the source's name, the copy index and the seed, so a rerun hits the
-spectrum cache.
+own probability, Gaussian noise of σ drawn from 0.1% of √area up to a maximum
+(0.5% by default), 5 holes, and a cut by a random plane keeping 80–95% of the
+vertices; last, the service's working copy (:func:`lscnn.working.working_copy`:
+windings made consistent, small holes closed), which is what descriptors are
+computed on. Everything depends only on the source's name, the copy index and
+the seed, so a rerun hits the spectrum cache.
 """
 
 from __future__ import annotations
