@@ -39,7 +39,10 @@ Steps, each applied only where the input needs it and listed in
 ``holes_filled``
     Boundary loops of at most :data:`MAX_HOLE_EDGES` edges (holes in a scan)
     are closed by a fan of faces around a new vertex at the loop's centroid;
-    longer loops (the border of a partial scan) are kept.
+    longer loops (the border of a partial scan) are kept. A triangulated point
+    cloud's loops are all kept: the gaps ball pivoting leaves are mostly where
+    two parts of the surface come close (an arm along the body, the legs), and a
+    fan across such a gap glues the parts together.
 
 Conventions: ``to_work : (N,)`` gives for each of the user's N vertices the
 working vertex its values come from; ``to_user : (Nw,)`` gives for each
@@ -659,7 +662,7 @@ def working_copy(shape: Shape) -> WorkingCopy:
     fixed = consistent_winding(fk, vk)
     if not np.array_equal(fixed, fk):
         steps.append("winding_repaired")
-    vf, fixed, holes = fill_holes(vk, fixed)
+    vf, fixed, holes = (vk, fixed, 0) if shape.is_point_cloud else fill_holes(vk, fixed)
     if holes:
         steps.append("holes_filled")
     if not steps:

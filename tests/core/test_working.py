@@ -187,15 +187,29 @@ def test_point_cloud_is_triangulated_on_its_own_points():
     pytest.importorskip("pymeshlab")
     s = bumpy(3)
     wc = working_copy(Shape(s.vertices))
-    assert wc.steps[0] == "triangulated"
-    # the cloud's own points first, then the centres of any holes the triangulation left
-    exact = np.all(wc.shape.vertices == s.vertices[wc.to_user], axis=1)
-    n_points = int(exact.sum())
-    assert exact[:n_points].all() and n_points >= 0.95 * s.n_vertices
+    assert wc.steps[0] == "triangulated" and "holes_filled" not in wc.steps
+    # every working vertex is one of the cloud's points: the gaps ball pivoting left stay open
+    np.testing.assert_array_equal(wc.shape.vertices, s.vertices[wc.to_user])
     assert winding_consistent(wc.shape.faces)
     assert orientation_sign(wc.shape.vertices, wc.shape.faces) > 0
     # a closed sphere-like cloud is covered almost entirely by the main component
     assert wc.shape.n_vertices >= 0.95 * s.n_vertices
+
+
+def test_a_triangulated_cloud_keeps_its_boundary_loops_open():
+    """An open tube's two rims are loops a mesh's hole filling would close (each has far
+    fewer than MAX_HOLE_EDGES edges); a cloud's loops are kept as the triangulation left them."""
+    pytest.importorskip("pymeshlab")
+    theta, z = np.meshgrid(np.linspace(0, 2 * np.pi, 40, endpoint=False), np.linspace(0, 3, 30))
+    points = np.stack([np.cos(theta).ravel(), np.sin(theta).ravel(), z.ravel()], axis=1)
+    wc = working_copy(Shape(points))
+    assert wc.steps[0] == "triangulated" and "holes_filled" not in wc.steps
+    assert wc.shape.n_vertices <= points.shape[0]
+    rims = [lp for lp in boundary_loops(wc.shape.faces) if len(lp) >= 30]
+    assert len(rims) == 2 and all(len(lp) < MAX_HOLE_EDGES for lp in rims)
+    # the same tube as a mesh has its rims closed
+    mesh_wc = working_copy(Shape(wc.shape.vertices, wc.shape.faces))
+    assert "holes_filled" in mesh_wc.steps
 
 
 def test_a_cloud_with_repeated_points_is_triangulated_once_per_position():
