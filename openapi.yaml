@@ -664,9 +664,9 @@ components:
           type: string
           title: Init
           description: 'nn: descriptors; fmap: the initialisation whose refined map
-            won (model+wks, model+wks@20, wks or model: descriptors and WKS bands
-            fitted on 30 or 20 eigenpairs, the WKS bands alone, or the descriptors
-            alone)'
+            won (model+wks, model+wks@20, wks, model, wks@20 or model@20: descriptors
+            and WKS bands fitted on 30 or 20 eigenpairs, the WKS bands alone, or the
+            descriptors alone; @20: on 20 eigenpairs)'
         source_id:
           type: string
           title: Source Id

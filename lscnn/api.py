@@ -305,7 +305,7 @@ class Correspondence:
     init : str
         ``"descriptors"`` for ``nn``; the winning fmap initialisation (one of
         :data:`lscnn.matching.CANDIDATES`: ``"model+wks"``, ``"model+wks@20"``, ``"wks"``,
-        ``"model"``) for ``fmap``.
+        ``"model"``, ``"wks@20"``, ``"model@20"``) for ``fmap``.
     seconds : dict
         Seconds per stage: ``working_copy``, ``proxy``, ``spectrum``, ``descriptor``,
         ``match`` (only the stages that ran; cache hits take ~0).

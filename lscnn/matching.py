@@ -8,12 +8,13 @@ plus 20 WKS bands, with the orientation term on triangle meshes and ZoomOut).
 
 For ``fmap`` the initialisations of :data:`CANDIDATES` are fitted in order —
 the model's descriptors with the WKS bands on 30 and on 20 eigenpairs, then the
-WKS bands alone and the descriptors alone — and the first whose refined map has a
+WKS bands alone and the descriptors alone, then those two on 20 eigenpairs — and
+the first whose refined map has a
 :func:`map_energy` below :data:`ACCEPT_ENERGY` is chosen, else the one of lowest energy;
 :class:`Match` names it. With ``threads=2`` (the default) they are fitted two
 side by side in threads (NumPy, BLAS and the k-d tree release the GIL), which
-halves the latency on two idle cores, and the next two only when neither of the
-first two is accepted; ``threads=1`` fits them in turn and stops at the first
+halves the latency on two idle cores, and each next two only when none fitted
+before is accepted; ``threads=1`` fits them in turn and stops at the first
 accepted one, which saves work where cores are busy. Both return the same map. The
 energy needs no ground truth: an isometric correspondence between two shapes
 of equal area has an orthogonal functional map that commutes with the
@@ -95,8 +96,13 @@ FIT_CHANNELS = 16
 #: first three give 0.0244 (FAUST_r) and 0.0405 (SCAPE_r) against 0.0278 and 0.0584
 #: without the second (``benchmarks/results/val/correspond_*_candidates.json``, before the
 #: polish). The fourth costs no time on two idle cores and gives, with the polish, 0.0226
-#: and 0.0376 against 0.0224 and 0.0390 (``val/correspond_*_fourth.json``).
-CANDIDATES = ("model+wks", "model+wks@20", "wks", "model")
+#: and 0.0376 against 0.0224 and 0.0390 (``val/correspond_*_fourth.json``). The third
+#: wave (the bands alone and the descriptors alone on 20 eigenpairs) runs only where none
+#: of the first four is accepted, mostly on noisy, coarse, partial and triangulated-cloud
+#: input: on the robustness validation variants it lowers FAUST_r noise 0.25% from 0.0398
+#: to 0.0190 and SCAPE_r noise 0.5% from 0.0768 to 0.0543
+#: (``python -m benchmarks.candidates``, ``val/candidates_third_wave_*.json``).
+CANDIDATES = ("model+wks", "model+wks@20", "wks", "model", "wks@20", "model@20")
 
 #: Basis size at which :func:`map_energy` compares candidate maps.
 ENERGY_K = 50

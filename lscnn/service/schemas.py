@@ -45,8 +45,9 @@ class CorrespondOut(BaseModel):
     method: str
     init: str = Field(
         description="nn: descriptors; fmap: the initialisation whose refined map won "
-        "(model+wks, model+wks@20, wks or model: descriptors and WKS bands fitted on 30 or "
-        "20 eigenpairs, the WKS bands alone, or the descriptors alone)"
+        "(model+wks, model+wks@20, wks, model, wks@20 or model@20: descriptors and WKS bands "
+        "fitted on 30 or 20 eigenpairs, the WKS bands alone, or the descriptors alone; @20: "
+        "on 20 eigenpairs)"
     )
     source_id: str
     target_id: str
