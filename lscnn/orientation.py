@@ -47,6 +47,7 @@ __all__ = [
     "orientation_channels",
     "orientation_features",
     "orientation_sign",
+    "winding_conflicts",
     "winding_consistent",
 ]
 
@@ -82,9 +83,9 @@ def _mesh(vertices: ArrayLike, faces: ArrayLike | None) -> tuple[NDArray, NDArra
     return v, f.astype(np.int64)
 
 
-def winding_consistent(faces: ArrayLike) -> bool:
-    """True when every edge shared by exactly two faces is traversed in opposite directions
-    by them (neighbouring faces wind the same way).
+def winding_conflicts(faces: ArrayLike) -> NDArray[np.bool_]:
+    """Faces with an edge that they and their one neighbour across it traverse in the same
+    direction (the two wind opposite ways).
 
     Edges of three or more faces (non-manifold edges, duplicated faces) have
     no neighbour to agree with and are not counted.
@@ -92,10 +93,14 @@ def winding_consistent(faces: ArrayLike) -> bool:
     Parameters
     ----------
     faces : (F, 3) int
+
+    Returns
+    -------
+    conflict : (F,) bool
     """
     f = np.asarray(faces, dtype=np.int64)
     if f.size == 0:
-        return True
+        return np.zeros(f.shape[0], dtype=bool)
     a = np.concatenate([f[:, 0], f[:, 1], f[:, 2]])
     b = np.concatenate([f[:, 1], f[:, 2], f[:, 0]])
     n = int(f.max()) + 1
@@ -103,8 +108,19 @@ def winding_consistent(faces: ArrayLike) -> bool:
     forward = (a < b).astype(np.int64)
     _, inverse, counts = np.unique(key, return_inverse=True, return_counts=True)
     n_forward = np.bincount(inverse, weights=forward, minlength=counts.size)
-    shared = counts == 2
-    return bool(np.all(n_forward[shared] == 1))
+    bad_edge = (counts == 2) & (n_forward != 1)
+    return np.asarray(bad_edge[inverse].reshape(3, -1).any(axis=0), dtype=bool)
+
+
+def winding_consistent(faces: ArrayLike) -> bool:
+    """True when every edge shared by exactly two faces is traversed in opposite directions
+    by them (neighbouring faces wind the same way; see :func:`winding_conflicts`).
+
+    Parameters
+    ----------
+    faces : (F, 3) int
+    """
+    return not bool(winding_conflicts(faces).any())
 
 
 def orientation_sign(vertices: ArrayLike, faces: ArrayLike) -> float:

@@ -8,7 +8,11 @@ the shape and records, for every original vertex, a few proxy vertices and
 interpolation weights; :meth:`Proxy.transfer` carries any per-vertex array
 back.
 
-* Meshes: quadric edge-collapse decimation (``fast-simplification``). Every
+* Meshes: quadric edge-collapse decimation (``fast-simplification``), its faces
+  re-wound consistently (:func:`lscnn.working.consistent_winding`); the rare faces
+  a collapse leaves winding against a neighbour even so (a fold) are dropped, so
+  that a consistently wound shape has a consistently wound proxy (the orientation
+  channels and term need one); vertices left in no face are removed. Every
   original vertex knows the proxy vertex it was collapsed into; it is
   interpolated from that vertex and those of its proxy one-ring that are
   among its nearest proxy vertices in space (inverse squared distance
@@ -32,7 +36,9 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.spatial import cKDTree
 
+from lscnn.orientation import winding_conflicts
 from lscnn.shape import Shape, face_areas
+from lscnn.working import consistent_winding
 
 __all__ = ["PROXY_VERTICES", "Proxy", "make_proxy"]
 
@@ -44,9 +50,14 @@ small enough for a spectrum in seconds; smaller proxies cost accuracy fast
 (``benchmarks/big_mesh.py``)."""
 
 _NEIGHBOURS = 8  # candidate proxy vertices per original vertex
+_MAX_FOLD_PASSES = 4  # rounds of dropping faces that wind against a neighbour
 
-#: Proxy faces with less than this share of the median face area are dropped.
-SLIVER_AREA = 1e-4
+#: Proxy faces with less than this share of the median face area are dropped. At 1e-4, the
+#: proxy of FAUST_r tr_reg_081 subdivided twice and rounded to float32 kept faces down to
+#: 1e-4 of the median and its eigenbasis came out with several zero eigenvalues (a failure
+#: of the eigensolver on such a badly conditioned mass matrix, not yet understood); at 1e-3
+#: it is the surface's (tests/core/test_proxy.py).
+SLIVER_AREA = 1e-3
 
 # fast-simplification keeps the mesh being simplified in process-global arrays: two
 # threads simplifying at once corrupt each other's result
@@ -136,9 +147,25 @@ def _mesh_proxy(shape: Shape, n_target: int) -> Proxy:
     # thousands of slivers, whose cotangent weights swamp the operator
     areas = face_areas(points, faces)
     faces = faces[areas > SLIVER_AREA * float(np.median(areas))]
+    faces = consistent_winding(faces, points)
+    for _ in range(_MAX_FOLD_PASSES):  # dropping faces can leave two at a 3-face edge
+        folds = winding_conflicts(faces)
+        if not folds.any():
+            break
+        log.info("proxy: %d faces winding against a neighbour dropped", int(folds.sum()))
+        faces = faces[~folds]
+    # vertices left in no face (their faces dropped above) would be isolated, massless
+    # rows of the operator, on which an eigensolver returns spurious zero eigenpairs
+    used = np.unique(faces)
+    if used.size < points.shape[0]:
+        remap = np.full(points.shape[0], -1, dtype=np.int64)
+        remap[used] = np.arange(used.size)
+        valid = (mapping >= 0) & (mapping < points.shape[0])
+        mapping = np.where(valid, remap[np.where(valid, mapping, 0)], -1)
+        points, faces = points[used], remap[faces]
     tree = cKDTree(points)
     lost = (mapping < 0) | (mapping >= points.shape[0])
-    if np.any(lost):  # vertices in no face of the original (isolated) map to the nearest
+    if np.any(lost):  # isolated vertices, and those collapsed into a dropped vertex
         mapping[lost] = tree.query(shape.vertices[lost])[1]
     dist, idx = tree.query(shape.vertices, k=min(_NEIGHBOURS, points.shape[0]))
     dist, idx = dist.reshape(shape.n_vertices, -1), idx.reshape(shape.n_vertices, -1)

@@ -20,6 +20,7 @@ from lscnn.orientation import (
     orientation_channels,
     orientation_features,
     orientation_sign,
+    winding_conflicts,
     winding_consistent,
 )
 from lscnn.shape import Shape
@@ -109,6 +110,12 @@ def test_bad_input_is_refused():
     assert winding_consistent(s.faces) and not winding_consistent(flipped)
     # a duplicated face makes its edges non-manifold: not a winding conflict
     assert winding_consistent(np.vstack([s.faces, s.faces[:1]]))
+    # the conflicts are the flipped face and its three neighbours, nothing else
+    conflict = winding_conflicts(flipped)
+    corner_sets = [set(face) for face in s.faces.tolist()]
+    neighbours = {k for k, c in enumerate(corner_sets) if len(c & corner_sets[0]) == 2}
+    assert set(np.flatnonzero(conflict).tolist()) == {0} | neighbours and len(neighbours) == 3
+    assert not winding_conflicts(s.faces).any()
     with pytest.raises(OrientationError, match="consistently wound"):
         orientation_features(s.vertices, flipped, *args, **kw)
     with pytest.raises(ValueError, match="scales >= 2"):

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import trimesh
-from conftest import bumpy
+from conftest import bumpy, needs_data
 
 from lscnn.proxy import make_proxy
 from lscnn.shape import Shape
@@ -146,3 +146,31 @@ def test_proxy_of_a_finely_subdivided_mesh_has_no_slivers(monkeypatch):
     raw = make_proxy(fine, 2000)
     raw_areas = face_areas(raw.shape.vertices, raw.shape.faces)
     assert raw_areas.min() < 1e-4 * np.median(raw_areas)  # the slivers the filter removes
+
+
+def test_the_proxy_of_a_consistently_wound_scan_is_consistently_wound(monkeypatch):
+    """FAUST_r tr_reg_081 subdivided twice and rounded to float32 (as a PLY upload is): its
+    quadric decimation leaves two faces winding against each other, which the orientation
+    channels refuse (422 over HTTP, found by ``benchmarks/big_pair.py``), and faces small
+    enough to break its eigenbasis (see ``lscnn.proxy.SLIVER_AREA``)."""
+    from lscnn.orientation import winding_consistent
+    from lscnn.working import working_copy
+
+    root = needs_data("FAUST_r", "off", "tr_reg_081.off")
+    m = trimesh.load(root, process=False)
+    v, f = np.asarray(m.vertices), np.asarray(m.faces)
+    for _ in range(2):
+        v, f = trimesh.remesh.subdivide(v, f)
+    wc = working_copy(Shape(v.astype(np.float32).astype(np.float64), np.asarray(f, np.int64)))
+    assert winding_consistent(wc.shape.faces)
+    p = make_proxy(wc.shape)
+    assert winding_consistent(p.shape.faces)
+    evals = SpectralShape(p.shape, SpectralSettings(k=20)).evals
+    assert evals[0] < 1e-6 and evals[1] > 1.0  # one piece, one zero eigenvalue
+    # the premise: without dropping the faces that wind against a neighbour, it is not
+    from lscnn import proxy as proxy_mod
+
+    monkeypatch.setattr(proxy_mod, "winding_conflicts", lambda faces: np.zeros(len(faces), bool))
+    raw = make_proxy(wc.shape)
+    assert not winding_consistent(raw.shape.faces)
+    assert raw.shape.faces.shape[0] - 10 <= p.shape.faces.shape[0] < raw.shape.faces.shape[0]
