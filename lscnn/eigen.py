@@ -519,8 +519,11 @@ def eigenbasis(
     tol = max(1e-8 * max(float(evals[-1]), 1.0), 1e-12 * top)
     if evals[0] < -tol:
         raise EigensolverError(f"expected eigenvalues >= 0, got {evals[0]:.3g}")
-    # eigenvalues within rounding of zero are zero (one per component)
-    evals = np.where(evals <= 1e-12 * top, 0.0, evals)
+    # eigenvalues within rounding of zero are zero (one per component); a vertex of tiny
+    # mass (a sliver's corner) makes ``top`` huge, so the bound is capped well below the
+    # spectrum itself
+    zero = min(1e-12 * top, 1e-6 * max(float(evals[-1]), 1.0))
+    evals = np.where(evals <= zero, 0.0, evals)
     try:
         evecs = _orthonormalize(evecs, ml, gram, tol=orthonormal_tol)
     except np.linalg.LinAlgError as exc:

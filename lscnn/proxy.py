@@ -52,12 +52,8 @@ small enough for a spectrum in seconds; smaller proxies cost accuracy fast
 _NEIGHBOURS = 8  # candidate proxy vertices per original vertex
 _MAX_FOLD_PASSES = 4  # rounds of dropping faces that wind against a neighbour
 
-#: Proxy faces with less than this share of the median face area are dropped. At 1e-4, the
-#: proxy of FAUST_r tr_reg_081 subdivided twice and rounded to float32 kept faces down to
-#: 1e-4 of the median and its eigenbasis came out with several zero eigenvalues (a failure
-#: of the eigensolver on such a badly conditioned mass matrix, not yet understood); at 1e-3
-#: it is the surface's (tests/core/test_proxy.py).
-SLIVER_AREA = 1e-3
+#: Proxy faces with less than this share of the median face area are dropped.
+SLIVER_AREA = 1e-4
 
 # fast-simplification keeps the mesh being simplified in process-global arrays: two
 # threads simplifying at once corrupt each other's result

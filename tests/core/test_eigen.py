@@ -199,3 +199,20 @@ def test_an_executor_that_declines_leaves_the_slices_to_the_caller(caplog):
         ev, _ = eigenbasis(w, m, 150, method="sliced", executor=pool)
     assert not caplog.records  # declining is not a failure
     np.testing.assert_allclose(ev, eigenbasis(w, m, 150, method="sliced")[0], rtol=1e-12)
+
+
+def test_a_vertex_of_tiny_mass_does_not_zero_the_spectrum():
+    """A sliver's corner has a mass 1e-12 of the others' and a full row of ``W``: the
+    bound below which eigenvalues count as zero must not grow with ``diag W / mass`` past
+    the spectrum (a decimated scan's proxy came out with six zero eigenvalues). The
+    sparse solver's path (N > DENSE_MAX_N)."""
+    s = bumpy(4)
+    w, mass, _ = laplacian(s, "cotangent")
+    assert s.n_vertices > DENSE_MAX_N
+    mass = mass / mass.sum()
+    ref, _ = eigenbasis(w, mass, 12)
+    tiny = mass.copy()
+    tiny[0] *= 1e-12
+    evals, _ = eigenbasis(w, tiny, 12)
+    assert evals[0] == 0.0 and evals[1] > 0.5 * ref[1]
+    np.testing.assert_allclose(evals[1:], ref[1:], rtol=0.05)

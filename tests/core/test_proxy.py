@@ -151,8 +151,8 @@ def test_proxy_of_a_finely_subdivided_mesh_has_no_slivers(monkeypatch):
 def test_the_proxy_of_a_consistently_wound_scan_is_consistently_wound(monkeypatch):
     """FAUST_r tr_reg_081 subdivided twice and rounded to float32 (as a PLY upload is): its
     quadric decimation leaves two faces winding against each other, which the orientation
-    channels refuse (422 over HTTP, found by ``benchmarks/big_pair.py``), and faces small
-    enough to break its eigenbasis (see ``lscnn.proxy.SLIVER_AREA``)."""
+    channels refuse (422 over HTTP, found by ``benchmarks/big_pair.py``); its corners of
+    tiny mass once zeroed its low eigenvalues (``lscnn.eigen``)."""
     from lscnn.orientation import winding_consistent
     from lscnn.working import working_copy
 
