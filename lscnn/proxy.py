@@ -150,8 +150,10 @@ def _mesh_proxy(shape: Shape, n_target: int) -> Proxy:
             break
         log.info("proxy: %d faces winding against a neighbour dropped", int(folds.sum()))
         faces = faces[~folds]
-    # vertices left in no face (their faces dropped above) would be isolated, massless
-    # rows of the operator, on which an eigensolver returns spurious zero eigenpairs
+    # vertices left in no face (their faces dropped above) get all-zero eigenvector rows
+    # (lscnn.eigen takes massless vertices out of the problem), so an original vertex
+    # collapsed into one would read nothing: they are removed, and those original
+    # vertices map to the nearest proxy vertex left
     used = np.unique(faces)
     if used.size < points.shape[0]:
         remap = np.full(points.shape[0], -1, dtype=np.int64)
