@@ -26,6 +26,10 @@ class WorkerLost(Exception):
 
 _local = threading.local()
 
+#: Seconds a timed-out request waits for its job to end (and free its slot) before its
+#: 503 is sent; a job that does not end by then keeps its slot until it does.
+RELEASE_GRACE_S = 0.5
+
 
 def current_deadline() -> float | None:
     """The :func:`time.monotonic` deadline of the pool job running in this thread
@@ -51,7 +55,8 @@ class ComputePool:
     job runs with a deadline (:func:`current_deadline`, ``timeout_s`` after it was
     submitted) that the spectrum workers (:mod:`lscnn.service.workers`) enforce by
     killing the worker process, so a job that computes a spectrum ends, and frees
-    its slot, at its deadline; a job still queued at its deadline does not start.
+    its slot, at its deadline (the 503 waits up to :data:`RELEASE_GRACE_S` for that);
+    a job still queued at its deadline does not start.
     """
 
     def __init__(self, workers: int, queue_size: int, timeout_s: float):
@@ -72,10 +77,19 @@ class ComputePool:
         deadline = time.monotonic() + self.timeout_s
         fut = self._executor.submit(_call_with_deadline, deadline, fn, *args)
         fut.add_done_callback(self._release)
-        try:
-            return await asyncio.wait_for(asyncio.wrap_future(fut), self.timeout_s)
-        except TimeoutError as exc:
-            raise ComputeTimeout(f"compute exceeded {self.timeout_s:g} s") from exc
+        job = asyncio.wrap_future(fut)
+        done, _ = await asyncio.wait({job}, timeout=self.timeout_s)
+        if done:
+            return job.result()
+        # a job that enforces its deadline (a spectrum worker is killed at it) ends a moment
+        # after this timer fires: wait that moment, so that its slot is free again when the
+        # 503 is sent; the answer is the 503 whether or not it has ended
+        done, _ = await asyncio.wait({job}, timeout=RELEASE_GRACE_S)
+        if done:
+            job.exception()  # retrieved: the job's own ComputeTimeout, or its late result
+        else:
+            fut.cancel()  # a job still queued never starts (one running cannot be stopped)
+        raise ComputeTimeout(f"compute exceeded {self.timeout_s:g} s")
 
     def shutdown(self) -> None:
         self._executor.shutdown(wait=False, cancel_futures=True)

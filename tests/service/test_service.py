@@ -426,3 +426,40 @@ def test_docs_pages_load_their_assets_from_the_app_itself(settings):
             for u in urls:
                 asset = c.get(u)
                 assert asset.status_code == 200 and len(asset.content) > 1000, u
+
+
+def test_a_job_that_ends_at_its_deadline_frees_its_slot_before_the_503():
+    """A spectrum job ends a moment after its deadline (its worker is killed, then it
+    raises): the request's 503 waits for that, so the next request finds the slot free."""
+    import asyncio
+    import time
+
+    from lscnn.service.pool import RELEASE_GRACE_S, ComputePool, ComputeTimeout, current_deadline
+
+    def until_deadline_then_some() -> None:
+        deadline = current_deadline()
+        assert deadline is not None
+        time.sleep(max(deadline - time.monotonic(), 0.0) + 0.2 * RELEASE_GRACE_S)
+        raise ComputeTimeout("killed at the deadline")
+
+    def stuck() -> None:
+        time.sleep(2 * RELEASE_GRACE_S + 0.5)
+
+    async def scenario() -> tuple[int, int]:
+        pool = ComputePool(workers=1, queue_size=0, timeout_s=0.3)
+        try:
+            with pytest.raises(ComputeTimeout):
+                await pool.run(until_deadline_then_some)
+            after_ending = pool.pending
+            # a job that does not end keeps its slot, and its 503 is not held up past the grace
+            t0 = time.monotonic()
+            with pytest.raises(ComputeTimeout):
+                await pool.run(stuck)
+            assert time.monotonic() - t0 < 0.3 + RELEASE_GRACE_S + 0.2
+            return after_ending, pool.pending
+        finally:
+            pool.shutdown()
+
+    after_ending, after_stuck = asyncio.run(scenario())
+    assert after_ending == 0
+    assert after_stuck == 1
