@@ -145,6 +145,10 @@ class TrainConfig:
         Probability that a variant gets Gaussian vertex noise.
     augment_noise_max : float
         Largest noise σ of a variant, in percent of √area (drawn from 0.1 to it).
+    augment_cut : float
+        Probability that a variant is cut by a random plane.
+    augment_cut_min : float
+        Smallest share of its vertices a cut variant keeps (drawn from it to 0.95).
     optimizer : {"adadelta", "adam"}
     """
 
@@ -185,6 +189,8 @@ class TrainConfig:
     augment_copies: int = 0
     augment_noise: float = 0.5
     augment_noise_max: float = 0.5
+    augment_cut: float = 0.3
+    augment_cut_min: float = 0.8
     optimizer: str = "adadelta"
     name: str = "fast"
 
@@ -209,6 +215,11 @@ class TrainConfig:
             raise ValueError(
                 "expected 0 <= augment_noise <= 1 and augment_noise_max >= 0.1, got "
                 f"augment_noise={self.augment_noise}, augment_noise_max={self.augment_noise_max}"
+            )
+        if not 0.0 <= self.augment_cut <= 1.0 or not 0.3 <= self.augment_cut_min <= 0.95:
+            raise ValueError(
+                "expected 0 <= augment_cut <= 1 and 0.3 <= augment_cut_min <= 0.95, got "
+                f"augment_cut={self.augment_cut}, augment_cut_min={self.augment_cut_min}"
             )
         orientation_channels(self.orientation_scales)  # raises on 1 or < 0
         if self.orientation_scales and not 1 <= self.orientation_smooth <= self.spectral.k:

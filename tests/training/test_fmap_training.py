@@ -126,6 +126,38 @@ def test_configs_refuse_unknown_losses():
         named_config("fmap_tiny", augment_noise=1.5)
     with pytest.raises(ValueError, match="augment_noise_max"):
         named_config("fmap_tiny", augment_noise_max=0.05)
+    with pytest.raises(ValueError, match="augment_cut_min"):
+        named_config("fmap_tiny", augment_cut_min=0.99)
+
+
+def test_cut_variants_keep_the_share_of_vertices_asked_for():
+    """``p_cut`` and ``cut_min`` reach the plane cut: the share of the sphere's vertices
+    a variant keeps (its ground truth is -1 on the rest) lies in [cut_min, 0.95] up to
+    the decimation's granularity, and without cuts every vertex is kept."""
+    import types
+    from pathlib import Path
+
+    import trimesh
+
+    from lscnn.shape import Shape
+    from lscnn.training.augment import variant
+    from lscnn.training.data import ShapeRef
+
+    sphere = trimesh.creation.icosphere(subdivisions=5)  # 10242 vertices
+    item = types.SimpleNamespace(
+        ref=ShapeRef("test", "sphere", Path("sphere.off")),
+        shape=Shape(np.asarray(sphere.vertices), np.asarray(sphere.faces)),
+    )
+
+    def kept(copy, **kw):
+        return float(np.mean(variant(item, copy, 0, p_noise=0.0, **kw)[1] >= 0))
+
+    deep = [kept(c, p_cut=1.0, cut_min=0.6) for c in range(4)]
+    shallow = [kept(c, p_cut=1.0, cut_min=0.9) for c in range(4)]
+    assert all(0.57 <= s <= 0.97 for s in deep), deep
+    assert min(deep) < 0.8, deep  # below the default range (0.8-0.95)
+    assert all(0.87 <= s <= 0.97 for s in shallow), shallow
+    assert kept(0, p_cut=0.0) == 1.0
 
 
 def test_gt_fmap_stays_bounded_when_shape_1_is_partial():
