@@ -667,6 +667,13 @@ components:
             won (model+wks, model+wks@20, wks, model, wks@20 or model@20: descriptors
             and WKS bands fitted on 30 or 20 eigenpairs, the WKS bands alone, or the
             descriptors alone; @20: on 20 eigenpairs)'
+        repaired:
+          type: number
+          title: Repaired
+          description: 'fmap: share of the source''s area matched again by the landmark
+            repair, which runs where no initialisation''s map was accepted (0: it
+            did not run or changed nothing; always 0 for nn)'
+          default: 0.0
         source_id:
           type: string
           title: Source Id

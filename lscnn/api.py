@@ -306,6 +306,10 @@ class Correspondence:
         ``"descriptors"`` for ``nn``; the winning fmap initialisation (one of
         :data:`lscnn.matching.CANDIDATES`: ``"model+wks"``, ``"model+wks@20"``, ``"wks"``,
         ``"model"``, ``"wks@20"``, ``"model@20"``) for ``fmap``.
+    repaired : float
+        Share of the source's area (on the shape its spectrum was computed on) that the
+        landmark repair matched again (:attr:`lscnn.matching.Match.repaired`); 0 for
+        ``nn`` and where it did not run.
     seconds : dict
         Seconds per stage: ``working_copy``, ``proxy``, ``spectrum``, ``descriptor``,
         ``match`` (only the stages that ran; cache hits take ~0).
@@ -323,6 +327,7 @@ class Correspondence:
     model: str
     method: str
     init: str
+    repaired: float = 0.0
     seconds: dict[str, float] = field(default_factory=dict)
     source_steps: tuple[str, ...] = ()
     target_steps: tuple[str, ...] = ()
@@ -539,6 +544,7 @@ class Pipeline:
             model=m.name,
             method=method,
             init=found.init,
+            repaired=found.repaired,
             seconds=seconds,
             source_steps=tuple(wc1.steps),
             target_steps=tuple(wc2.steps),

@@ -92,6 +92,8 @@ class RemoteCorrespondence:
         The server's ids of the two shapes (reuse them with :class:`StoredShape`).
     source_steps, target_steps : tuple of str
         Working-copy steps.
+    repaired : float
+        Share of the source's area the landmark repair matched again.
     """
 
     p2p_12: NDArray[np.int64]
@@ -103,6 +105,7 @@ class RemoteCorrespondence:
     target_id: str
     source_steps: tuple[str, ...]
     target_steps: tuple[str, ...]
+    repaired: float = 0.0
 
 
 def _off_bytes(shape: Shape) -> bytes:
@@ -238,6 +241,7 @@ class Client:
             target_id=body["target_id"],
             source_steps=tuple(body["source_working_copy"]),
             target_steps=tuple(body["target_working_copy"]),
+            repaired=float(body.get("repaired", 0.0)),
         )
 
     def put_shape(self, shape: ShapeLike) -> StoredShape:

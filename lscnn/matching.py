@@ -25,6 +25,13 @@ them; the chosen map is then refined once more by ZoomOut on every vertex, from 
 functional map on :data:`POLISH_K` eigenpairs up to :data:`REFINED_K`
 (:func:`lscnn.fmap.zoomout_p2p`, its searches on ``threads`` threads).
 
+Where no candidate was accepted, the refined map is repaired before it is returned: the
+vertices whose biharmonic distances to farthest-point anchors disagree with their
+images' (:func:`lscnn.fmap.repair_by_landmarks`) are matched again from the anchors
+that agree, and the result is refined by the same all-vertex ZoomOut. Those are the maps
+that send a region far away (on the validation variants: noisy, partial and holed
+shapes); :attr:`Match.repaired` says how much of shape 1 was matched again.
+
 :func:`choose_model` resolves ``model="auto"``.
 """
 
@@ -150,11 +157,15 @@ class Match:
     energies : dict
         :func:`map_energy` of every fmap candidate fitted (their maps as ranked, before
         the chosen one's all-vertex ZoomOut).
+    repaired : float
+        Share of shape 1's area matched again by the landmark repair (0 where it did
+        not run or changed nothing).
     """
 
     p2p_12: NDArray[np.int64]
     init: str
     energies: dict[str, float] = field(default_factory=dict)
+    repaired: float = 0.0
 
 
 def _candidate(name: str, columns: Mapping[str, slice], available: int) -> tuple[slice, int]:
@@ -263,6 +274,7 @@ def match(
     accept: float = ACCEPT_ENERGY,
     refine: bool = True,
     polish: bool = True,
+    repair: bool = True,
     channels: int | None = FIT_CHANNELS,
     threads: int = 2,
 ) -> Match:
@@ -289,6 +301,9 @@ def match(
     polish : bool
         With ``refine``, ZoomOut on every vertex for the chosen map (see the module
         docstring); False returns the chosen candidate's map as it was ranked.
+    repair : bool
+        With ``polish``, the landmark repair of a map no candidate was accepted for
+        (:func:`lscnn.fmap.repair_by_landmarks`, then the all-vertex ZoomOut again).
     channels : int or None
         Descriptor channels the fit uses (:func:`principal_channels`); None: all.
     threads : int
@@ -368,10 +383,25 @@ def match(
     best = accepted[0] if accepted else min(energies, key=energies.__getitem__)
     log.info("fmap candidates %s: %s wins", energies, best)
     p2p_12 = done[best][0]
+    repaired = 0.0
     if refine and polish:
         k_end = min(REFINED_K, available)
-        p2p_12 = fmap.zoomout_p2p(
-            p2p_12, spec2.evecs, spec1.evecs, spec1.mass, min(POLISH_K, k_end), k_end,
-            step=10, orthogonal=True, workers=threads,
-        )  # fmt: skip
-    return Match(p2p_12, best, energies)
+
+        def polished(p2p: NDArray[np.int64]) -> NDArray[np.int64]:
+            return fmap.zoomout_p2p(
+                p2p, spec2.evecs, spec1.evecs, spec1.mass, min(POLISH_K, k_end), k_end,
+                step=10, orthogonal=True, workers=threads,
+            )  # fmt: skip
+
+        p2p_12 = polished(p2p_12)
+        if repair and not accepted:
+            fixed, again = fmap.repair_by_landmarks(
+                p2p_12, spec1.evals, spec1.evecs, spec2.evals, spec2.evecs,
+                k=k_end, workers=threads,
+            )  # fmt: skip
+            if again.any():
+                mass1 = np.asarray(spec1.mass, dtype=np.float64)
+                repaired = float(mass1[again].sum() / mass1.sum())
+                p2p_12 = polished(fixed)
+                log.info("landmark repair: %.1f%% of shape 1 matched again", 100 * repaired)
+    return Match(p2p_12, best, energies, repaired)

@@ -70,6 +70,9 @@ from :mod:`lscnn.fmap`.
     :func:`nn_correspondence`.
 :mod:`lscnn.fmap.refine`
     :func:`zoomout`, :func:`zoomout_p2p`.
+:mod:`lscnn.fmap.repair`
+    :func:`repair_by_landmarks`: regions of a point map that disagree with the rest
+    about biharmonic distances, matched again from the rest.
 :mod:`lscnn.fmap.pipeline`
     :func:`fmap_correspondence` and :class:`SpectralBasis`.
 """
@@ -85,10 +88,13 @@ from lscnn.fmap.operators import (
 from lscnn.fmap.pipeline import SpectralBasis, fmap_correspondence
 from lscnn.fmap.pointmap import fmap_from_p2p, nn_correspondence, p2p_from_fmap
 from lscnn.fmap.refine import zoomout, zoomout_p2p
+from lscnn.fmap.repair import biharmonic_embedding, farthest_points, repair_by_landmarks
 
 __all__ = [
     "SpectralBasis",
+    "biharmonic_embedding",
     "descriptor_coefficients",
+    "farthest_points",
     "fit_functional_map",
     "fmap_correspondence",
     "fmap_from_p2p",
@@ -98,6 +104,7 @@ __all__ = [
     "normalize_descriptors",
     "orientation_operators",
     "p2p_from_fmap",
+    "repair_by_landmarks",
     "wks_bands",
     "zoomout",
     "zoomout_p2p",

@@ -271,6 +271,7 @@ async def correspond(
             "model": found.model,
             "method": method,
             "init": found.init,
+            "repaired": round(found.repaired, 4),
             "source_id": k1,
             "target_id": k2,
             "n_source": s1.n_vertices,

@@ -49,6 +49,12 @@ class CorrespondOut(BaseModel):
         "fitted on 30 or 20 eigenpairs, the WKS bands alone, or the descriptors alone; @20: "
         "on 20 eigenpairs)"
     )
+    repaired: float = Field(
+        default=0.0,
+        description="fmap: share of the source's area matched again by the landmark repair, "
+        "which runs where no initialisation's map was accepted (0: it did not run or changed "
+        "nothing; always 0 for nn)",
+    )
     source_id: str
     target_id: str
     n_source: int
