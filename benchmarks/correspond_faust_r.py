@@ -22,7 +22,8 @@ tried in that order as the service tries its own); each is reported as
 ground-truth functional map on the first 30 eigenpairs (least squares over all template
 correspondences), with ``--zoomout-samples N`` sampled vertices (0: all; default the
 service's). ``--no-refine`` skips ZoomOut (``.../raw``), ``--no-polish`` only the
-chosen map's all-vertex ZoomOut (:data:`lscnn.matching.POLISH_K`); ``--channels C`` fits on
+chosen map's all-vertex ZoomOut (:data:`lscnn.matching.POLISH_K`), ``--no-repair`` only the
+landmark repair of a map no initialisation was accepted for; ``--channels C`` fits on
 C principal channels of the descriptors (0: all) instead of the service's ``FIT_CHANNELS``.
 ``--split val`` scores the validation shapes (all their pairs), for choosing models and
 settings; test pairs are for reporting.
@@ -66,6 +67,9 @@ def main() -> None:
     parser.add_argument("--no-refine", action="store_true")
     parser.add_argument(
         "--no-polish", action="store_true", help="skip the chosen map's all-vertex ZoomOut"
+    )
+    parser.add_argument(
+        "--no-repair", action="store_true", help="skip the landmark repair of unaccepted maps"
     )
     parser.add_argument(
         "--channels", type=int, default=None, help="fit channels (default: the service's)"
@@ -130,7 +134,7 @@ def main() -> None:
                         vertices1=items[i].shape.vertices, faces1=items[i].shape.faces,
                         vertices2=items[j].shape.vertices, faces2=items[j].shape.faces,
                         refine=not args.no_refine, candidates=cand, channels=channels,
-                        polish=not args.no_polish,
+                        polish=not args.no_polish, repair=not args.no_repair,
                     )  # fmt: skip
                     p2p = found.p2p_12
                 times.append(time.perf_counter() - t0)
@@ -179,6 +183,7 @@ def main() -> None:
         + ("" if args.fits == ["service"] else " --fits " + " ".join(args.fits))
         + (" --no-refine" if args.no_refine else "")
         + (" --no-polish" if args.no_polish else "")
+        + (" --no-repair" if args.no_repair else "")
         + (" --no-nn" if args.no_nn else "")
         + (" --choice" if args.choice else "")
         + ("" if args.channels is None else f" --channels {args.channels}")

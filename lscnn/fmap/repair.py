@@ -99,6 +99,7 @@ def repair_by_landmarks(
     anchors: int = 64,
     quantile: float = 0.8,
     tol: float = 0.04,
+    relative: float = 3.0,
     workers: int = 1,
 ) -> tuple[NDArray[np.int64], NDArray[np.bool_]]:
     """Match again the vertices whose distances disagree with the rest of the map.
@@ -113,8 +114,11 @@ def repair_by_landmarks(
     * An anchor whose ``quantile`` of ``e(a, ·)`` over the vertices is above 1.5 times
       the median anchor's plus 0.01 is dropped.
     * A vertex whose ``quantile`` of ``e(·, x)`` over the kept anchors is above ``tol``
-      is matched again: to the vertex of shape 2 whose distances to the kept anchors'
-      images (divided by ``s``) are nearest to its own distances to the kept anchors.
+      and above ``relative`` times the median vertex's is matched again: to the vertex of
+      shape 2 whose distances to the kept anchors' images (divided by ``s``) are nearest
+      to its own distances to the kept anchors. The relative bound leaves alone maps whose
+      disagreement is spread over the whole shape (shapes further from isometric than the
+      region sent away: large changes of pose, triangulated point clouds with gaps).
 
     Parameters
     ----------
@@ -132,6 +136,8 @@ def repair_by_landmarks(
     tol : float
         Disagreement above which a vertex is matched again, in units of the largest
         distance from an anchor on shape 1.
+    relative : float
+        The same, in units of the median vertex's disagreement.
     workers : int
         Threads of the nearest-neighbour search (the result does not depend on it).
 
@@ -149,8 +155,11 @@ def repair_by_landmarks(
         raise ValueError(f"expected p2p_12 of shape ({e1.shape[0]},) int, got {p2p.shape}")
     if p2p.size and (p2p.min() < 0 or p2p.max() >= e2.shape[0]):
         raise ValueError(f"expected p2p_12 values in [0, {e2.shape[0]}), got others")
-    if not 0.0 < quantile <= 1.0 or tol <= 0.0:
-        raise ValueError(f"expected 0 < quantile <= 1 and tol > 0, got {quantile}, {tol}")
+    if not 0.0 < quantile <= 1.0 or tol <= 0.0 or relative < 0.0:
+        raise ValueError(
+            "expected 0 < quantile <= 1, tol > 0 and relative >= 0, got "
+            f"{quantile}, {tol}, {relative}"
+        )
     p2p = p2p.astype(np.int64)
     unchanged = p2p.copy(), np.zeros(p2p.shape[0], dtype=bool)
     width = min(e1.shape[1], e2.shape[1])
@@ -173,7 +182,8 @@ def repair_by_landmarks(
     kept = per_anchor < 1.5 * float(np.median(per_anchor)) + 0.01
     if kept.sum() < 4:
         return unchanged
-    bad = np.quantile(err[kept], quantile, axis=0) > tol
+    per_vertex = np.quantile(err[kept], quantile, axis=0)
+    bad = per_vertex > max(tol, relative * float(np.median(per_vertex)))
     if not bad.any():
         return unchanged
     out = p2p.copy()

@@ -84,3 +84,20 @@ def test_input_is_validated(pair):
         fmap.repair_by_landmarks(gt_12 + spec2.shape.n_vertices, *args)
     with pytest.raises(ValueError, match="quantile"):
         fmap.repair_by_landmarks(gt_12, *args, quantile=1.5)
+
+
+def test_disagreement_spread_over_the_whole_shape_is_left_alone():
+    """The true map onto a copy stretched by 50% along one axis (no isometry): its
+    disagreement is everywhere, so the bound relative to the median vertex's leaves it
+    alone, while the absolute bound alone would match much of it again."""
+    s = bumpy(3)
+    stretched = type(s)(s.vertices * np.array([1.5, 1.0, 1.0]), s.faces)
+    copy, gt_12 = permuted(stretched, seed=6)
+    st = SpectralSettings(k=60)
+    spec1, spec2 = SpectralShape(s, st), SpectralShape(copy, st)
+    args = (gt_12, spec1.evals, spec1.evecs, spec2.evals, spec2.evecs)
+    _, spread = fmap.repair_by_landmarks(*args, tol=0.01, relative=0.0)
+    out, again = fmap.repair_by_landmarks(*args, tol=0.01)
+    assert spread.mean() > 0.2  # the premise: disagreement above tol on much of the shape
+    assert again.mean() < 0.05
+    np.testing.assert_array_equal(out[~again], gt_12[~again])
