@@ -257,6 +257,7 @@ def test_match_recovers_the_identity_and_names_the_winner():
     assert found.init in CANDIDATES
     assert set(found.energies) == set(CANDIDATES)
     assert found.energies[found.init] == min(found.energies.values())
+    assert found.repaired == 0.0  # none accepted, so the repair ran; a right map keeps its place
     # a map as good as this one is taken at once: fitted in turn, the second is skipped
     quick = match(sh.spectrum, d, sh.spectrum, d, method="fmap", threads=1)
     assert list(quick.energies) == ["model+wks"] and quick.init == "model+wks"
