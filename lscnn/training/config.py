@@ -318,7 +318,14 @@ NAMED_CONFIGS: dict[str, TrainConfig] = {
     "lscnn2_oriented": _stretch36k(
         "lscnn2_oriented", window_sigma=1600.0, orientation_scales=6, train_collections=_BOTH
     ),
-    "lscnn2_fmap": _fmap("lscnn2_fmap", loss="fmap_supervised", updates=3000, lr_anneal_start=2000),
+    "lscnn2_fmap": _fmap(
+        "lscnn2_fmap",
+        loss="fmap_supervised",
+        updates=3000,
+        lr_anneal_start=2000,
+        augment_cut=0.6,
+        augment_cut_min=0.6,
+    ),
     "lscnn2_fmap_unsupervised": _fmap(
         "lscnn2_fmap_unsupervised", loss="fmap_unsupervised", updates=1200, lr_anneal_start=800
     ),
