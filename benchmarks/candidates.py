@@ -26,6 +26,7 @@ from typing import Any
 import numpy as np
 
 from benchmarks import robustness as rb
+from benchmarks.rematch import rematched
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -39,62 +40,42 @@ def main(argv: list[str] | None = None) -> None:
 
     import lscnn.api as api
     from lscnn import matching
-    from lscnn.shape import Shape
 
     base = matching.CANDIDATES[: args.prefix]
     later = matching.CANDIDATES[args.prefix :]
     if not base or not later:
         parser.error(f"--prefix {args.prefix}: expected 1 to {len(matching.CANDIDATES) - 1}")
     short = functools.partial(matching.match, candidates=base)
-    pipe = api.Pipeline()
-    pts = rb.template_points(5000, 1000)
-    results: dict[str, dict[str, Any]] = {}
+
+    def row(found: Any, err: float, again: Any, err_again: float) -> dict[str, Any]:
+        return {
+            "init": found.init,
+            "error": err,
+            "init_baseline": found.init if again is None else again.init,
+            "error_baseline": err_again,
+        }
+
+    results: dict[str, dict[str, Any]] = {s: {} for s in args.sets}
     t_start = time.perf_counter()
-    for set_name in args.sets:
-        shapes = rb.load_set(set_name, "val")
-        pairs = rb.chosen_pairs(args.pairs, len(shapes))
-        results[set_name] = {}
-        for variant in args.variants:
-            rows = []
-            t0 = time.perf_counter()
-            for i, j in pairs:
-                case = rb.make_case(set_name, variant, shapes[i], shapes[j], pts)
-                src = Shape(case.source.vertices, case.source.faces)
-                tgt = Shape(case.target.vertices, case.target.faces)
-                found = api.correspond(src, tgt, pipeline=pipe)
-                err = rb.score(case, np.asarray(found.p2p_12))["mean_error"]
-                err_base, init_base = err, found.init
-                if found.init in later:
-                    api.match = short  # the pipeline's matching stage, first waves only
-                    try:
-                        again = api.correspond(src, tgt, pipeline=pipe)
-                    finally:
-                        api.match = matching.match
-                    err_base = rb.score(case, np.asarray(again.p2p_12))["mean_error"]
-                    init_base = again.init
-                rows.append(
-                    {
-                        "pair": [shapes[i].name, shapes[j].name],
-                        "init": found.init,
-                        "error": err,
-                        "init_baseline": init_base,
-                        "error_baseline": err_base,
-                    }
-                )
-            mean = float(np.mean([r["error"] for r in rows]))
-            mean_base = float(np.mean([r["error_baseline"] for r in rows]))
-            results[set_name][variant] = {
-                "mean_error": mean,
-                "mean_error_baseline": mean_base,
-                "later_won": sum(r["init"] in later for r in rows),
-                "seconds_per_pair": (time.perf_counter() - t0) / len(rows),
-                "pairs": rows,
-            }
-            print(
-                f"{set_name} {variant}: {mean_base:.4f} -> {mean:.4f} "
-                f"({results[set_name][variant]['later_won']} of {len(rows)} won by {later})",
-                flush=True,
-            )
+    runs = rematched(
+        args.sets, args.variants, args.pairs, api.Pipeline(),
+        lambda found: short if found.init in later else None, row,
+    )  # fmt: skip
+    for set_name, variant, rows, seconds in runs:
+        mean = float(np.mean([r["error"] for r in rows]))
+        mean_base = float(np.mean([r["error_baseline"] for r in rows]))
+        results[set_name][variant] = {
+            "mean_error": mean,
+            "mean_error_baseline": mean_base,
+            "later_won": sum(r["init"] in later for r in rows),
+            "seconds_per_pair": seconds,
+            "pairs": rows,
+        }
+        print(
+            f"{set_name} {variant}: {mean_base:.4f} -> {mean:.4f} "
+            f"({results[set_name][variant]['later_won']} of {len(rows)} won by {later})",
+            flush=True,
+        )
     given = sys.argv[1:] if argv is None else argv
     out = {
         "command": "python -m benchmarks.candidates " + " ".join(given),

@@ -25,6 +25,7 @@ from typing import Any
 import numpy as np
 
 from benchmarks import robustness as rb
+from benchmarks.rematch import rematched
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -38,58 +39,39 @@ def main(argv: list[str] | None = None) -> None:
 
     import lscnn.api as api
     from lscnn import matching
-    from lscnn.shape import Shape
 
     unrepaired = functools.partial(matching.match, repair=False)
+
+    def row(found: Any, err: float, again: Any, err_again: float) -> dict[str, Any]:
+        return {
+            "init": found.init,
+            "repaired": found.repaired,
+            "error": err,
+            "error_unrepaired": err_again,
+        }
+
     registry = api.default_registry(args.model_dir) if args.model_dir else None
-    pipe = api.Pipeline(registry=registry)
-    pts = rb.template_points(5000, 1000)
-    results: dict[str, dict[str, Any]] = {}
+    results: dict[str, dict[str, Any]] = {s: {} for s in args.sets}
     t_start = time.perf_counter()
-    for set_name in args.sets:
-        shapes = rb.load_set(set_name, "val")
-        pairs = rb.chosen_pairs(args.pairs, len(shapes))
-        results[set_name] = {}
-        for variant in args.variants:
-            rows = []
-            t0 = time.perf_counter()
-            for i, j in pairs:
-                case = rb.make_case(set_name, variant, shapes[i], shapes[j], pts)
-                src = Shape(case.source.vertices, case.source.faces)
-                tgt = Shape(case.target.vertices, case.target.faces)
-                found = api.correspond(src, tgt, pipeline=pipe)
-                err = rb.score(case, np.asarray(found.p2p_12))["mean_error"]
-                err_base = err
-                if found.repaired > 0:
-                    api.match = unrepaired  # the pipeline's matching stage, no repair
-                    try:
-                        again = api.correspond(src, tgt, pipeline=pipe)
-                    finally:
-                        api.match = matching.match
-                    err_base = rb.score(case, np.asarray(again.p2p_12))["mean_error"]
-                rows.append(
-                    {
-                        "pair": [shapes[i].name, shapes[j].name],
-                        "init": found.init,
-                        "repaired": found.repaired,
-                        "error": err,
-                        "error_unrepaired": err_base,
-                    }
-                )
-            mean = float(np.mean([r["error"] for r in rows]))
-            mean_base = float(np.mean([r["error_unrepaired"] for r in rows]))
-            results[set_name][variant] = {
-                "mean_error": mean,
-                "mean_error_unrepaired": mean_base,
-                "repaired_pairs": sum(r["repaired"] > 0 for r in rows),
-                "seconds_per_pair": (time.perf_counter() - t0) / len(rows),
-                "pairs": rows,
-            }
-            print(
-                f"{set_name} {variant}: {mean_base:.4f} -> {mean:.4f} "
-                f"({results[set_name][variant]['repaired_pairs']} of {len(rows)} repaired)",
-                flush=True,
-            )
+    runs = rematched(
+        args.sets, args.variants, args.pairs, api.Pipeline(registry=registry),
+        lambda found: unrepaired if found.repaired > 0 else None, row,
+    )  # fmt: skip
+    for set_name, variant, rows, seconds in runs:
+        mean = float(np.mean([r["error"] for r in rows]))
+        mean_base = float(np.mean([r["error_unrepaired"] for r in rows]))
+        results[set_name][variant] = {
+            "mean_error": mean,
+            "mean_error_unrepaired": mean_base,
+            "repaired_pairs": sum(r["repaired"] > 0 for r in rows),
+            "seconds_per_pair": seconds,
+            "pairs": rows,
+        }
+        print(
+            f"{set_name} {variant}: {mean_base:.4f} -> {mean:.4f} "
+            f"({results[set_name][variant]['repaired_pairs']} of {len(rows)} repaired)",
+            flush=True,
+        )
     given = sys.argv[1:] if argv is None else argv
     out = {
         "command": "python -m benchmarks.repair " + " ".join(given),

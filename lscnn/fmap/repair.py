@@ -73,7 +73,8 @@ def farthest_points(points: ArrayLike, n: int) -> NDArray[np.int64]:
         raise ValueError(f"expected points of shape (N, D) with N >= 1, got shape {p.shape}")
     n = min(_check_k(n, "n"), p.shape[0])
     idx = np.empty(n, dtype=np.int64)
-    idx[0] = int(np.argmax(np.einsum("ij,ij->i", p - p.mean(axis=0), p - p.mean(axis=0))))
+    centred = p - p.mean(axis=0)
+    idx[0] = int(np.argmax(np.einsum("ij,ij->i", centred, centred)))
     d2 = np.einsum("ij,ij->i", p - p[idx[0]], p - p[idx[0]])
     for i in range(1, n):
         idx[i] = int(np.argmax(d2))
@@ -148,8 +149,8 @@ def repair_by_landmarks(
     repaired : (N1,) bool
         The vertices matched again.
     """
-    e1 = biharmonic_embedding(evals1, evecs1, min(k, np.shape(evecs1)[1], np.shape(evecs2)[1]))
-    e2 = biharmonic_embedding(evals2, evecs2, min(k, np.shape(evecs1)[1], np.shape(evecs2)[1]))
+    k = min(k, np.shape(evecs1)[1], np.shape(evecs2)[1])
+    e1, e2 = biharmonic_embedding(evals1, evecs1, k), biharmonic_embedding(evals2, evecs2, k)
     p2p = np.asarray(p2p_12)
     if p2p.shape != (e1.shape[0],) or not np.issubdtype(p2p.dtype, np.integer):
         raise ValueError(f"expected p2p_12 of shape ({e1.shape[0]},) int, got {p2p.shape}")
