@@ -1,15 +1,20 @@
-"""What the landmark repair of :func:`lscnn.matching.match` changes, on the robustness
-validation variants.
+"""What the landmark repair, or the comparison of finalists, of :func:`lscnn.matching.match`
+changes, on the robustness validation variants.
 
 Each pair is matched by the library (``lscnn.api.correspond``, the service's pipeline in
-this process). Where the repair matched part of the source again (``repaired > 0``), the
-pair is matched again with ``repair=False``, so both columns come from one run; elsewhere
-the two maps are the same. Errors are the robustness benchmark's
-(``benchmarks.robustness.score``: mean geodesic error over sqrt(area) at 1000 template
-points), on its validation shapes and variants; ``--model-dir`` serves other models.
+this process). With ``--against unrepaired`` (the default), where the repair matched part
+of the source again (``repaired > 0``), the pair is matched again with ``repair=False``;
+with ``--against lowest-energy``, where finalists were compared (no candidate accepted),
+it is matched again with ``finalists=1`` (the candidate of lowest energy, finished the
+same way). So both columns come from one run; elsewhere the two maps are the same.
+Errors are the robustness benchmark's (``benchmarks.robustness.score``: mean geodesic
+error over sqrt(area) at 1000 template points), on its validation shapes and variants;
+``--model-dir`` serves other models.
 
     python -m benchmarks.repair --sets faust_r scape_r --pairs 10 \\
         --out benchmarks/results/val/repair.json
+    python -m benchmarks.repair --against lowest-energy --sets faust_r scape_r --pairs 10 \\
+        --out benchmarks/results/val/finalists.json
 """
 
 from __future__ import annotations
@@ -34,20 +39,36 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--variants", nargs="+", default=list(rb.VARIANTS), choices=rb.VARIANTS)
     parser.add_argument("--pairs", type=int, default=10)
     parser.add_argument("--model-dir", type=Path, default=None, help="default: shipped models")
+    parser.add_argument("--against", choices=("unrepaired", "lowest-energy"), default="unrepaired")
     parser.add_argument("--out", type=Path, required=True)
     args = parser.parse_args(argv)
 
     import lscnn.api as api
     from lscnn import matching
 
-    unrepaired = functools.partial(matching.match, repair=False)
+    if args.against == "unrepaired":
+        stage = functools.partial(matching.match, repair=False)
+        redo = lambda found: found.repaired > 0  # noqa: E731
+    else:
+        stage = functools.partial(matching.match, finalists=1)
+        last: dict[str, Any] = {}
+
+        def recorded(*a: Any, **kw: Any) -> Any:  # the pipeline's matching stage, kept
+            last["match"] = matching.match(*a, **kw)
+            return last["match"]
+
+        api.match = recorded
+        redo = lambda found: bool(last["match"].disagreements)  # noqa: E731
+    tag = args.against.replace("-", "_")
+    base = "error_" + tag
 
     def row(found: Any, err: float, again: Any, err_again: float) -> dict[str, Any]:
         return {
             "init": found.init,
+            "init_" + tag: None if again is None else again.init,
             "repaired": found.repaired,
             "error": err,
-            "error_unrepaired": err_again,
+            base: err_again,
         }
 
     registry = api.default_registry(args.model_dir) if args.model_dir else None
@@ -55,21 +76,22 @@ def main(argv: list[str] | None = None) -> None:
     t_start = time.perf_counter()
     runs = rematched(
         args.sets, args.variants, args.pairs, api.Pipeline(registry=registry),
-        lambda found: unrepaired if found.repaired > 0 else None, row,
+        lambda found: stage if redo(found) else None, row,
     )  # fmt: skip
     for set_name, variant, rows, seconds in runs:
         mean = float(np.mean([r["error"] for r in rows]))
-        mean_base = float(np.mean([r["error_unrepaired"] for r in rows]))
+        mean_base = float(np.mean([r[base] for r in rows]))
         results[set_name][variant] = {
             "mean_error": mean,
-            "mean_error_unrepaired": mean_base,
+            "mean_" + base: mean_base,
             "repaired_pairs": sum(r["repaired"] > 0 for r in rows),
+            "matched_again": sum(r["init_" + tag] is not None for r in rows),
             "seconds_per_pair": seconds,
             "pairs": rows,
         }
         print(
             f"{set_name} {variant}: {mean_base:.4f} -> {mean:.4f} "
-            f"({results[set_name][variant]['repaired_pairs']} of {len(rows)} repaired)",
+            f"({results[set_name][variant]['matched_again']} of {len(rows)} matched again)",
             flush=True,
         )
     given = sys.argv[1:] if argv is None else argv

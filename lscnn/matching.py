@@ -25,12 +25,18 @@ them; the chosen map is then refined once more by ZoomOut on every vertex, from 
 functional map on :data:`POLISH_K` eigenpairs up to :data:`REFINED_K`
 (:func:`lscnn.fmap.zoomout_p2p`, its searches on ``threads`` threads).
 
-Where no candidate was accepted, the refined map is repaired before it is returned: the
-vertices whose biharmonic distances to farthest-point anchors disagree with their
-images' (:func:`lscnn.fmap.repair_by_landmarks`) are matched again from the anchors
-that agree, and the result is refined by the same all-vertex ZoomOut. Those are the maps
-that send a region far away (on the validation variants: noisy, partial and holed
-shapes); :attr:`Match.repaired` says how much of shape 1 was matched again.
+The chosen map is then repaired: the vertices whose biharmonic distances to
+farthest-point anchors disagree with their images' (:func:`lscnn.fmap.repair_by_landmarks`)
+are matched again from the anchors that agree, and the result is refined by the same
+all-vertex ZoomOut. That mends maps that send a region far away (on the validation
+variants: noisy, coarse, partial and holed shapes); :attr:`Match.repaired` says how much
+of shape 1 was matched again, and a map that agrees with itself is returned as polished.
+
+Where no candidate was accepted, the energy alone does not rank them well (a leg taken
+for the other, or a region of a holed shape sent away, can keep an orthogonal,
+commuting map): the :data:`FINALISTS` of lowest energy are each polished and repaired,
+and the one of lowest energy times :func:`lscnn.fmap.landmark_disagreement` of its
+finished map wins (:attr:`Match.disagreements`).
 
 :func:`choose_model` resolves ``model="auto"``.
 """
@@ -53,6 +59,7 @@ __all__ = [
     "AUTO",
     "AUTO_MODELS",
     "CANDIDATES",
+    "FINALISTS",
     "FIT_CHANNELS",
     "METHODS",
     "POLISH_K",
@@ -111,6 +118,15 @@ FIT_CHANNELS = 16
 #: (``python -m benchmarks.candidates``, ``val/candidates_third_wave_*.json``).
 CANDIDATES = ("model+wks", "model+wks@20", "wks", "model", "wks@20", "model@20")
 
+#: Candidates finished (polished and repaired) where none is accepted; the one of lowest
+#: energy times landmark disagreement wins. On 82 pairs of nine robustness validation cells
+#: (each candidate finished alone, ``python -m benchmarks.finalists``,
+#: ``benchmarks/results/val/finalists_candidates.json``), the sum of the cells' mean errors
+#: is 0.479 choosing the lowest energy, and 0.426, 0.391, 0.378 and 0.371 with two, three,
+#: four and six finalists (an oracle: 0.304). Four take the same two rounds as three on two
+#: threads.
+FINALISTS = 4
+
 #: Basis size at which :func:`map_energy` compares candidate maps.
 ENERGY_K = 50
 #: A candidate whose refined map has a lower energy than this is taken without fitting
@@ -160,12 +176,16 @@ class Match:
     repaired : float
         Share of shape 1's area matched again by the landmark repair (0 where it did
         not run or changed nothing).
+    disagreements : dict
+        :func:`lscnn.fmap.landmark_disagreement` of each finalist's finished map, where
+        no candidate was accepted and the finalists were compared (else empty).
     """
 
     p2p_12: NDArray[np.int64]
     init: str
     energies: dict[str, float] = field(default_factory=dict)
     repaired: float = 0.0
+    disagreements: dict[str, float] = field(default_factory=dict)
 
 
 def _candidate(name: str, columns: Mapping[str, slice], available: int) -> tuple[slice, int]:
@@ -275,6 +295,7 @@ def match(
     refine: bool = True,
     polish: bool = True,
     repair: bool = True,
+    finalists: int = FINALISTS,
     channels: int | None = FIT_CHANNELS,
     threads: int = 2,
 ) -> Match:
@@ -299,11 +320,15 @@ def match(
     refine : bool
         ZoomOut after the fit (False: the point map of the fitted map itself).
     polish : bool
-        With ``refine``, ZoomOut on every vertex for the chosen map (see the module
-        docstring); False returns the chosen candidate's map as it was ranked.
+        With ``refine``, ZoomOut on every vertex for the chosen map, and where no
+        candidate is accepted the comparison of :data:`FINALISTS` finished maps (see the
+        module docstring); False returns the lowest-energy candidate's map as ranked.
     repair : bool
-        With ``polish``, the landmark repair of a map no candidate was accepted for
+        With ``polish``, the landmark repair of the finished maps
         (:func:`lscnn.fmap.repair_by_landmarks`, then the all-vertex ZoomOut again).
+    finalists : int
+        With ``polish``, candidates finished and compared where none is accepted
+        (1: the lowest energy wins).
     channels : int or None
         Descriptor channels the fit uses (:func:`principal_channels`); None: all.
     threads : int
@@ -320,8 +345,8 @@ def match(
         raise ValueError(f"expected method in {METHODS}, got {method!r}")
     if method == "nn":
         return Match(fmap.nn_correspondence(desc1, desc2), "descriptors")
-    if threads < 1:
-        raise ValueError(f"expected threads >= 1, got {threads}")
+    if threads < 1 or finalists < 1:
+        raise ValueError(f"expected threads >= 1 and finalists >= 1, got {threads}, {finalists}")
     bands1 = fmap.wks_bands(spec1.evals, spec1.evecs)
     bands2 = fmap.wks_bands(spec2.evals, spec2.evecs)
     d1, d2 = np.asarray(desc1, np.float64), np.asarray(desc2, np.float64)
@@ -381,27 +406,47 @@ def match(
     energies = {name: energy for name, (_, energy) in done.items()}
     accepted = [name for name in energies if energies[name] < accept]
     best = accepted[0] if accepted else min(energies, key=energies.__getitem__)
-    log.info("fmap candidates %s: %s wins", energies, best)
-    p2p_12 = done[best][0]
-    repaired = 0.0
-    if refine and polish:
-        k_end = min(REFINED_K, available)
+    if not (refine and polish):
+        log.info("fmap candidates %s: %s wins", energies, best)
+        return Match(done[best][0], best, energies)
+    k_end = min(REFINED_K, available)
 
-        def polished(p2p: NDArray[np.int64]) -> NDArray[np.int64]:
-            return fmap.zoomout_p2p(
-                p2p, spec2.evecs, spec1.evecs, spec1.mass, min(POLISH_K, k_end), k_end,
-                step=10, orthogonal=True, workers=threads,
-            )  # fmt: skip
+    def polished(p2p: NDArray[np.int64], workers: int) -> NDArray[np.int64]:
+        return fmap.zoomout_p2p(
+            p2p, spec2.evecs, spec1.evecs, spec1.mass, min(POLISH_K, k_end), k_end,
+            step=10, orthogonal=True, workers=workers,
+        )  # fmt: skip
 
-        p2p_12 = polished(p2p_12)
-        if repair and not accepted:
-            fixed, again = fmap.repair_by_landmarks(
-                p2p_12, spec1.evals, spec1.evecs, spec2.evals, spec2.evecs,
-                k=k_end, workers=threads,
-            )  # fmt: skip
-            if again.any():
-                mass1 = np.asarray(spec1.mass, dtype=np.float64)
-                repaired = float(mass1[again].sum() / mass1.sum())
-                p2p_12 = polished(fixed)
-                log.info("landmark repair: %.1f%% of shape 1 matched again", 100 * repaired)
-    return Match(p2p_12, best, energies, repaired)
+    def finished(name: str, workers: int) -> tuple[NDArray[np.int64], float]:
+        """The candidate's map polished, repaired and polished again; the share repaired."""
+        p2p = polished(done[name][0], workers)
+        if not repair:
+            return p2p, 0.0
+        fixed, again = fmap.repair_by_landmarks(
+            p2p, spec1.evals, spec1.evecs, spec2.evals, spec2.evecs, k=k_end, workers=workers
+        )
+        if not again.any():
+            return p2p, 0.0
+        mass1 = np.asarray(spec1.mass, dtype=np.float64)
+        return polished(fixed, workers), float(mass1[again].sum() / mass1.sum())
+
+    chosen = [best] if accepted else sorted(energies, key=energies.__getitem__)[:finalists]
+    if len(chosen) == 1:
+        results = {best: finished(best, threads)}
+        disagreements: dict[str, float] = {}
+    else:  # the finalists side by side, each on one thread of the searches
+        with ThreadPoolExecutor(max(1, min(threads, len(chosen))), "lscnn-fmap") as ex:
+            results = dict(zip(chosen, ex.map(lambda n: finished(n, 1), chosen), strict=True))
+        disagreements = {
+            name: fmap.landmark_disagreement(
+                p2p, spec1.evals, spec1.evecs, spec2.evals, spec2.evecs, k=k_end
+            )
+            for name, (p2p, _) in results.items()
+        }
+        best = min(chosen, key=lambda name: energies[name] * disagreements[name])
+    p2p_12, repaired = results[best]
+    log.info(
+        "fmap candidates %s, finalists' disagreements %s: %s wins (%.1f%% repaired)",
+        energies, disagreements, best, 100 * repaired,
+    )  # fmt: skip
+    return Match(p2p_12, best, energies, repaired, disagreements)

@@ -72,7 +72,8 @@ from :mod:`lscnn.fmap`.
     :func:`zoomout`, :func:`zoomout_p2p`.
 :mod:`lscnn.fmap.repair`
     :func:`repair_by_landmarks`: regions of a point map that disagree with the rest
-    about biharmonic distances, matched again from the rest.
+    about biharmonic distances, matched again from the rest;
+    :func:`landmark_disagreement`, the same disagreement as one number per map.
 :mod:`lscnn.fmap.pipeline`
     :func:`fmap_correspondence` and :class:`SpectralBasis`.
 """
@@ -88,7 +89,12 @@ from lscnn.fmap.operators import (
 from lscnn.fmap.pipeline import SpectralBasis, fmap_correspondence
 from lscnn.fmap.pointmap import fmap_from_p2p, nn_correspondence, p2p_from_fmap
 from lscnn.fmap.refine import zoomout, zoomout_p2p
-from lscnn.fmap.repair import biharmonic_embedding, farthest_points, repair_by_landmarks
+from lscnn.fmap.repair import (
+    biharmonic_embedding,
+    farthest_points,
+    landmark_disagreement,
+    repair_by_landmarks,
+)
 
 __all__ = [
     "SpectralBasis",
@@ -99,6 +105,7 @@ __all__ = [
     "fmap_correspondence",
     "fmap_from_p2p",
     "functional_map_energy",
+    "landmark_disagreement",
     "multiplication_operators",
     "nn_correspondence",
     "normalize_descriptors",

@@ -24,7 +24,12 @@ from numpy.typing import ArrayLike, NDArray
 from lscnn.fmap._validate import _basis, _check_k
 from lscnn.fmap.pointmap import _nearest
 
-__all__ = ["biharmonic_embedding", "farthest_points", "repair_by_landmarks"]
+__all__ = [
+    "biharmonic_embedding",
+    "farthest_points",
+    "landmark_disagreement",
+    "repair_by_landmarks",
+]
 
 
 def biharmonic_embedding(evals: ArrayLike, evecs: ArrayLike, k: int) -> NDArray[np.float64]:
@@ -89,6 +94,94 @@ def _distances(emb: NDArray[np.float64], rows: NDArray[np.int64]) -> NDArray[np.
     return np.sqrt(np.maximum(d2, 0.0))
 
 
+def _embeddings(
+    evals1: ArrayLike, evecs1: ArrayLike, evals2: ArrayLike, evecs2: ArrayLike, k: int
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Both biharmonic embeddings on ``k`` eigenpairs (clamped), cut to a common width."""
+    k = min(k, np.shape(evecs1)[1], np.shape(evecs2)[1])
+    e1, e2 = biharmonic_embedding(evals1, evecs1, k), biharmonic_embedding(evals2, evecs2, k)
+    width = min(e1.shape[1], e2.shape[1])
+    return e1[:, :width], e2[:, :width]
+
+
+def _checked_map(p2p_12: ArrayLike, n1: int, n2: int) -> NDArray[np.int64]:
+    p2p = np.asarray(p2p_12)
+    if p2p.shape != (n1,) or not np.issubdtype(p2p.dtype, np.integer):
+        raise ValueError(f"expected p2p_12 of shape ({n1},) int, got {p2p.shape}")
+    if p2p.size and (p2p.min() < 0 or p2p.max() >= n2):
+        raise ValueError(f"expected p2p_12 values in [0, {n2}), got others")
+    return p2p.astype(np.int64)
+
+
+def _disagreement(
+    p2p: NDArray[np.int64], e1: NDArray[np.float64], e2: NDArray[np.float64], anchors: int
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], float] | None:
+    """``(err (A, N1), d1 (A, N1), d2 (A, N2), scale)`` for the farthest-point anchors of
+    shape 1, or None where no distance is defined (see :func:`repair_by_landmarks`)."""
+    if e1.shape[1] == 0 or p2p.shape[0] < 2:
+        return None
+    anc = farthest_points(e1, anchors)
+    d1 = _distances(e1, anc)  # (A, N1)
+    d2 = _distances(e2, p2p[anc])  # (A, N2), from the anchors' images
+    d2_at = d2[:, p2p]  # d2(p(a), p(x))
+    pos = d1 > 0
+    diam = float(d1.max())
+    if not pos.any() or diam <= 0:
+        return None
+    scale = float(np.median(d2_at[pos] / d1[pos]))
+    if not np.isfinite(scale) or scale <= 0:
+        return None
+    return np.abs(d1 - d2_at / scale) / diam, d1, d2, scale
+
+
+def landmark_disagreement(
+    p2p_12: ArrayLike,
+    evals1: ArrayLike,
+    evecs1: ArrayLike,
+    evals2: ArrayLike,
+    evecs2: ArrayLike,
+    *,
+    k: int = 100,
+    anchors: int = 64,
+    quantile: float = 0.8,
+) -> float:
+    """How far a point map is from preserving biharmonic distances, without ground truth.
+
+    The mean over the vertices ``x`` of shape 1 of the ``quantile`` over the anchors
+    ``a`` of the disagreement ``e(a, x)`` of :func:`repair_by_landmarks` (all anchors
+    kept): 0 for an isometry between isometric shapes, invariant to the shapes' scale
+    (distances are compared after the median ratio). A mirror image of an isometric map
+    is an isometry too and scores as low.
+
+    Parameters
+    ----------
+    p2p_12 : (N1,) int
+    evals1 : (K1,) float
+    evecs1 : (N1, K1) float
+    evals2 : (K2,) float
+    evecs2 : (N2, K2) float
+    k : int
+        Eigenpairs of the embeddings (clamped to ``min(K1, K2)``).
+    anchors : int
+    quantile : float
+        In ``(0, 1]``.
+
+    Returns
+    -------
+    float
+        In units of the largest distance from an anchor on shape 1; 0 where no distance
+        is defined (a single vertex, or a basis of constant functions only).
+    """
+    if not 0.0 < quantile <= 1.0:
+        raise ValueError(f"expected 0 < quantile <= 1, got {quantile}")
+    e1, e2 = _embeddings(evals1, evecs1, evals2, evecs2, k)
+    p2p = _checked_map(p2p_12, e1.shape[0], e2.shape[0])
+    found = _disagreement(p2p, e1, e2, anchors)
+    if found is None:
+        return 0.0
+    return float(np.quantile(found[0], quantile, axis=0).mean())
+
+
 def repair_by_landmarks(
     p2p_12: ArrayLike,
     evals1: ArrayLike,
@@ -149,36 +242,18 @@ def repair_by_landmarks(
     repaired : (N1,) bool
         The vertices matched again.
     """
-    k = min(k, np.shape(evecs1)[1], np.shape(evecs2)[1])
-    e1, e2 = biharmonic_embedding(evals1, evecs1, k), biharmonic_embedding(evals2, evecs2, k)
-    p2p = np.asarray(p2p_12)
-    if p2p.shape != (e1.shape[0],) or not np.issubdtype(p2p.dtype, np.integer):
-        raise ValueError(f"expected p2p_12 of shape ({e1.shape[0]},) int, got {p2p.shape}")
-    if p2p.size and (p2p.min() < 0 or p2p.max() >= e2.shape[0]):
-        raise ValueError(f"expected p2p_12 values in [0, {e2.shape[0]}), got others")
+    e1, e2 = _embeddings(evals1, evecs1, evals2, evecs2, k)
+    p2p = _checked_map(p2p_12, e1.shape[0], e2.shape[0])
     if not 0.0 < quantile <= 1.0 or tol <= 0.0 or relative < 0.0:
         raise ValueError(
             "expected 0 < quantile <= 1, tol > 0 and relative >= 0, got "
             f"{quantile}, {tol}, {relative}"
         )
-    p2p = p2p.astype(np.int64)
     unchanged = p2p.copy(), np.zeros(p2p.shape[0], dtype=bool)
-    width = min(e1.shape[1], e2.shape[1])
-    if width == 0 or p2p.shape[0] < 2:
+    found = _disagreement(p2p, e1, e2, anchors)
+    if found is None:
         return unchanged
-    e1, e2 = e1[:, :width], e2[:, :width]
-    anc = farthest_points(e1, anchors)
-    d1 = _distances(e1, anc)  # (A, N1)
-    d2 = _distances(e2, p2p[anc])  # (A, N2), from the anchors' images
-    d2_at = d2[:, p2p]  # d2(p(a), p(x))
-    pos = d1 > 0
-    diam = float(d1.max())
-    if not pos.any() or diam <= 0:
-        return unchanged
-    scale = float(np.median(d2_at[pos] / d1[pos]))
-    if not np.isfinite(scale) or scale <= 0:
-        return unchanged
-    err = np.abs(d1 - d2_at / scale) / diam
+    err, d1, d2, scale = found
     per_anchor = np.quantile(err, quantile, axis=1)
     kept = per_anchor < 1.5 * float(np.median(per_anchor)) + 0.01
     if kept.sum() < 4:

@@ -75,6 +75,32 @@ def test_a_region_sent_to_the_far_side_is_matched_again(pair):
         np.testing.assert_array_equal(again_w, out)
 
 
+def test_disagreement_scores_the_true_map_zero_at_any_scale_and_a_wrong_cap_high(pair):
+    """``landmark_disagreement`` needs no ground truth: 0 for the true map onto a
+    permuted copy, also when the copy is twice as large; far above for the true map with
+    a cap of 8% of the vertices sent to the far side."""
+    spec1, spec2, gt_12 = pair
+    args = (spec1.evals, spec1.evecs, spec2.evals, spec2.evecs)
+    assert fmap.landmark_disagreement(gt_12, *args) < 1e-6
+    big = SpectralShape(
+        type(spec2.shape)(2.0 * spec2.shape.vertices, spec2.shape.faces),
+        SpectralSettings(k=60, normalization="none"),
+    )
+    small = SpectralShape(spec1.shape, SpectralSettings(k=60, normalization="none"))
+    on_scales = (small.evals, small.evecs, big.evals, big.evecs)
+    assert fmap.landmark_disagreement(gt_12, *on_scales) < 1e-6
+    v1, v2 = spec1.shape.vertices, spec2.shape.vertices
+    dist = np.linalg.norm(v1 - v1[np.argmax(v1[:, 0])], axis=1)
+    cap = dist <= np.quantile(dist, 0.08)
+    wrong = gt_12.copy()
+    wrong[cap] = np.argmin(((v2[None, :, :] + v1[cap][:, None, :]) ** 2).sum(-1), axis=1)
+    assert fmap.landmark_disagreement(wrong, *args) > 0.01
+    with pytest.raises(ValueError, match="quantile"):
+        fmap.landmark_disagreement(gt_12, *args, quantile=0.0)
+    with pytest.raises(ValueError, match="p2p_12 of shape"):
+        fmap.landmark_disagreement(gt_12[:-1], *args)
+
+
 def test_input_is_validated(pair):
     spec1, spec2, gt_12 = pair
     args = (spec1.evals, spec1.evecs, spec2.evals, spec2.evecs)

@@ -11,6 +11,7 @@ from lscnn.errors import DegenerateShapeError
 from lscnn.matching import (
     AUTO_MODELS,
     CANDIDATES,
+    FINALISTS,
     FIT_K,
     choose_model,
     map_energy,
@@ -256,8 +257,13 @@ def test_match_recovers_the_identity_and_names_the_winner():
     found = match(sh.spectrum, d, sh.spectrum, d, method="fmap", accept=0.0)
     assert found.init in CANDIDATES
     assert set(found.energies) == set(CANDIDATES)
-    assert found.energies[found.init] == min(found.energies.values())
-    assert found.repaired == 0.0  # none accepted, so the repair ran; a right map keeps its place
+    # none accepted: the FINALISTS of lowest energy were finished and compared
+    lowest = sorted(found.energies, key=found.energies.__getitem__)[:FINALISTS]
+    assert sorted(found.disagreements) == sorted(lowest)
+    assert found.init == min(lowest, key=lambda n: found.energies[n] * found.disagreements[n])
+    assert found.repaired == 0.0  # the repair ran; a right map keeps its place
+    one = match(sh.spectrum, d, sh.spectrum, d, method="fmap", accept=0.0, finalists=1)
+    assert one.init == lowest[0] and one.disagreements == {}
     # a map as good as this one is taken at once: fitted in turn, the second is skipped
     quick = match(sh.spectrum, d, sh.spectrum, d, method="fmap", threads=1)
     assert list(quick.energies) == ["model+wks"] and quick.init == "model+wks"
@@ -270,6 +276,8 @@ def test_match_recovers_the_identity_and_names_the_winner():
         match(sh.spectrum, d, sh.spectrum, d, candidates=("hks",))
     with pytest.raises(ValueError, match="expected threads >= 1"):
         match(sh.spectrum, d, sh.spectrum, d, threads=0)
+    with pytest.raises(ValueError, match="finalists >= 1"):
+        match(sh.spectrum, d, sh.spectrum, d, finalists=0)
 
 
 @pytest.mark.parametrize("accept", [0.0, 1.0])

@@ -1,0 +1,144 @@
+"""How to choose among fmap initialisations that none is accepted for: every candidate of
+:data:`lscnn.matching.CANDIDATES` finished on its own, on the robustness validation variants.
+
+For every pair, each candidate is matched alone (``candidates=(name,)``, ``accept=0``: its
+refined map polished, repaired and polished again, as :func:`lscnn.matching.match` finishes
+a winner) and its energy (:func:`lscnn.matching.map_energy`, of the refined map as ranked),
+the landmark disagreement of its finished map (:func:`lscnn.fmap.landmark_disagreement`)
+and that map's error are recorded. The summary replays the pipeline's waves (the first
+accepted candidate in order, energy below :data:`lscnn.matching.ACCEPT_ENERGY`, wins) and,
+where none is accepted, compares choosing rules: the lowest energy, the lowest energy times
+disagreement among the ``t`` candidates of lowest energy, and the best map (an oracle). Errors
+are the robustness benchmark's (``benchmarks.robustness.score``: mean geodesic error over
+sqrt(area) at 1000 template points); ``served`` is the default pipeline's own error.
+
+    python -m benchmarks.finalists --sets scape_r --variants holes_10 clean noise_0.5 \\
+        partial_75 --pairs 10 --out benchmarks/results/val/finalists_scape_r.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from collections.abc import Callable, Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from benchmarks import robustness as rb
+
+Row = Mapping[str, Any]
+
+
+def choose(row: Row, score: Callable[[Mapping[str, float]], float], top: int) -> str:
+    """The candidate the pipeline's waves take, with ``score`` among the ``top`` of lowest
+    energy where none is accepted."""
+    from lscnn.matching import ACCEPT_ENERGY, CANDIDATES
+
+    c = row["candidates"]
+    for end in range(2, len(CANDIDATES) + 2, 2):
+        accepted = [n for n in CANDIDATES[:end] if c[n]["energy"] < ACCEPT_ENERGY]
+        if accepted:
+            return accepted[0]
+    lowest = sorted(CANDIDATES, key=lambda n: c[n]["energy"])[:top]
+    return min(lowest, key=lambda n: score(c[n]))
+
+
+def summary(rows: Sequence[Row]) -> dict[str, dict[str, float]]:
+    """Mean error per ``set/variant`` and choosing rule, with the sum over the cells."""
+    rules: dict[str, tuple[Callable[[Mapping[str, float]], float], int]] = {
+        "lowest energy": (lambda c: c["energy"], 6),
+        **{
+            f"energy x disagreement, {t} finalists": (
+                lambda c: c["energy"] * c["disagreement"],
+                t,
+            )
+            for t in (2, 3, 4, 6)
+        },
+        "oracle": (lambda c: c["error"], 6),
+    }
+    cells: dict[str, dict[str, list[float]]] = {}
+    for r in rows:
+        cell = cells.setdefault(f"{r['set']}/{r['variant']}", {"served": []})
+        cell["served"].append(r["served"])
+        for name, (score, top) in rules.items():
+            cell.setdefault(name, []).append(r["candidates"][choose(r, score, top)]["error"])
+    out = {key: {k: float(np.mean(v)) for k, v in cell.items()} for key, cell in cells.items()}
+    out["sum"] = {k: float(sum(cell[k] for cell in out.values())) for k in next(iter(out.values()))}
+    return out
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--sets", nargs="+", default=list(rb.SETS), choices=rb.SETS)
+    parser.add_argument("--variants", nargs="+", default=list(rb.VARIANTS), choices=rb.VARIANTS)
+    parser.add_argument("--pairs", type=int, default=10)
+    parser.add_argument("--out", type=Path, required=True)
+    args = parser.parse_args(argv)
+
+    import lscnn.api as api
+    from lscnn import fmap, matching
+    from lscnn.shape import Shape
+
+    last: dict[str, Any] = {}
+
+    def correspond(src: Shape, tgt: Shape, **kw: Any) -> Any:
+        def stage(*a: Any, **k: Any) -> Any:
+            k.update(kw)
+            last["args"], last["match"] = a, matching.match(*a, **k)
+            return last["match"]
+
+        api.match = stage
+        return api.correspond(src, tgt)
+
+    pts = rb.template_points(5000, 1000)
+    rows: list[dict[str, Any]] = []
+    t_start = time.perf_counter()
+    for set_name in args.sets:
+        shapes = rb.load_set(set_name, "val")
+        for variant in args.variants:
+            for i, j in rb.chosen_pairs(args.pairs, len(shapes)):
+                case = rb.make_case(set_name, variant, shapes[i], shapes[j], pts)
+                src = Shape(case.source.vertices, case.source.faces)
+                tgt = Shape(case.target.vertices, case.target.faces)
+                served = correspond(src, tgt)
+                row: dict[str, Any] = {
+                    "set": set_name,
+                    "variant": variant,
+                    "pair": [shapes[i].name, shapes[j].name],
+                    "served": rb.score(case, np.asarray(served.p2p_12))["mean_error"],
+                    "served_init": served.init,
+                    "candidates": {},
+                }
+                for name in matching.CANDIDATES:
+                    alone = correspond(src, tgt, candidates=(name,), accept=0.0)
+                    s1, s2 = last["args"][0], last["args"][2]
+                    disagreement = fmap.landmark_disagreement(
+                        last["match"].p2p_12, s1.evals, s1.evecs, s2.evals, s2.evecs, k=100
+                    )
+                    row["candidates"][name] = {
+                        "energy": last["match"].energies[name],
+                        "disagreement": disagreement,
+                        "error": rb.score(case, np.asarray(alone.p2p_12))["mean_error"],
+                    }
+                rows.append(row)
+                print(f"{set_name} {variant} {row['pair']}: served {row['served']:.4f}", flush=True)
+    given = sys.argv[1:] if argv is None else argv
+    out = {
+        "command": "python -m benchmarks.finalists " + " ".join(given),
+        "split": "val",
+        "pairs_per_set": args.pairs,
+        "summary": summary(rows),
+        "rows": rows,
+        "elapsed_seconds": time.perf_counter() - t_start,
+    }
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(json.dumps(out, indent=1))
+    print(json.dumps(out["summary"], indent=1))
+
+
+if __name__ == "__main__":
+    main()
