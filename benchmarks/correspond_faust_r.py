@@ -23,7 +23,7 @@ ground-truth functional map on the first 30 eigenpairs (least squares over all t
 correspondences), with ``--zoomout-samples N`` sampled vertices (0: all; default the
 service's). ``--no-refine`` skips ZoomOut (``.../raw``), ``--no-polish`` only the
 chosen map's all-vertex ZoomOut (:data:`lscnn.matching.POLISH_K`), ``--no-repair`` only the
-landmark repair of a map no initialisation was accepted for; ``--channels C`` fits on
+landmark repair of the finished maps; ``--channels C`` fits on
 C principal channels of the descriptors (0: all) instead of the service's ``FIT_CHANNELS``.
 ``--split val`` scores the validation shapes (all their pairs), for choosing models and
 settings; test pairs are for reporting.
@@ -69,7 +69,7 @@ def main() -> None:
         "--no-polish", action="store_true", help="skip the chosen map's all-vertex ZoomOut"
     )
     parser.add_argument(
-        "--no-repair", action="store_true", help="skip the landmark repair of unaccepted maps"
+        "--no-repair", action="store_true", help="skip the landmark repair of the finished maps"
     )
     parser.add_argument(
         "--channels", type=int, default=None, help="fit channels (default: the service's)"

@@ -119,11 +119,11 @@ FIT_CHANNELS = 16
 CANDIDATES = ("model+wks", "model+wks@20", "wks", "model", "wks@20", "model@20")
 
 #: Candidates finished (polished and repaired) where none is accepted; the one of lowest
-#: energy times landmark disagreement wins. On 82 pairs of nine robustness validation cells
+#: energy times landmark disagreement wins. On 90 pairs of nine robustness validation cells
 #: (each candidate finished alone, ``python -m benchmarks.finalists``,
 #: ``benchmarks/results/val/finalists_candidates.json``), the sum of the cells' mean errors
-#: is 0.479 choosing the lowest energy, and 0.426, 0.391, 0.378 and 0.371 with two, three,
-#: four and six finalists (an oracle: 0.304). Four take the same two rounds as three on two
+#: is 0.556 choosing the lowest energy, and 0.497, 0.462, 0.440 and 0.432 with two, three,
+#: four and six finalists (an oracle: 0.382). Four take the same two rounds as three on two
 #: threads.
 FINALISTS = 4
 
