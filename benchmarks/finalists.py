@@ -14,6 +14,15 @@ sqrt(area) at 1000 template points); ``served`` is the default pipeline's own er
 
     python -m benchmarks.finalists --sets scape_r --variants holes_10 clean noise_0.5 \\
         partial_75 --pairs 10 --out benchmarks/results/val/finalists_scape_r.json
+
+``--served RUN BEFORE`` instead combines two runs of ``benchmarks.repair`` on the same pairs
+into the cells of the pipeline that compares finalists where none is accepted and repairs
+nothing else: ``RUN`` (``--against lowest-energy``, every map repaired) on the pairs whose
+finalists were compared, ``BEFORE`` (a pipeline that repaired only unaccepted maps and had
+the same candidates and model) elsewhere, where both run the same deterministic code:
+
+    python -m benchmarks.finalists --served benchmarks/results/val/finalists.json \\
+        benchmarks/results/val/repair_cuts.json --out benchmarks/results/val/finalists_served.json
 """
 
 from __future__ import annotations
@@ -71,13 +80,39 @@ def summary(rows: Sequence[Row]) -> dict[str, dict[str, float]]:
     return out
 
 
+def served_cells(run: Mapping[str, Any], before: Mapping[str, Any]) -> dict[str, dict[str, float]]:
+    """Mean error per set and variant of the pipeline ``--served`` describes."""
+    out: dict[str, dict[str, float]] = {}
+    for set_name, cells in run["results"].items():
+        for variant, cell in cells.items():
+            earlier = {tuple(r["pair"]): r for r in before["results"][set_name][variant]["pairs"]}
+            errors = [
+                r["error"]
+                if r["init_lowest_energy"] is not None
+                else earlier[tuple(r["pair"])]["error"]
+                for r in cell["pairs"]
+            ]
+            out.setdefault(set_name, {})[variant] = float(np.mean(errors))
+    return out
+
+
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--served", nargs=2, type=Path, metavar=("RUN", "BEFORE"))
     parser.add_argument("--sets", nargs="+", default=list(rb.SETS), choices=rb.SETS)
     parser.add_argument("--variants", nargs="+", default=list(rb.VARIANTS), choices=rb.VARIANTS)
     parser.add_argument("--pairs", type=int, default=10)
     parser.add_argument("--out", type=Path, required=True)
     args = parser.parse_args(argv)
+    given = sys.argv[1:] if argv is None else argv
+    if args.served:
+        run, before = (json.loads(p.read_text()) for p in args.served)
+        cells = served_cells(run, before)
+        total = sum(v for c in cells.values() for v in c.values())
+        result = {"command": "python -m benchmarks.finalists " + " ".join(given), "results": cells}
+        args.out.write_text(json.dumps({**result, "sum": total}, indent=1))
+        print(json.dumps(cells, indent=1), f"sum {total:.4f}")
+        return
 
     import lscnn.api as api
     from lscnn import fmap, matching
@@ -126,7 +161,6 @@ def main(argv: list[str] | None = None) -> None:
                     }
                 rows.append(row)
                 print(f"{set_name} {variant} {row['pair']}: served {row['served']:.4f}", flush=True)
-    given = sys.argv[1:] if argv is None else argv
     out = {
         "command": "python -m benchmarks.finalists " + " ".join(given),
         "split": "val",

@@ -25,18 +25,20 @@ them; the chosen map is then refined once more by ZoomOut on every vertex, from 
 functional map on :data:`POLISH_K` eigenpairs up to :data:`REFINED_K`
 (:func:`lscnn.fmap.zoomout_p2p`, its searches on ``threads`` threads).
 
-The chosen map is then repaired: the vertices whose biharmonic distances to
-farthest-point anchors disagree with their images' (:func:`lscnn.fmap.repair_by_landmarks`)
-are matched again from the anchors that agree, and the result is refined by the same
-all-vertex ZoomOut. That mends maps that send a region far away (on the validation
-variants: noisy, coarse, partial and holed shapes); :attr:`Match.repaired` says how much
-of shape 1 was matched again, and a map that agrees with itself is returned as polished.
-
 Where no candidate was accepted, the energy alone does not rank them well (a leg taken
 for the other, or a region of a holed shape sent away, can keep an orthogonal,
 commuting map): the :data:`FINALISTS` of lowest energy are each polished and repaired,
 and the one of lowest energy times :func:`lscnn.fmap.landmark_disagreement` of its
-finished map wins (:attr:`Match.disagreements`).
+finished map wins (:attr:`Match.disagreements`). The repair: the vertices whose
+biharmonic distances to farthest-point anchors disagree with their images'
+(:func:`lscnn.fmap.repair_by_landmarks`) are matched again from the anchors that agree,
+and the result is refined by the same all-vertex ZoomOut. That mends maps that send a
+region far away (on the validation variants: noisy, coarse, partial and holed shapes);
+:attr:`Match.repaired` says how much of shape 1 was matched again. An accepted map is
+returned as polished: repairing it too moves a few vertices on most clean pairs, and
+their second all-vertex ZoomOut costs more (cold p50 of ``benchmarks.correspond_speed``
+2.32 s against 1.74 s) than it gains (0.017 of the 26 robustness validation cells' summed
+error, 1.309 against 1.326).
 
 :func:`choose_model` resolves ``model="auto"``.
 """
@@ -324,8 +326,9 @@ def match(
         candidate is accepted the comparison of :data:`FINALISTS` finished maps (see the
         module docstring); False returns the lowest-energy candidate's map as ranked.
     repair : bool
-        With ``polish``, the landmark repair of the finished maps
-        (:func:`lscnn.fmap.repair_by_landmarks`, then the all-vertex ZoomOut again).
+        With ``polish``, the landmark repair of the finalists' maps where no candidate is
+        accepted (:func:`lscnn.fmap.repair_by_landmarks`, then the all-vertex ZoomOut
+        again).
     finalists : int
         With ``polish``, candidates finished and compared where none is accepted
         (1: the lowest energy wins).
@@ -418,9 +421,10 @@ def match(
         )  # fmt: skip
 
     def finished(name: str, workers: int) -> tuple[NDArray[np.int64], float]:
-        """The candidate's map polished, repaired and polished again; the share repaired."""
+        """The candidate's map polished and, where none was accepted, repaired and polished
+        again; the share repaired."""
         p2p = polished(done[name][0], workers)
-        if not repair:
+        if not repair or accepted:
             return p2p, 0.0
         fixed, again = fmap.repair_by_landmarks(
             p2p, spec1.evals, spec1.evecs, spec2.evals, spec2.evecs, k=k_end, workers=workers
