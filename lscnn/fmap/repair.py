@@ -80,10 +80,13 @@ def farthest_points(points: ArrayLike, n: int) -> NDArray[np.int64]:
     idx = np.empty(n, dtype=np.int64)
     centred = p - p.mean(axis=0)
     idx[0] = int(np.argmax(np.einsum("ij,ij->i", centred, centred)))
-    d2 = np.einsum("ij,ij->i", p - p[idx[0]], p - p[idx[0]])
+    diff = np.empty_like(p)  # one buffer for every step: fresh (N, D) arrays cost 10x more
+    np.subtract(p, p[idx[0]], out=diff)
+    d2 = np.einsum("ij,ij->i", diff, diff)
     for i in range(1, n):
         idx[i] = int(np.argmax(d2))
-        np.minimum(d2, np.einsum("ij,ij->i", p - p[idx[i]], p - p[idx[i]]), out=d2)
+        np.subtract(p, p[idx[i]], out=diff)
+        np.minimum(d2, np.einsum("ij,ij->i", diff, diff), out=d2)
     return idx
 
 
