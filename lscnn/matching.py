@@ -37,7 +37,7 @@ region far away (on the validation variants: noisy, coarse, partial and holed sh
 :attr:`Match.repaired` says how much of shape 1 was matched again. An accepted map is
 returned as polished: repairing it too moves a few vertices on most clean pairs, and
 their second all-vertex ZoomOut costs more (cold p50 of ``benchmarks.correspond_speed``
-2.32 s against 1.74 s) than it gains (0.017 of the 26 robustness validation cells' summed
+2.32 s against 1.78 s) than it gains (0.017 of the 26 robustness validation cells' summed
 error, 1.309 against 1.326).
 
 :func:`choose_model` resolves ``model="auto"``.
@@ -324,7 +324,8 @@ def match(
     polish : bool
         With ``refine``, ZoomOut on every vertex for the chosen map, and where no
         candidate is accepted the comparison of :data:`FINALISTS` finished maps (see the
-        module docstring); False returns the lowest-energy candidate's map as ranked.
+        module docstring); False returns the chosen candidate's map as ranked (the first
+        accepted, else the lowest energy).
     repair : bool
         With ``polish``, the landmark repair of the finalists' maps where no candidate is
         accepted (:func:`lscnn.fmap.repair_by_landmarks`, then the all-vertex ZoomOut
