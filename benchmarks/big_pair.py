@@ -6,15 +6,19 @@ default settings (request timeout 120 s; shapes above ``LSCNN_PROXY_ABOVE`` get
 their spectrum on a simplified proxy). Records the status, the seconds of the cold
 request and of a warm one by id, what each shape was computed on, and the server's
 peak RSS; the error of the map at 1000 template points (Euclidean, in units of
-sqrt(area), as a sanity check).
+sqrt(area), as a sanity check). ``--cut KEEP`` sends the source cut by a random plane to
+that share of its vertices (``benchmarks.robustness.cut_plane``, seed 0): a pair whose
+fmap candidates are not accepted, so the finalists and the polish of a part run on the
+proxies (the template points cut away are not evaluated).
 
-    python -m benchmarks.big_pair [--source tr_reg_080 --target tr_reg_081]
+    python -m benchmarks.big_pair [--source tr_reg_080 --target tr_reg_081] [--cut 0.75]
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import sys
 import time
 from pathlib import Path
 
@@ -40,15 +44,24 @@ def load(name: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return v, f, t2v
 
 
-def main() -> None:
+def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--source", default="tr_reg_080")
     parser.add_argument("--target", default="tr_reg_081")
+    parser.add_argument("--cut", type=float, default=None, help="keep this share of the source")
     parser.add_argument("--out", type=Path, default=ROOT / "benchmarks/results/big_pair.json")
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
     v1, f1, t1 = load(args.source)
     v2, f2, t2 = load(args.target)
     pts = np.sort(np.random.default_rng(0).choice(len(t1), 1000, replace=False))
+    if args.cut is not None:
+        from benchmarks.robustness import cut_plane
+
+        part = cut_plane(v1, f1, np.random.default_rng(0), keep=args.cut)
+        assert part.faces is not None  # a cut mesh stays a mesh
+        v1, f1 = part.vertices, part.faces
+        t1 = part.vertex_map[t1]
+        pts = pts[t1[pts] >= 0]
     scale = np.sqrt(trimesh.Trimesh(v2, f2, process=False).area)
     with server() as (base, proc), httpx.Client(base_url=base, timeout=600) as client:
         t0 = time.perf_counter()
@@ -70,16 +83,20 @@ def main() -> None:
                 "warm_status": w.status_code,
                 "warm_seconds": time.perf_counter() - t0,
                 "mean_euclidean_error": float(err.mean()),
-                **{k: body[k] for k in ("model", "init", "n_source", "n_target")},
+                "evaluated_points": int(pts.size),
+                **{k: body.get(k) for k in ("model", "init", "repaired", "slope")},
+                **{k: body[k] for k in ("n_source", "n_target")},
                 **{k: body[k] for k in ("source_computed_on", "target_computed_on")},
             }
         else:
             out["error"] = body
         out["server_peak_rss_bytes"] = peak_rss_bytes(proc.pid)
+    given = sys.argv[1:] if argv is None else argv
     report = {
-        "command": "python -m benchmarks.big_pair",
-        "protocol": f"FAUST_r {args.source} -> {args.target}, each midpoint-subdivided twice; "
-        "default server settings; cold = both uploads in one POST /correspond (fmap, "
+        "command": " ".join(["python -m benchmarks.big_pair", *given]),
+        "protocol": f"FAUST_r {args.source} -> {args.target}, each midpoint-subdivided twice"
+        + ("" if args.cut is None else f", the source cut by a plane to {args.cut} of its vertices")
+        + "; default server settings; cold = both uploads in one POST /correspond (fmap, "
         "model auto), warm = the same pair by id",
         "result": out,
     }

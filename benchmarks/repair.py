@@ -1,12 +1,15 @@
-"""What the landmark repair, or the comparison of finalists, of :func:`lscnn.matching.match`
-changes, on the robustness validation variants.
+"""What the landmark repair, the comparison of finalists, or the polish of parts, of
+:func:`lscnn.matching.match` changes, on the robustness validation variants.
 
 Each pair is matched by the library (``lscnn.api.correspond``, the service's pipeline in
 this process). With ``--against unrepaired`` (the default), where the repair matched part
 of the source again (``repaired > 0``), the pair is matched again with ``repair=False``;
 with ``--against lowest-energy``, where finalists were compared (no candidate accepted),
 it is matched again with ``finalists=1`` (the candidate of lowest energy, finished the
-same way). So both columns come from one run; elsewhere the two maps are the same.
+same way); with ``--against complete``, where the source was matched as a part of the
+target (``slope < PART_SLOPE``), it is matched again with ``parts=False``; every row
+records the winner's ``slope``. So both columns come from one run; elsewhere the two
+maps are the same.
 Errors are the robustness benchmark's (``benchmarks.robustness.score``: mean geodesic
 error over sqrt(area) at 1000 template points), on its validation shapes and variants;
 ``--model-dir`` serves other models.
@@ -15,6 +18,8 @@ error over sqrt(area) at 1000 template points), on its validation shapes and var
         --out benchmarks/results/val/repair.json
     python -m benchmarks.repair --against lowest-energy --sets faust_r scape_r --pairs 10 \\
         --out benchmarks/results/val/finalists.json
+    python -m benchmarks.repair --against complete --sets faust_r --pairs 10 \\
+        --out benchmarks/results/val/partial_faust_r.json  # and scape_r
 """
 
 from __future__ import annotations
@@ -39,7 +44,9 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--variants", nargs="+", default=list(rb.VARIANTS), choices=rb.VARIANTS)
     parser.add_argument("--pairs", type=int, default=10)
     parser.add_argument("--model-dir", type=Path, default=None, help="default: shipped models")
-    parser.add_argument("--against", choices=("unrepaired", "lowest-energy"), default="unrepaired")
+    parser.add_argument(
+        "--against", choices=("unrepaired", "lowest-energy", "complete"), default="unrepaired"
+    )
     parser.add_argument("--out", type=Path, required=True)
     args = parser.parse_args(argv)
 
@@ -49,6 +56,9 @@ def main(argv: list[str] | None = None) -> None:
     if args.against == "unrepaired":
         stage = functools.partial(matching.match, repair=False)
         redo = lambda found: found.repaired > 0  # noqa: E731
+    elif args.against == "complete":
+        stage = functools.partial(matching.match, parts=False)
+        redo = lambda found: found.slope < matching.PART_SLOPE  # noqa: E731
     else:
         stage = functools.partial(matching.match, finalists=1)
         last: dict[str, Any] = {}
@@ -67,6 +77,7 @@ def main(argv: list[str] | None = None) -> None:
             "init": found.init,
             "init_" + tag: None if again is None else again.init,
             "repaired": found.repaired,
+            "slope": found.slope,
             "error": err,
             base: err_again,
         }

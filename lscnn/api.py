@@ -310,6 +310,10 @@ class Correspondence:
         Share of the source's area (on the shape its spectrum was computed on) that the
         landmark repair matched again (:attr:`lscnn.matching.Match.repaired`); 0 for
         ``nn`` and where it did not run.
+    slope : float
+        Spectral slope of the fmap's polished map (:attr:`lscnn.matching.Match.slope`):
+        about 1 between complete shapes; below :data:`lscnn.matching.PART_SLOPE` the
+        source was matched as a part of the target. 1 for ``nn``.
     seconds : dict
         Seconds per stage: ``working_copy``, ``proxy``, ``spectrum``, ``descriptor``,
         ``match`` (only the stages that ran; cache hits take ~0).
@@ -328,6 +332,7 @@ class Correspondence:
     method: str
     init: str
     repaired: float = 0.0
+    slope: float = 1.0
     seconds: dict[str, float] = field(default_factory=dict)
     source_steps: tuple[str, ...] = ()
     target_steps: tuple[str, ...] = ()
@@ -545,6 +550,7 @@ class Pipeline:
             method=method,
             init=found.init,
             repaired=found.repaired,
+            slope=found.slope,
             seconds=seconds,
             source_steps=tuple(wc1.steps),
             target_steps=tuple(wc2.steps),

@@ -94,6 +94,9 @@ class RemoteCorrespondence:
         Working-copy steps.
     repaired : float
         Share of the source's area the landmark repair matched again.
+    slope : float
+        Spectral slope of the map: about 1 between complete shapes, below 0.95 where the
+        source was matched as a part of the target.
     """
 
     p2p_12: NDArray[np.int64]
@@ -106,6 +109,7 @@ class RemoteCorrespondence:
     source_steps: tuple[str, ...]
     target_steps: tuple[str, ...]
     repaired: float = 0.0
+    slope: float = 1.0
 
 
 def _off_bytes(shape: Shape) -> bytes:
@@ -242,6 +246,7 @@ class Client:
             source_steps=tuple(body["source_working_copy"]),
             target_steps=tuple(body["target_working_copy"]),
             repaired=float(body.get("repaired", 0.0)),
+            slope=float(body.get("slope", 1.0)),
         )
 
     def put_shape(self, shape: ShapeLike) -> StoredShape:

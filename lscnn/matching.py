@@ -23,7 +23,8 @@ Laplacians, and a map that folds or tears (a failed initialisation) has not.
 The candidates' ZoomOut runs on a sample of the vertices, which is enough to rank
 them; the chosen map is then refined once more by ZoomOut on every vertex, from its
 functional map on :data:`POLISH_K` eigenpairs up to :data:`REFINED_K`
-(:func:`lscnn.fmap.zoomout_p2p`, its searches on ``threads`` threads).
+(:func:`lscnn.fmap.zoomout_p2p`, its searches on ``threads`` threads; on shapes of more
+than :data:`POLISH_SAMPLES` vertices its iterations run on that many).
 
 Where no candidate was accepted, the energy alone does not rank them well (a leg taken
 for the other, or a region of a holed shape sent away, can keep an orthogonal,
@@ -34,11 +35,19 @@ biharmonic distances to farthest-point anchors disagree with their images'
 (:func:`lscnn.fmap.repair_by_landmarks`) are matched again from the anchors that agree,
 and the result is refined by the same all-vertex ZoomOut. That mends maps that send a
 region far away (on the validation variants: noisy, coarse, partial and holed shapes);
-:attr:`Match.repaired` says how much of shape 1 was matched again. An accepted map is
-returned as polished: repairing it too moves a few vertices on most clean pairs, and
-their second all-vertex ZoomOut costs more (cold p50 of ``benchmarks.correspond_speed``
-2.32 s against 1.78 s) than it gains (0.017 of the 26 robustness validation cells' summed
-error, 1.309 against 1.326).
+:attr:`Match.repaired` says how much of shape 1 was matched again.
+
+A polished map whose :func:`lscnn.fmap.spectral_slope` is below :data:`PART_SLOPE` is
+taken for a source that is a part of the target (a partial scan) and polished again from
+the map it was polished from, by the rectangular ZoomOut of that slope, shape 1's basis
+growing ``slope`` times as fast as shape 2's; a repaired map is polished the same way
+(square, then as a part's where its slope says so). :attr:`Match.slope` is the slope. A
+target that is a part of the source is not detected (send the part as the source).
+
+An accepted map is returned as polished: repairing it too moves a few vertices on most
+clean pairs, and their second all-vertex ZoomOut costs more (cold p50 of
+``benchmarks.correspond_speed`` 2.32 s against 1.78 s) than it gains (0.017 of the 26
+robustness validation cells' summed error, 1.309 against 1.326).
 
 :func:`choose_model` resolves ``model="auto"``.
 """
@@ -64,7 +73,9 @@ __all__ = [
     "FINALISTS",
     "FIT_CHANNELS",
     "METHODS",
+    "PART_SLOPE",
     "POLISH_K",
+    "POLISH_SAMPLES",
     "Match",
     "choose_model",
     "map_energy",
@@ -99,6 +110,15 @@ FIT_K, REFINED_K = 30, 100
 #: (``benchmarks/results/val/correspond_*_polish.json``).
 POLISH_K = 50
 
+#: Where shape 1 has more vertices than this, the all-vertex ZoomOut iterates on this many
+#: of them (drawn by area, the same draw every time) and only its last search covers every
+#: vertex. A polish costs one nearest-neighbour search per step over N1 × N2 pairs, so on
+#: big shapes (their proxies have up to 20,000 vertices, :data:`lscnn.proxy.PROXY_VERTICES`)
+#: a pair whose finalists are compared took more than a minute
+#: (``python -m benchmarks.big_pair --cut 0.75``, ``big_pair_cut.json``); the validation
+#: shapes (about 5,000 vertices) are polished on every vertex as before.
+POLISH_SAMPLES = 8_000
+
 #: Descriptor channels a functional map is fitted on: wider descriptors are reduced to
 #: their leading principal components (:func:`principal_channels`), which bounds the
 #: cost of the fit's per-channel operators.
@@ -128,6 +148,17 @@ CANDIDATES = ("model+wks", "model+wks@20", "wks", "model", "wks@20", "model@20")
 #: four and six finalists (an oracle: 0.382). Four take the same two rounds as three on two
 #: threads.
 FINALISTS = 4
+
+#: A polished map of lower :func:`lscnn.fmap.spectral_slope` is taken for a source that is
+#: a part of the target and polished again by the rectangular ZoomOut of its slope. On 10
+#: pairs per set of the 13 robustness validation variants, the winners of parts covering
+#: 74–84% of the source's area (``partial_75``) measure 0.79–0.93 and those of complete
+#: shapes 0.97–1.04 (one triangulated cloud 0.94; clouds subsampled to half 1.04–1.30);
+#: polishing the parts so lowers their mean error from 0.1315 to 0.1051 (FAUST_r) and from
+#: 0.0811 to 0.0572 (SCAPE_r), nearly what the true share of the area gives (0.1034, 0.0556),
+#: and leaves the other 24 cells as they were (``python -m benchmarks.repair --against
+#: complete``, ``val/partial_<set>.json``).
+PART_SLOPE = 0.95
 
 #: Basis size at which :func:`map_energy` compares candidate maps.
 ENERGY_K = 50
@@ -181,6 +212,11 @@ class Match:
     disagreements : dict
         :func:`lscnn.fmap.landmark_disagreement` of each finalist's finished map, where
         no candidate was accepted and the finalists were compared (else empty).
+    slope : float
+        :func:`lscnn.fmap.spectral_slope` of the winner's last square polish: about 1
+        between complete shapes; below :data:`PART_SLOPE`, shape 1 was matched as a part
+        of shape 2, by the rectangular ZoomOut of that slope. 1 where it was not measured
+        (no polish, or ``parts=False``).
     """
 
     p2p_12: NDArray[np.int64]
@@ -188,6 +224,7 @@ class Match:
     energies: dict[str, float] = field(default_factory=dict)
     repaired: float = 0.0
     disagreements: dict[str, float] = field(default_factory=dict)
+    slope: float = 1.0
 
 
 def _candidate(name: str, columns: Mapping[str, slice], available: int) -> tuple[slice, int]:
@@ -298,6 +335,7 @@ def match(
     polish: bool = True,
     repair: bool = True,
     finalists: int = FINALISTS,
+    parts: bool = True,
     channels: int | None = FIT_CHANNELS,
     threads: int = 2,
 ) -> Match:
@@ -333,6 +371,10 @@ def match(
     finalists : int
         With ``polish``, candidates finished and compared where none is accepted
         (1: the lowest energy wins).
+    parts : bool
+        With ``polish``, a polished map of spectral slope below :data:`PART_SLOPE`
+        polished again as the map of a part (see the module docstring); False: every map
+        as between complete shapes.
     channels : int or None
         Descriptor channels the fit uses (:func:`principal_channels`); None: all.
     threads : int
@@ -415,25 +457,38 @@ def match(
         return Match(done[best][0], best, energies)
     k_end = min(REFINED_K, available)
 
-    def polished(p2p: NDArray[np.int64], workers: int) -> NDArray[np.int64]:
+    samples = POLISH_SAMPLES if np.shape(spec1.evecs)[0] > POLISH_SAMPLES else None
+
+    def polished(p2p: NDArray[np.int64], workers: int, slope: float) -> NDArray[np.int64]:
         return fmap.zoomout_p2p(
             p2p, spec2.evecs, spec1.evecs, spec1.mass, min(POLISH_K, k_end), k_end,
-            step=10, orthogonal=True, workers=workers,
+            step=10, n_samples=samples, orthogonal=True, slope=slope, workers=workers,
         )  # fmt: skip
 
-    def finished(name: str, workers: int) -> tuple[NDArray[np.int64], float]:
-        """The candidate's map polished and, where none was accepted, repaired and polished
-        again; the share repaired."""
-        p2p = polished(done[name][0], workers)
+    def settled(p2p: NDArray[np.int64], workers: int) -> tuple[NDArray[np.int64], float]:
+        """``p2p`` polished, and polished again from ``p2p`` as a part's where the square
+        polish's slope says so; that slope (1 with ``parts=False``)."""
+        square = polished(p2p, workers, 1.0)
+        if not parts:
+            return square, 1.0
+        c_21 = fmap.fmap_from_p2p(square, spec2.evecs, spec1.evecs, spec1.mass, k_end)
+        slope = fmap.spectral_slope(c_21, spec2.evals, spec1.evals)
+        return (polished(p2p, workers, slope) if slope < PART_SLOPE else square), slope
+
+    def finished(name: str, workers: int) -> tuple[NDArray[np.int64], float, float]:
+        """The candidate's map settled and, where none was accepted, repaired and settled
+        again; the share repaired; the slope of the last polish."""
+        p2p, slope = settled(done[name][0], workers)
         if not repair or accepted:
-            return p2p, 0.0
+            return p2p, 0.0, slope
         fixed, again = fmap.repair_by_landmarks(
             p2p, spec1.evals, spec1.evecs, spec2.evals, spec2.evecs, k=k_end, workers=workers
         )
         if not again.any():
-            return p2p, 0.0
+            return p2p, 0.0, slope
         mass1 = np.asarray(spec1.mass, dtype=np.float64)
-        return polished(fixed, workers), float(mass1[again].sum() / mass1.sum())
+        p2p, slope = settled(fixed, workers)
+        return p2p, float(mass1[again].sum() / mass1.sum()), slope
 
     chosen = [best] if accepted else sorted(energies, key=energies.__getitem__)[:finalists]
     if len(chosen) == 1:
@@ -446,12 +501,12 @@ def match(
             name: fmap.landmark_disagreement(
                 p2p, spec1.evals, spec1.evecs, spec2.evals, spec2.evecs, k=k_end
             )
-            for name, (p2p, _) in results.items()
+            for name, (p2p, _, _) in results.items()
         }
         best = min(chosen, key=lambda name: energies[name] * disagreements[name])
-    p2p_12, repaired = results[best]
+    p2p_12, repaired, slope = results[best]
     log.info(
-        "fmap candidates %s, finalists' disagreements %s: %s wins (%.1f%% repaired)",
-        energies, disagreements, best, 100 * repaired,
+        "fmap candidates %s, finalists' disagreements %s: %s wins (%.1f%% repaired, slope %.3f)",
+        energies, disagreements, best, 100 * repaired, slope,
     )  # fmt: skip
-    return Match(p2p_12, best, energies, repaired, disagreements)
+    return Match(p2p_12, best, energies, repaired, disagreements, slope)

@@ -16,7 +16,9 @@ The orthogonality penalty and the orthogonal ZoomOut assume that both
 shapes have the same total area (an area-preserving map then has an
 orthogonal functional map), as with the unit-area spectra of
 :class:`~lscnn.spectrum.SpectralShape`. They keep the least-squares fit and
-ZoomOut from shrinking the map where the descriptors say little.
+ZoomOut from shrinking the map where the descriptors say little. Where shape 2 is
+a part of shape 1, its unit-area spectrum is that of a shape scaled up, and the map
+has a slanted diagonal (:func:`spectral_slope`); ZoomOut with ``slope < 1`` follows it.
 
 Conventions
 -----------
@@ -69,7 +71,9 @@ from :mod:`lscnn.fmap`.
     Point maps and functional maps, one into the other, and
     :func:`nn_correspondence`.
 :mod:`lscnn.fmap.refine`
-    :func:`zoomout`, :func:`zoomout_p2p`.
+    :func:`zoomout`, :func:`zoomout_p2p` (square, or rectangular onto a part).
+:mod:`lscnn.fmap.partial`
+    :func:`spectral_slope`: how much of one shape another covers, from their map.
 :mod:`lscnn.fmap.repair`
     :func:`repair_by_landmarks`: regions of a point map that disagree with the rest
     about biharmonic distances, matched again from the rest;
@@ -86,6 +90,7 @@ from lscnn.fmap.operators import (
     orientation_operators,
     wks_bands,
 )
+from lscnn.fmap.partial import spectral_slope
 from lscnn.fmap.pipeline import SpectralBasis, fmap_correspondence
 from lscnn.fmap.pointmap import fmap_from_p2p, nn_correspondence, p2p_from_fmap
 from lscnn.fmap.refine import zoomout, zoomout_p2p
@@ -112,6 +117,7 @@ __all__ = [
     "orientation_operators",
     "p2p_from_fmap",
     "repair_by_landmarks",
+    "spectral_slope",
     "wks_bands",
     "zoomout",
     "zoomout_p2p",

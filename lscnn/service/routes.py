@@ -272,6 +272,7 @@ async def correspond(
             "method": method,
             "init": found.init,
             "repaired": round(found.repaired, 4),
+            "slope": round(found.slope, 4),
             "source_id": k1,
             "target_id": k2,
             "n_source": s1.n_vertices,

@@ -55,6 +55,13 @@ class CorrespondOut(BaseModel):
         "which runs where no initialisation's map was accepted (0: it did not run or changed "
         "nothing; always 0 for nn)",
     )
+    slope: float = Field(
+        default=1.0,
+        description="fmap: the spectral slope of the map's functional map, about 1 between "
+        "complete shapes; below 0.95 the source was matched as a part of the target (a "
+        "partial scan) by a rectangular ZoomOut of that slope, which is about the share of "
+        "the target's area the source covers (biased towards 1); 1 for nn",
+    )
     source_id: str
     target_id: str
     n_source: int

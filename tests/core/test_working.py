@@ -280,6 +280,33 @@ def test_match_recovers_the_identity_and_names_the_winner():
         match(sh.spectrum, d, sh.spectrum, d, finalists=0)
 
 
+def test_a_big_source_is_polished_on_samples_and_mapped_on_every_vertex(monkeypatch):
+    """Above POLISH_SAMPLES source vertices the polish iterates on a sample: the map still
+    covers every vertex and stays right (the finalists' path, accept=0, polishes most)."""
+    import lscnn.matching as matching
+
+    s = bumpy(3)
+    sh = SpectralShape(s, SpectralSettings(k=60))
+    d = sh.hks()
+    drawn: list[object] = []
+    zoomout_p2p = matching.fmap.zoomout_p2p
+
+    def recorded(*a, **kw):
+        drawn.append(kw.get("n_samples"))
+        return zoomout_p2p(*a, **kw)
+
+    monkeypatch.setattr(matching.fmap, "zoomout_p2p", recorded)
+    monkeypatch.setattr(matching, "POLISH_SAMPLES", 300)
+    found = match(sh.spectrum, d, sh.spectrum, d, method="fmap", accept=0.0)
+    assert drawn and set(drawn) == {300}
+    assert found.p2p_12.shape == (s.n_vertices,)
+    assert np.mean(found.p2p_12 == np.arange(s.n_vertices)) > 0.9
+    drawn.clear()
+    monkeypatch.setattr(matching, "POLISH_SAMPLES", s.n_vertices)
+    match(sh.spectrum, d, sh.spectrum, d, method="fmap", accept=0.0)
+    assert set(drawn) == {None}  # not more vertices than that: every vertex
+
+
 @pytest.mark.parametrize("accept", [0.0, 1.0])
 def test_candidates_fitted_side_by_side_give_the_map_fitted_in_turn(accept):
     """Threads change the work done, never the answer: the same map and winner in waves

@@ -1,0 +1,120 @@
+"""Parts: the spectral slope of a map onto a part, and ZoomOut that follows it."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from conftest import bumpy, random_rotation
+
+from lscnn import fmap
+from lscnn.matching import PART_SLOPE, match
+from lscnn.shape import Shape, face_areas
+from lscnn.spectrum import SpectralSettings, SpectralShape
+
+
+def cut(shape: Shape, keep: float) -> tuple[Shape, np.ndarray, float]:
+    """The part of ``shape`` on one side of a plane x = const holding ``keep`` of its
+    vertices; its map to ``shape`` (``p2p``: part vertex -> shape vertex) and its share
+    of the area."""
+    assert shape.faces is not None
+    kept = shape.vertices[:, 0] >= np.quantile(shape.vertices[:, 0], 1.0 - keep)
+    faces = shape.faces[kept[shape.faces].all(axis=1)]
+    used = np.unique(faces)
+    renum = np.full(shape.n_vertices, -1)
+    renum[used] = np.arange(used.size)
+    part = Shape(shape.vertices[used], renum[faces])
+    share = (
+        face_areas(part.vertices, part.faces).sum() / face_areas(shape.vertices, shape.faces).sum()
+    )
+    return part, used, float(share)
+
+
+@pytest.fixture(scope="module")
+def whole_and_part():
+    whole = bumpy(4)
+    part, p2p, share = cut(whole, 0.7)
+    w = SpectralShape(whole, SpectralSettings(k=120)).spectrum
+    p = SpectralShape(part, SpectralSettings(k=120)).spectrum
+    return whole, part, p2p, share, w, p
+
+
+def test_the_slope_is_one_for_the_identity_and_the_share_of_the_area_for_a_part(whole_and_part):
+    whole, part, p2p, share, w, p = whole_and_part
+    c_11 = fmap.fmap_from_p2p(np.arange(whole.n_vertices), w.evecs, w.evecs, w.mass, 60)
+    assert fmap.spectral_slope(c_11, w.evals, w.evals) == pytest.approx(1.0, abs=1e-9)
+    # the part's unit-area eigenvalues are its share of the area times the whole's
+    c_12 = fmap.fmap_from_p2p(p2p, w.evecs, p.evecs, p.mass, 100)
+    slope = fmap.spectral_slope(c_12, w.evals, p.evals)
+    assert 0.6 < share < 0.7
+    assert abs(slope - share) < 0.06 and slope < PART_SLOPE
+    # scale-free, and blind to rigid motion: a moved copy of the part measures the same
+    moved = Shape(2.5 * part.vertices @ random_rotation(2).T + 1.0, part.faces)
+    q = SpectralShape(moved, SpectralSettings(k=120)).spectrum
+    c_moved = fmap.fmap_from_p2p(p2p, w.evecs, q.evecs, q.mass, 100)
+    assert fmap.spectral_slope(c_moved, w.evals, q.evals) == pytest.approx(slope, rel=1e-6)
+
+
+def test_a_rectangular_zoomout_recovers_a_part_where_the_square_one_drifts(whole_and_part):
+    whole, _, p2p, _, w, p = whole_and_part
+    rng = np.random.default_rng(0)
+    noisy = p2p.copy()
+    wrong = rng.random(p2p.size) < 0.3
+    noisy[wrong] = rng.integers(0, whole.n_vertices, wrong.sum())
+    c_12 = fmap.fmap_from_p2p(p2p, w.evecs, p.evecs, p.mass, 100)
+    slope = fmap.spectral_slope(c_12, w.evals, p.evals)
+
+    def refined(s: float) -> np.ndarray:
+        return fmap.zoomout_p2p(
+            noisy, w.evecs, p.evecs, p.mass, 30, 100, step=10, orthogonal=True, slope=s
+        )
+
+    assert np.mean(refined(slope) == p2p) > 0.9
+    assert np.mean(refined(1.0) == p2p) < 0.75  # the square map spreads the part out
+    c, _ = fmap.zoomout(
+        fmap.fmap_from_p2p(noisy, w.evecs, p.evecs, p.mass, 30), w.evecs, p.evecs, p.mass, 100,
+        step=10, orthogonal=True, slope=0.6,
+    )  # fmt: skip
+    assert c.shape == (60, 100)
+    np.testing.assert_allclose(c @ c.T, np.eye(60), atol=1e-10)  # orthonormal rows
+
+
+def test_match_takes_a_part_for_a_part_and_a_whole_for_a_whole():
+    """With descriptors that agree exactly (Gaussians of the distance to 32 points in
+    space), the fit starts right, and the polish onto the part decides: the slope flags
+    it and the rectangular ZoomOut keeps it in place, where the square one spreads it."""
+    whole = bumpy(3)
+    part, _, _ = cut(whole, 0.7)
+    sw = SpectralShape(whole, SpectralSettings(k=100)).spectrum
+    sp = SpectralShape(part, SpectralSettings(k=100)).spectrum
+    centres = np.random.default_rng(0).normal(size=(32, 3))
+
+    def positions(v: np.ndarray) -> np.ndarray:
+        return np.exp(-np.sum((v[:, None, :] - centres[None]) ** 2, axis=2) / 0.5)
+
+    def error(p2p_12: np.ndarray) -> float:
+        return float(np.mean(np.linalg.norm(whole.vertices[p2p_12] - part.vertices, axis=1)))
+
+    found = match(sp, positions(part.vertices), sw, positions(whole.vertices))
+    assert found.slope < PART_SLOPE
+    square = match(sp, positions(part.vertices), sw, positions(whole.vertices), parts=False)
+    assert square.slope == 1.0
+    assert error(found.p2p_12) < 0.5 * error(square.p2p_12)
+    complete = match(sw, positions(whole.vertices), sw, positions(whole.vertices))
+    assert complete.slope >= PART_SLOPE
+    assert np.mean(complete.p2p_12 == np.arange(whole.n_vertices)) > 0.9
+
+
+def test_slopes_are_validated(whole_and_part):
+    *_, w, p = whole_and_part
+    c = np.eye(40)
+    for bad in (0.0, 1.5, True):
+        with pytest.raises(ValueError, match="0 < slope <= 1"):
+            fmap.zoomout(c, w.evecs, p.evecs, p.mass, 60, slope=bad)
+    with pytest.raises(ValueError, match="shape \\(k2, k1\\)"):
+        fmap.spectral_slope(np.ones(40), w.evals, p.evals)
+    with pytest.raises(ValueError, match="4 <= columns <= k1"):
+        fmap.spectral_slope(c, w.evals, p.evals, columns=41)
+    with pytest.raises(ValueError, match="0 < quantile < 1"):
+        fmap.spectral_slope(c, w.evals, p.evals, quantile=1.0)
+    with pytest.raises(ValueError, match="evals2"):
+        fmap.spectral_slope(np.eye(130, 40), w.evals, p.evals)
