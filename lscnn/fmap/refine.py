@@ -102,7 +102,7 @@ def zoomout(
         if n_samples < phi2.shape[0]:
             pick = rng.choice(phi2.shape[0], n_samples, replace=False, p=m2 / m2.sum())
             phi2, m2 = phi2[pick], m2[pick]
-    weighted = phi2.T * m2[None, :]  # Φ2ᵀ A2, (k_end, n2)
+    weighted = phi2.T * m2[None, :]  # Φ2ᵀ A2, (rows at k_end, n2)
     gram = weighted @ phi2
     c = c[: _rows(slope, k0), :k0]
     k = k0
