@@ -31,16 +31,16 @@ def spectral_slope(
     """Slope of a functional map's diagonal in eigenvalues: about 1 between complete
     shapes, below 1 where shape 2 is a part of shape 1.
 
-    For each eigenfunction ``j`` of shape 1 (``3 <= j < columns``), its image
-    ``C_12[:, j]`` reaches the ``quantile`` of its energy ``Σ_i C_12[i, j]²`` at some
-    eigenfunction ``i`` of shape 2; the slope is the median of ``λ2[i] / λ1[j]``. The
-    first three columns are skipped (near-constant functions, whose eigenvalues are
-    small and noisy). Scale-free with unit-area spectra, and it needs no ground truth.
-    On the service's maps it is biased towards 1 (a restricted eigenfunction of shape 1
-    spreads over higher bands of the part, whose cut is not a boundary of the function):
-    parts covering 74–84% of the FAUST_r and SCAPE_r validation shapes measure 0.79–0.93,
-    complete shapes (clean, remeshed, noisy, holed) 0.97–1.04, and point clouds subsampled
-    to half their points 1.04–1.30 (``python -m benchmarks.repair --against complete``).
+    For each eigenfunction ``j`` of shape 1 (``3 <= j < columns``), its image ``C_12[:, j]``
+    reaches the ``quantile`` of its energy ``Σ_i C_12[i, j]²`` at some eigenfunction ``i``
+    of shape 2; the slope is the median of ``λ2[i] / λ1[j]``. The first three columns are
+    skipped (the constant function, whose eigenvalue is 0, and the two lowest, whose ratios
+    are the noisiest). Scale-free with unit-area spectra, and it needs no ground truth. On
+    the service's maps it is biased towards 1 (a restricted eigenfunction of shape 1 spreads
+    over higher bands of the part, whose cut is not a boundary of the function): parts
+    covering 74–84% of the FAUST_r and SCAPE_r validation shapes measure 0.79–0.93, complete
+    shapes (clean, remeshed, noisy, holed) 0.97–1.04, and point clouds subsampled to half
+    their points 1.04–1.30 (``python -m benchmarks.repair --against complete``).
 
     Parameters
     ----------
