@@ -6,6 +6,8 @@ from typing import Any
 
 from pydantic import BaseModel, Field
 
+from lscnn.matching import PART_SLOPE
+
 
 class ErrorBody(BaseModel):
     error: str = Field(description="machine-readable code, e.g. too_many_vertices")
@@ -58,7 +60,7 @@ class CorrespondOut(BaseModel):
     slope: float = Field(
         default=1.0,
         description="fmap: the spectral slope of the map's functional map, about 1 between "
-        "complete shapes; below 0.95 the source was matched as a part of the target (a "
+        f"complete shapes; below {PART_SLOPE} the source was matched as a part of the target (a "
         "partial scan) by a rectangular ZoomOut of that slope, which is about the share of "
         "the target's area the source covers (biased towards 1); 1 for nn",
     )
