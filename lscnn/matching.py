@@ -41,8 +41,13 @@ A polished map whose :func:`lscnn.fmap.spectral_slope` is below :data:`PART_SLOP
 taken for a source that is a part of the target (a partial scan) and polished again from
 the map it was polished from, by the rectangular ZoomOut of that slope, shape 1's basis
 growing ``slope`` times as fast as shape 2's; a repaired map is polished the same way
-(square, then as a part's where its slope says so). :attr:`Match.slope` is the slope. A
-target that is a part of the source is not detected (send the part as the source).
+(square, then as a part's where its slope says so). :attr:`Match.slope` is the slope.
+Where the winner's is below :data:`PART_SLOPE`, its initialisation is fitted again with
+the candidates' ZoomOut as rectangular as the polish's (the square one spreads a part over
+the whole target before the polish starts) and finished the same way; of the two finished
+maps, the one of lower :func:`map_energy` times landmark disagreement is returned
+(:attr:`Match.refitted`). A target that is a part of the source is not detected (send the
+part as the source).
 
 An accepted map is returned as polished: repairing it too moves a few vertices on most
 clean pairs, and their second all-vertex ZoomOut costs more (cold p50 of
@@ -157,7 +162,8 @@ FINALISTS = 4
 #: polishing the parts so lowers their mean error from 0.1315 to 0.1051 (FAUST_r) and from
 #: 0.0811 to 0.0572 (SCAPE_r), nearly what the true share of the area gives (0.1034, 0.0556),
 #: and leaves the other 24 cells as they were (``python -m benchmarks.repair --against
-#: complete``, ``val/partial_<set>.json``).
+#: complete``, ``val/partial_<set>.json``). Fitting the winner again with the part's ZoomOut
+#: (:attr:`Match.refitted`) takes them to 0.0861 and 0.0552 (``val/partial_refit_<set>.json``).
 PART_SLOPE = 0.95
 
 #: Basis size at which :func:`map_energy` compares candidate maps.
@@ -217,6 +223,9 @@ class Match:
         between complete shapes; below :data:`PART_SLOPE`, shape 1 was matched as a part
         of shape 2, by the rectangular ZoomOut of that slope. 1 where it was not measured
         (no polish, or ``parts=False``).
+    refitted : bool
+        The source was matched as a part, and the winner fitted again with the ZoomOut of
+        a part (see :func:`match`) gave the map returned.
     """
 
     p2p_12: NDArray[np.int64]
@@ -225,6 +234,7 @@ class Match:
     repaired: float = 0.0
     disagreements: dict[str, float] = field(default_factory=dict)
     slope: float = 1.0
+    refitted: bool = False
 
 
 def _candidate(name: str, columns: Mapping[str, slice], available: int) -> tuple[slice, int]:
@@ -429,12 +439,13 @@ def match(
             rows = slice(cols.start - lo, cols.stop - lo)
             ops[name] = (o1[rows, :k, :k], o2[rows, :k, :k])
 
-    def refined(name: str) -> tuple[NDArray[np.int64], float]:
+    def refined(name: str, slope: float = 1.0) -> tuple[NDArray[np.int64], float]:
         cols, k = fits[name]
         p2p = fmap.fmap_correspondence(
             spec1, full1[:, cols], spec2, full2[:, cols],
             vertices1=vertices1, faces1=faces1, vertices2=vertices2, faces2=faces2,
-            k_init=k, k_final=max(k, REFINED_K) if refine else k, orient_ops=ops.get(name),
+            k_init=k, k_final=max(k, REFINED_K) if refine else k, slope=slope,
+            orient_ops=ops.get(name),
         )  # fmt: skip
         energy = map_energy(p2p, spec1.evals, spec1.evecs, spec1.mass, spec2.evals, spec2.evecs)
         return p2p, energy
@@ -475,10 +486,10 @@ def match(
         slope = fmap.spectral_slope(c_21, spec2.evals, spec1.evals)
         return (polished(p2p, workers, slope) if slope < PART_SLOPE else square), slope
 
-    def finished(name: str, workers: int) -> tuple[NDArray[np.int64], float, float]:
-        """The candidate's map settled and, where none was accepted, repaired and settled
+    def finished(start: NDArray[np.int64], workers: int) -> tuple[NDArray[np.int64], float, float]:
+        """A candidate's map settled and, where none was accepted, repaired and settled
         again; the share repaired; the slope of the last polish."""
-        p2p, slope = settled(done[name][0], workers)
+        p2p, slope = settled(start, workers)
         if not repair or accepted:
             return p2p, 0.0, slope
         fixed, again = fmap.repair_by_landmarks(
@@ -492,11 +503,12 @@ def match(
 
     chosen = [best] if accepted else sorted(energies, key=energies.__getitem__)[:finalists]
     if len(chosen) == 1:
-        results = {best: finished(best, threads)}
+        results = {best: finished(done[best][0], threads)}
         disagreements: dict[str, float] = {}
     else:  # the finalists side by side, each on one thread of the searches
         with ThreadPoolExecutor(max(1, min(threads, len(chosen))), "lscnn-fmap") as ex:
-            results = dict(zip(chosen, ex.map(lambda n: finished(n, 1), chosen), strict=True))
+            runs = ex.map(lambda name: finished(done[name][0], 1), chosen)
+            results = dict(zip(chosen, runs, strict=True))
         disagreements = {
             name: fmap.landmark_disagreement(
                 p2p, spec1.evals, spec1.evecs, spec2.evals, spec2.evecs, k=k_end
@@ -505,8 +517,20 @@ def match(
         }
         best = min(chosen, key=lambda name: energies[name] * disagreements[name])
     p2p_12, repaired, slope = results[best]
+    refitted = False
+    if slope < PART_SLOPE:  # the winner fitted again with the ZoomOut of a part
+
+        def judged(p2p: NDArray[np.int64]) -> float:
+            energy = map_energy(p2p, spec1.evals, spec1.evecs, spec1.mass, spec2.evals, spec2.evecs)
+            return energy * fmap.landmark_disagreement(
+                p2p, spec1.evals, spec1.evecs, spec2.evals, spec2.evecs, k=k_end
+            )
+
+        again = finished(refined(best, slope)[0], threads)
+        if judged(again[0]) < judged(p2p_12):
+            (p2p_12, repaired, slope), refitted = again, True
     log.info(
-        "fmap candidates %s, finalists' disagreements %s: %s wins (%.1f%% repaired, slope %.3f)",
-        energies, disagreements, best, 100 * repaired, slope,
+        "fmap candidates %s, finalists' disagreements %s: %s wins (%.1f%% repaired, slope %.3f%s)",
+        energies, disagreements, best, 100 * repaired, slope, ", fitted again" * refitted,
     )  # fmt: skip
-    return Match(p2p_12, best, energies, repaired, disagreements, slope)
+    return Match(p2p_12, best, energies, repaired, disagreements, slope, refitted)

@@ -63,6 +63,7 @@ def fmap_correspondence(
     step: int = 10,
     n_samples: int | None = 1000,
     orthogonal: bool = True,
+    slope: float = 1.0,
     orientation: bool = True,
     orient_ops: tuple[ArrayLike, ArrayLike] | None = None,
     orient_reversing: bool = False,
@@ -103,6 +104,11 @@ def fmap_correspondence(
     orthogonal : bool
         Orthogonal ZoomOut (see :func:`zoomout`); assumes shapes of equal
         area, as with area-normalised spectra.
+    slope : float
+        In (0, 1]: shape 1 is a part of shape 2 covering about this share of its area
+        (:func:`~lscnn.fmap.spectral_slope`), and ZoomOut grows shape 1's basis ``slope``
+        times as fast as shape 2's (:func:`zoomout`'s ``slope``; with ``orthogonal``, maps
+        with orthonormal rows). 1 (default): complete shapes.
     orientation : bool
         Use the orientation-preserving term (meshes only).
     orient_ops : ((Q, k1, k1), (Q, k2, k2)) arrays, optional
@@ -156,5 +162,6 @@ def fmap_correspondence(
         step=step,
         n_samples=n_samples,
         orthogonal=orthogonal,
+        slope=slope,
     )
     return p2p_12

@@ -78,18 +78,35 @@ def test_a_rectangular_zoomout_recovers_a_part_where_the_square_one_drifts(whole
     np.testing.assert_allclose(c @ c.T, np.eye(60), atol=1e-10)  # orthonormal rows
 
 
+def positions(v: np.ndarray) -> np.ndarray:
+    """Descriptors that agree exactly between a part and its whole: Gaussians of the
+    distance to 32 points in space."""
+    centres = np.random.default_rng(0).normal(size=(32, 3))
+    return np.exp(-np.sum((v[:, None, :] - centres[None]) ** 2, axis=2) / 0.5)
+
+
+def test_the_pipeline_refines_onto_a_part_at_its_slope(whole_and_part):
+    whole, part, p2p, share, w, p = whole_and_part
+
+    def error(slope: float) -> float:
+        p2p_12 = fmap.fmap_correspondence(
+            p, positions(part.vertices), w, positions(whole.vertices), slope=slope,
+            vertices1=part.vertices, faces1=part.faces,
+            vertices2=whole.vertices, faces2=whole.faces,
+        )  # fmt: skip
+        return float(np.mean(np.linalg.norm(whole.vertices[p2p_12] - part.vertices, axis=1)))
+
+    assert error(share) < 0.5 * error(1.0)
+
+
 def test_match_takes_a_part_for_a_part_and_a_whole_for_a_whole():
-    """With descriptors that agree exactly (Gaussians of the distance to 32 points in
-    space), the fit starts right, and the polish onto the part decides: the slope flags
-    it and the rectangular ZoomOut keeps it in place, where the square one spreads it."""
+    """With descriptors that agree exactly (:func:`positions`), the fit starts right, and
+    the polish onto the part decides: the slope flags it and the rectangular ZoomOut keeps
+    it in place, where the square one spreads it."""
     whole = bumpy(3)
     part, _, _ = cut(whole, 0.7)
     sw = SpectralShape(whole, SpectralSettings(k=100)).spectrum
     sp = SpectralShape(part, SpectralSettings(k=100)).spectrum
-    centres = np.random.default_rng(0).normal(size=(32, 3))
-
-    def positions(v: np.ndarray) -> np.ndarray:
-        return np.exp(-np.sum((v[:, None, :] - centres[None]) ** 2, axis=2) / 0.5)
 
     def error(p2p_12: np.ndarray) -> float:
         return float(np.mean(np.linalg.norm(whole.vertices[p2p_12] - part.vertices, axis=1)))
