@@ -86,7 +86,7 @@ def positions(v: np.ndarray) -> np.ndarray:
 
 
 def test_the_pipeline_refines_onto_a_part_at_its_slope(whole_and_part):
-    whole, part, p2p, share, w, p = whole_and_part
+    whole, part, _, share, w, p = whole_and_part
 
     def error(slope: float) -> float:
         p2p_12 = fmap.fmap_correspondence(
