@@ -17,7 +17,7 @@ nn), with pyFM in the same run as the outside anchor.
   frame) into the target's pose, and its image is the target vertex nearest the carried
   point. Near joints, where the blend stretches, this is approximate (a resampling ground
   truth; each pair's ``gt_offset`` in the JSON is the carried points' distance to the
-  vertex taken, over sqrt(area): median about 0.006, at most 0.04).
+  vertex taken, over sqrt(area): median about 0.006, at most 0.063).
 * **Errors.** Heat-method geodesic distance on the target mesh over sqrt(its area), from the
   true image to the predicted one, at :data:`POINTS` seeded source vertices; acc@0.05 as in
   ``benchmarks.robustness``.
