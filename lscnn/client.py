@@ -95,8 +95,9 @@ class RemoteCorrespondence:
     repaired : float
         Share of the source's area the landmark repair matched again.
     slope : float
-        Spectral slope of the map: about 1 between complete shapes, below 0.95 where the
-        source was matched as a part of the target.
+        Spectral slope of the map: about 1 between complete shapes, below
+        :data:`lscnn.matching.PART_SLOPE` where the source was matched as a part of the
+        target.
     """
 
     p2p_12: NDArray[np.int64]

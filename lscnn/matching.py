@@ -439,6 +439,9 @@ def match(
             rows = slice(cols.start - lo, cols.stop - lo)
             ops[name] = (o1[rows, :k, :k], o2[rows, :k, :k])
 
+    def energy(p2p: NDArray[np.int64]) -> float:
+        return map_energy(p2p, spec1.evals, spec1.evecs, spec1.mass, spec2.evals, spec2.evecs)
+
     def refined(name: str, slope: float = 1.0) -> tuple[NDArray[np.int64], float]:
         cols, k = fits[name]
         p2p = fmap.fmap_correspondence(
@@ -447,8 +450,7 @@ def match(
             k_init=k, k_final=max(k, REFINED_K) if refine else k, slope=slope,
             orient_ops=ops.get(name),
         )  # fmt: skip
-        energy = map_energy(p2p, spec1.evals, spec1.evecs, spec1.mass, spec2.evals, spec2.evecs)
-        return p2p, energy
+        return p2p, energy(p2p)
 
     # waves of ``threads`` candidates in order, until a wave holds an accepted one: the
     # winner is the first accepted in order (else the lowest energy), as when fitted in turn
@@ -460,7 +462,7 @@ def match(
             done.update(zip(wave, ex.map(refined, wave), strict=True))
             if any(done[name][1] < accept for name in wave):
                 break
-    energies = {name: energy for name, (_, energy) in done.items()}
+    energies = {name: e for name, (_, e) in done.items()}
     accepted = [name for name in energies if energies[name] < accept]
     best = accepted[0] if accepted else min(energies, key=energies.__getitem__)
     if not (refine and polish):
@@ -469,6 +471,11 @@ def match(
     k_end = min(REFINED_K, available)
 
     samples = POLISH_SAMPLES if np.shape(spec1.evecs)[0] > POLISH_SAMPLES else None
+
+    def disagreement(p2p: NDArray[np.int64]) -> float:
+        return fmap.landmark_disagreement(
+            p2p, spec1.evals, spec1.evecs, spec2.evals, spec2.evecs, k=k_end
+        )
 
     def polished(p2p: NDArray[np.int64], workers: int, slope: float) -> NDArray[np.int64]:
         return fmap.zoomout_p2p(
@@ -509,25 +516,14 @@ def match(
         with ThreadPoolExecutor(max(1, min(threads, len(chosen))), "lscnn-fmap") as ex:
             runs = ex.map(lambda name: finished(done[name][0], 1), chosen)
             results = dict(zip(chosen, runs, strict=True))
-        disagreements = {
-            name: fmap.landmark_disagreement(
-                p2p, spec1.evals, spec1.evecs, spec2.evals, spec2.evecs, k=k_end
-            )
-            for name, (p2p, _, _) in results.items()
-        }
+        disagreements = {name: disagreement(p2p) for name, (p2p, _, _) in results.items()}
         best = min(chosen, key=lambda name: energies[name] * disagreements[name])
     p2p_12, repaired, slope = results[best]
     refitted = False
     if slope < PART_SLOPE:  # the winner fitted again with the ZoomOut of a part
-
-        def judged(p2p: NDArray[np.int64]) -> float:
-            energy = map_energy(p2p, spec1.evals, spec1.evecs, spec1.mass, spec2.evals, spec2.evecs)
-            return energy * fmap.landmark_disagreement(
-                p2p, spec1.evals, spec1.evecs, spec2.evals, spec2.evecs, k=k_end
-            )
-
         again = finished(refined(best, slope)[0], threads)
-        if judged(again[0]) < judged(p2p_12):
+        mine = disagreements[best] if disagreements else disagreement(p2p_12)
+        if energy(again[0]) * disagreement(again[0]) < energy(p2p_12) * mine:
             (p2p_12, repaired, slope), refitted = again, True
     log.info(
         "fmap candidates %s, finalists' disagreements %s: %s wins (%.1f%% repaired, slope %.3f%s)",
