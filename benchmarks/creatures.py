@@ -23,8 +23,8 @@ nn), with pyFM in the same run as the outside anchor.
   ``benchmarks.robustness``.
 
 Three creatures (``dog``, ``horse``: long legs and neck, ``lizard``: low body, short legs,
-long tail), four poses each, all six pairs of poses per creature in both directions of the
-first pose (0 → 1, 0 → 2, 0 → 3, 1 → 2, 1 → 3, 2 → 3):
+long tail), four poses each, all six pairs of poses per creature, from the lower pose
+index to the higher (0 → 1, 0 → 2, 0 → 3, 1 → 2, 1 → 3, 2 → 3):
 
     python -m benchmarks.creatures --out benchmarks/results/creatures.json
 
@@ -201,6 +201,8 @@ def mesh_of(bones: Sequence[Bone]) -> tuple[NDArray[np.float64], NDArray[np.int6
     import fast_simplification
     from skimage.measure import marching_cubes
 
+    from lscnn.working import consistent_winding
+
     ends = np.array([p for b in bones for p in (b.start, b.end)])
     pad = max(max(b.r0, b.r1) for b in bones) + BLEND
     lo, hi = ends.min(axis=0) - pad, ends.max(axis=0) + pad
@@ -214,14 +216,9 @@ def mesh_of(bones: Sequence[Bone]) -> tuple[NDArray[np.float64], NDArray[np.int6
     reduction = 1.0 - VERTICES / len(verts)
     v, f = fast_simplification.simplify(verts, faces, target_reduction=max(reduction, 0.0))
     v, f = np.asarray(v, np.float64), np.asarray(f, np.int64)
-    used = np.unique(f)
-    renum = np.full(len(v), -1)
-    renum[used] = np.arange(len(used))
-    v, f = v[used], renum[f]
-    p = v[f] - v.mean(axis=0)
-    if np.einsum("fi,fi->f", p[:, 0], np.cross(p[:, 1], p[:, 2])).sum() < 0:
-        f = f[:, ::-1].copy()
-    return v, f
+    kept = rb._submesh(v, f, np.ones(len(f), dtype=bool))  # unreferenced vertices dropped
+    assert kept.faces is not None
+    return kept.vertices, consistent_winding(kept.faces, kept.vertices)
 
 
 @dataclass
