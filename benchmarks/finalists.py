@@ -1,16 +1,17 @@
 """How to choose among fmap initialisations that none is accepted for: every candidate of
 :data:`lscnn.matching.CANDIDATES` finished on its own, on the robustness validation variants.
 
-For every pair, each candidate is matched alone (``candidates=(name,)``, ``accept=0``: its
-refined map polished, repaired and polished again, as :func:`lscnn.matching.match` finishes
-a winner) and its energy (:func:`lscnn.matching.map_energy`, of the refined map as ranked),
-the landmark disagreement of its finished map (:func:`lscnn.fmap.landmark_disagreement`)
-and that map's error are recorded. The summary replays the pipeline's waves (the first
-accepted candidate in order, energy below :data:`lscnn.matching.ACCEPT_ENERGY`, wins) and,
-where none is accepted, compares choosing rules: the lowest energy, the lowest energy times
-disagreement among the ``t`` candidates of lowest energy, and the best map (an oracle). Errors
-are the robustness benchmark's (``benchmarks.robustness.score``: mean geodesic error over
-sqrt(area) at 1000 template points); ``served`` is the default pipeline's own error.
+For every pair, each candidate is matched alone (``candidates=(name,)``, ``accept=0``,
+``take=0``: its refined map polished, repaired and polished again, as
+:func:`lscnn.matching.match` finishes a winner where none was accepted) and its energy
+(:func:`lscnn.matching.map_energy`, of the refined map as ranked), the landmark
+disagreement of its finished map (:func:`lscnn.fmap.landmark_disagreement`) and that map's
+error are recorded. The summary replays the pipeline's waves (the first accepted candidate
+in order, energy below :data:`WAVE_ACCEPT`, wins) and, where none is accepted, compares
+choosing rules: the lowest energy, the lowest energy times disagreement among the ``t``
+candidates of lowest energy, and the best map (an oracle). Errors are the robustness
+benchmark's (``benchmarks.robustness.score``: mean geodesic error over sqrt(area) at 1000
+template points); ``served`` is the default pipeline's own error.
 
     python -m benchmarks.finalists --sets scape_r --variants holes_10 clean noise_0.5 \\
         partial_75 --pairs 10 --out benchmarks/results/val/finalists_scape_r.json
@@ -41,15 +42,19 @@ from benchmarks import robustness as rb
 
 Row = Mapping[str, Any]
 
+#: The energy below which the replayed waves accept a candidate: the pipeline's acceptance
+#: when the committed runs were made (``benchmarks.acceptance`` replays the one served).
+WAVE_ACCEPT = 0.06
+
 
 def choose(row: Row, score: Callable[[Mapping[str, float]], float], top: int) -> str:
     """The candidate the pipeline's waves take, with ``score`` among the ``top`` of lowest
     energy where none is accepted."""
-    from lscnn.matching import ACCEPT_ENERGY, CANDIDATES
+    from lscnn.matching import CANDIDATES
 
     c = row["candidates"]
     for end in range(2, len(CANDIDATES) + 2, 2):
-        accepted = [n for n in CANDIDATES[:end] if c[n]["energy"] < ACCEPT_ENERGY]
+        accepted = [n for n in CANDIDATES[:end] if c[n]["energy"] < WAVE_ACCEPT]
         if accepted:
             return accepted[0]
     lowest = sorted(CANDIDATES, key=lambda n: c[n]["energy"])[:top]
@@ -149,7 +154,7 @@ def main(argv: list[str] | None = None) -> None:
                     "candidates": {},
                 }
                 for name in matching.CANDIDATES:
-                    alone = correspond(src, tgt, candidates=(name,), accept=0.0)
+                    alone = correspond(src, tgt, candidates=(name,), accept=0.0, take=0.0)
                     s1, s2 = last["args"][0], last["args"][2]
                     disagreement = fmap.landmark_disagreement(
                         last["match"].p2p_12, s1.evals, s1.evecs, s2.evals, s2.evecs, k=100

@@ -9,16 +9,16 @@ plus 20 WKS bands, with the orientation term on triangle meshes and ZoomOut).
 For ``fmap`` the initialisations of :data:`CANDIDATES` are fitted in order —
 the model's descriptors with the WKS bands on 30 and on 20 eigenpairs, then the
 WKS bands alone and the descriptors alone, then those two on 20 eigenpairs — and
-the first whose refined map has a
-:func:`map_energy` below :data:`ACCEPT_ENERGY` is chosen, else the one of lowest energy;
-:class:`Match` names it. With ``threads=2`` (the default) they are fitted two
-side by side in threads (NumPy, BLAS and the k-d tree release the GIL), which
-halves the latency on two idle cores, and each next two only when none fitted
-before is accepted; ``threads=1`` fits them in turn and stops at the first
-accepted one, which saves work where cores are busy. Both return the same map. The
-energy needs no ground truth: an isometric correspondence between two shapes
-of equal area has an orthogonal functional map that commutes with the
-Laplacians, and a map that folds or tears (a failed initialisation) has not.
+the first whose refined map has a :func:`map_energy` below :data:`ACCEPT_ENERGY` is
+accepted; where none has, every candidate has been fitted and the one of lowest energy is
+accepted where its energy is below :data:`TAKE_ENERGY`. :class:`Match` names the winner.
+With ``threads=2`` (the default) they are fitted two side by side in threads (NumPy, BLAS
+and the k-d tree release the GIL), which halves the latency on two idle cores, and each
+next two only when none fitted before is accepted; ``threads=1`` fits them in turn and
+stops at the first accepted one, which saves work where cores are busy. Both return the
+same map. The energy needs no ground truth: an isometric correspondence between two
+shapes of equal area has an orthogonal functional map that commutes with the Laplacians,
+and a map that folds or tears (a failed initialisation) has not.
 
 The candidates' ZoomOut runs on a sample of the vertices, which is enough to rank
 them; the chosen map is then refined once more by ZoomOut on every vertex, from its
@@ -81,6 +81,7 @@ __all__ = [
     "PART_SLOPE",
     "POLISH_K",
     "POLISH_SAMPLES",
+    "TAKE_ENERGY",
     "Match",
     "choose_model",
     "map_energy",
@@ -168,10 +169,18 @@ PART_SLOPE = 0.95
 
 #: Basis size at which :func:`map_energy` compares candidate maps.
 ENERGY_K = 50
-#: A candidate whose refined map has a lower energy than this is taken without fitting
-#: the others. On FAUST_r validation pairs maps that land right have 0.04-0.07 (noisy
-#: meshes up to 0.11), maps that land a side or a limb wrong 0.11-0.23.
-ACCEPT_ENERGY = 0.06
+#: A candidate whose refined map has a lower energy than this is accepted without fitting
+#: the candidates after its wave. Where none has, every candidate has been fitted, and the
+#: one of lowest energy is accepted where it is below TAKE_ENERGY (else the finalists are
+#: compared). On people, maps that land right have 0.02-0.07 and maps that land a side or
+#: a limb wrong 0.11-0.23; on the synthetic creatures (``benchmarks/creatures.py``) a map
+#: with the learned descriptors lands a limb wrong at 0.04-0.055 where the WKS bands alone
+#: land at 0.015-0.035. Accepting the first below 0.06 instead, on 6 validation pairs of
+#: each of the 26 robustness cells and the 18 creature pairs of five variants, sums the
+#: cells' mean errors to 1.5513 (people) and 0.1495 (creatures) against 1.5318 and 0.1217
+#: (``python -m benchmarks.acceptance``, ``benchmarks/results/val/acceptance_*.json``).
+ACCEPT_ENERGY = 0.03
+TAKE_ENERGY = 0.06
 
 
 def choose_model(models: Mapping[str, bool], task: str, *, meshes: bool) -> str:
@@ -341,6 +350,7 @@ def match(
     faces2: NDArray | None = None,
     candidates: tuple[str, ...] = CANDIDATES,
     accept: float = ACCEPT_ENERGY,
+    take: float = TAKE_ENERGY,
     refine: bool = True,
     polish: bool = True,
     repair: bool = True,
@@ -366,7 +376,11 @@ def match(
         bands alone), each fitted on :data:`FIT_K` eigenpairs or, written
         ``"<name>@<k>"``, on ``k`` (then refined by ZoomOut to ``REFINED_K`` as well).
     accept : float
-        Stop at the first candidate whose map energy is below this (0: fit all).
+        Stop at the first candidate whose map energy is below this.
+    take : float
+        Where none is below ``accept`` (every candidate fitted), the one of lowest energy
+        is accepted where its energy is below this (``accept=take=0``: the finalists are
+        always compared).
     refine : bool
         ZoomOut after the fit (False: the point map of the fitted map itself).
     polish : bool
@@ -464,7 +478,10 @@ def match(
                 break
     energies = {name: e for name, (_, e) in done.items()}
     accepted = [name for name in energies if energies[name] < accept]
-    best = accepted[0] if accepted else min(energies, key=energies.__getitem__)
+    lowest = min(energies, key=energies.__getitem__)
+    if not accepted and energies[lowest] < take:
+        accepted = [lowest]
+    best = accepted[0] if accepted else lowest
     if not (refine and polish):
         log.info("fmap candidates %s: %s wins", energies, best)
         return Match(done[best][0], best, energies)

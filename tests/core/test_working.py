@@ -254,7 +254,7 @@ def test_match_recovers_the_identity_and_names_the_winner():
     s = bumpy(3)
     sh = SpectralShape(s, SpectralSettings(k=60))
     d = sh.hks()
-    found = match(sh.spectrum, d, sh.spectrum, d, method="fmap", accept=0.0)
+    found = match(sh.spectrum, d, sh.spectrum, d, method="fmap", accept=0.0, take=0.0)
     assert found.init in CANDIDATES
     assert set(found.energies) == set(CANDIDATES)
     # none accepted: the FINALISTS of lowest energy were finished and compared
@@ -262,8 +262,12 @@ def test_match_recovers_the_identity_and_names_the_winner():
     assert sorted(found.disagreements) == sorted(lowest)
     assert found.init == min(lowest, key=lambda n: found.energies[n] * found.disagreements[n])
     assert found.repaired == 0.0  # the repair ran; a right map keeps its place
-    one = match(sh.spectrum, d, sh.spectrum, d, method="fmap", accept=0.0, finalists=1)
+    one = match(sh.spectrum, d, sh.spectrum, d, method="fmap", accept=0.0, take=0.0, finalists=1)
     assert one.init == lowest[0] and one.disagreements == {}
+    # none below accept but the lowest energy below take: it wins, no finalists compared
+    taken = match(sh.spectrum, d, sh.spectrum, d, method="fmap", accept=0.0, take=np.inf)
+    assert set(taken.energies) == set(CANDIDATES) and taken.disagreements == {}
+    assert taken.init == min(taken.energies, key=taken.energies.__getitem__)
     # a map as good as this one is taken at once: fitted in turn, the second is skipped
     quick = match(sh.spectrum, d, sh.spectrum, d, method="fmap", threads=1)
     assert list(quick.energies) == ["model+wks"] and quick.init == "model+wks"
@@ -297,13 +301,13 @@ def test_a_big_source_is_polished_on_samples_and_mapped_on_every_vertex(monkeypa
 
     monkeypatch.setattr(matching.fmap, "zoomout_p2p", recorded)
     monkeypatch.setattr(matching, "POLISH_SAMPLES", 300)
-    found = match(sh.spectrum, d, sh.spectrum, d, method="fmap", accept=0.0)
+    found = match(sh.spectrum, d, sh.spectrum, d, method="fmap", accept=0.0, take=0.0)
     assert drawn and set(drawn) == {300}
     assert found.p2p_12.shape == (s.n_vertices,)
     assert np.mean(found.p2p_12 == np.arange(s.n_vertices)) > 0.9
     drawn.clear()
     monkeypatch.setattr(matching, "POLISH_SAMPLES", s.n_vertices)
-    match(sh.spectrum, d, sh.spectrum, d, method="fmap", accept=0.0)
+    match(sh.spectrum, d, sh.spectrum, d, method="fmap", accept=0.0, take=0.0)
     assert set(drawn) == {None}  # not more vertices than that: every vertex
 
 
