@@ -31,7 +31,9 @@ index to the higher (0 → 1, 0 → 2, 0 → 3, 1 → 2, 1 → 3, 2 → 3):
 writes the JSON, a PNG of the error per variant and method, and the meshes' PLY files
 under ``--meshes`` if given. ``--variants`` applies the robustness benchmark's variants
 (``benchmarks.robustness.SPECS``: noise, cuts, holes, point clouds, ...) to every pair;
-pyFM runs on the mesh variants only.
+pyFM runs on the mesh variants only. ``--seed`` draws other poses and placements of the same
+creatures (the default, 0, is the set the service's acceptance rule was chosen on; 1 is held
+out).
 """
 
 from __future__ import annotations
@@ -230,9 +232,10 @@ class Posed:
     motion: tuple[NDArray[np.float64], NDArray[np.float64]]  # (R, t): mesh = R x + t
 
 
-def posed(c: Creature, index: int) -> Posed:
-    """Pose ``index`` of creature ``c`` (0: standing), meshed."""
-    rng = np.random.default_rng([SEED, CREATURES.index(c), index])
+def posed(c: Creature, index: int, seed: int = SEED) -> Posed:
+    """Pose ``index`` of creature ``c`` (0: standing), meshed; ``seed`` draws the poses
+    and placements (another seed: other poses of the same creatures)."""
+    rng = np.random.default_rng([seed, CREATURES.index(c), index])
     bones = skeleton(c, pose_angles(rng, rest=index == 0))
     # a rigid motion of its own, so that nothing relies on a shared placement
     q, _ = np.linalg.qr(rng.normal(size=(3, 3)))
@@ -354,6 +357,7 @@ def main(argv: Sequence[str] | None = None) -> None:
     parser.add_argument("--variants", nargs="+", default=["clean"], choices=rb.VARIANTS)
     parser.add_argument("--methods", nargs="+", default=list(METHODS), choices=METHODS)
     parser.add_argument("--meshes", type=Path, default=None, help="write each pose's PLY here")
+    parser.add_argument("--seed", type=int, default=SEED, help="draws the poses (see posed)")
     args = parser.parse_args(argv)
     import httpx
     from tqdm import tqdm
@@ -362,7 +366,7 @@ def main(argv: Sequence[str] | None = None) -> None:
 
     chosen = [c for c in CREATURES if c.name in args.creatures]
     t_start = time.perf_counter()
-    shapes = {c.name: [posed(c, i) for i in range(POSES)] for c in chosen}
+    shapes = {c.name: [posed(c, i, args.seed) for i in range(POSES)] for c in chosen}
     if args.meshes is not None:
         args.meshes.mkdir(parents=True, exist_ok=True)
         for poses in shapes.values():
@@ -406,7 +410,7 @@ def main(argv: Sequence[str] | None = None) -> None:
             "target variant where it is one mesh, else on the clean target"
         ),
         "variants": {v: rb.SPECS[v].text for v in args.variants},
-        "seed": SEED,
+        "seed": args.seed,
         "n_vertices": {p.name: len(p.vertices) for ps in shapes.values() for p in ps},
         "results": aggregate(records),
         "pairs": records,

@@ -28,6 +28,16 @@ def test_every_pose_is_a_closed_outward_mesh_of_its_own(poses):
     assert not np.allclose(poses[0].vertices[:100], poses[1].vertices[:100], atol=1e-3)
 
 
+def test_another_seed_draws_other_poses_of_the_same_creature(poses):
+    other = cr.posed(LIZARD, 1, seed=1)
+    m = trimesh.Trimesh(other.vertices, other.faces, process=False)
+    assert m.is_watertight and m.is_winding_consistent and m.volume > 0
+    mine = trimesh.Trimesh(poses[1].vertices, poses[1].faces, process=False)
+    # the same body (area within a few percent), posed and placed otherwise
+    assert abs(m.area / mine.area - 1) < 0.05
+    assert not np.allclose(np.sort(m.vertices[:, 0])[:100], np.sort(mine.vertices[:, 0])[:100])
+
+
 def test_the_ground_truth_is_the_identity_on_a_pose_and_composes_across_poses(poses):
     p0, p1, p2 = poses
     every = np.arange(len(p1.vertices))
