@@ -681,8 +681,18 @@ components:
             1 between complete shapes; below 0.95 the source was matched as a part
             of the target (a partial scan) by a rectangular ZoomOut of that slope,
             which is about the share of the target''s area the source covers (biased
-            towards 1); 1 for nn'
+            towards 1); above its inverse, with reversed, the target was matched as
+            a part of the source; 1 for nn'
           default: 1.0
+        reversed:
+          type: boolean
+          title: Reversed
+          description: 'fmap: the target was matched as a part of the source (a partial
+            scan sent as the target): the map was found from the target to the source,
+            as a part''s, and inverted, each source vertex taking the target vertex
+            whose image lies nearest to it; init and repaired (then a share of the
+            target''s area) are that match''s'
+          default: false
         source_id:
           type: string
           title: Source Id

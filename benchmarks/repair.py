@@ -7,8 +7,10 @@ of the source again (``repaired > 0``), the pair is matched again with ``repair=
 with ``--against lowest-energy``, where finalists were compared (no candidate accepted),
 it is matched again with ``finalists=1`` (the candidate of lowest energy, finished the
 same way); with ``--against complete``, where the source was matched as a part of the
-target (``slope < PART_SLOPE``), it is matched again with ``parts=False``; every row
-records the winner's ``slope``. So both columns come from one run; elsewhere the two
+target (``slope < PART_SLOPE``), it is matched again with ``parts=False``; with
+``--against one-way``, where the target was matched as a part of the source
+(``reversed``), it is matched again with ``reverse=False``; every row records the
+winner's ``slope`` and ``reversed``. So both columns come from one run; elsewhere the two
 maps are the same.
 Errors are the robustness benchmark's (``benchmarks.robustness.score``: mean geodesic
 error over sqrt(area) at 1000 template points), on its validation shapes and variants;
@@ -20,6 +22,8 @@ error over sqrt(area) at 1000 template points), on its validation shapes and var
         --out benchmarks/results/val/finalists.json
     python -m benchmarks.repair --against complete --sets faust_r --pairs 10 \\
         --out benchmarks/results/val/partial_faust_r.json  # and scape_r
+    python -m benchmarks.repair --against one-way --sets faust_r scape_r --pairs 6 \\
+        --out benchmarks/results/val/partial_target.json
 """
 
 from __future__ import annotations
@@ -45,7 +49,9 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--pairs", type=int, default=10)
     parser.add_argument("--model-dir", type=Path, default=None, help="default: shipped models")
     parser.add_argument(
-        "--against", choices=("unrepaired", "lowest-energy", "complete"), default="unrepaired"
+        "--against",
+        choices=("unrepaired", "lowest-energy", "complete", "one-way"),
+        default="unrepaired",
     )
     parser.add_argument("--out", type=Path, required=True)
     args = parser.parse_args(argv)
@@ -56,6 +62,9 @@ def main(argv: list[str] | None = None) -> None:
     if args.against == "unrepaired":
         stage = functools.partial(matching.match, repair=False)
         redo = lambda found: found.repaired > 0  # noqa: E731
+    elif args.against == "one-way":
+        stage = functools.partial(matching.match, reverse=False)
+        redo = lambda found: found.reversed  # noqa: E731
     elif args.against == "complete":
         stage = functools.partial(matching.match, parts=False)
         redo = lambda found: found.slope < matching.PART_SLOPE  # noqa: E731
@@ -78,6 +87,7 @@ def main(argv: list[str] | None = None) -> None:
             "init_" + tag: None if again is None else again.init,
             "repaired": found.repaired,
             "slope": found.slope,
+            "reversed": found.reversed,
             "error": err,
             base: err_again,
         }

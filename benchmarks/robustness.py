@@ -408,6 +408,12 @@ SPECS: dict[str, VariantSpec] = {
         "one side, faces with all vertices kept, unreferenced vertices dropped; "
         "template points whose source vertex went are not evaluated",
     ),
+    "partial_target_75": VariantSpec(
+        None,
+        partial(cut_plane, keep=0.75),
+        "target: cut by a plane as partial_75 cuts the source; template points whose GT "
+        "vertex went are not evaluated",
+    ),
     "holes_10": VariantSpec(
         punch_holes,
         punch_holes,

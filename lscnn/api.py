@@ -313,7 +313,12 @@ class Correspondence:
     slope : float
         Spectral slope of the fmap's polished map (:attr:`lscnn.matching.Match.slope`):
         about 1 between complete shapes; below :data:`lscnn.matching.PART_SLOPE` the
-        source was matched as a part of the target. 1 for ``nn``.
+        source was matched as a part of the target; above its inverse, with ``reversed``,
+        the target as a part of the source. 1 for ``nn``.
+    reversed : bool
+        The target was matched as a part of the source: the map was found target ->
+        source and inverted (:attr:`lscnn.matching.Match.reversed`; ``init`` and
+        ``repaired``, then a share of the target's area, are that match's).
     seconds : dict
         Seconds per stage: ``working_copy``, ``proxy``, ``spectrum``, ``descriptor``,
         ``match`` (only the stages that ran; cache hits take ~0).
@@ -333,6 +338,7 @@ class Correspondence:
     init: str
     repaired: float = 0.0
     slope: float = 1.0
+    reversed: bool = False
     seconds: dict[str, float] = field(default_factory=dict)
     source_steps: tuple[str, ...] = ()
     target_steps: tuple[str, ...] = ()
@@ -551,6 +557,7 @@ class Pipeline:
             init=found.init,
             repaired=found.repaired,
             slope=found.slope,
+            reversed=found.reversed,
             seconds=seconds,
             source_steps=tuple(wc1.steps),
             target_steps=tuple(wc2.steps),

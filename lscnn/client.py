@@ -97,7 +97,10 @@ class RemoteCorrespondence:
     slope : float
         Spectral slope of the map: about 1 between complete shapes, below
         :data:`lscnn.matching.PART_SLOPE` where the source was matched as a part of the
-        target.
+        target, above its inverse where the target was (``reversed``).
+    reversed : bool
+        The target was matched as a part of the source (the map found target -> source and
+        inverted).
     """
 
     p2p_12: NDArray[np.int64]
@@ -111,6 +114,7 @@ class RemoteCorrespondence:
     target_steps: tuple[str, ...]
     repaired: float = 0.0
     slope: float = 1.0
+    reversed: bool = False
 
 
 def _off_bytes(shape: Shape) -> bytes:
@@ -248,6 +252,7 @@ class Client:
             target_steps=tuple(body["target_working_copy"]),
             repaired=float(body.get("repaired", 0.0)),
             slope=float(body.get("slope", 1.0)),
+            reversed=bool(body.get("reversed", False)),
         )
 
     def put_shape(self, shape: ShapeLike) -> StoredShape:

@@ -46,8 +46,15 @@ Where the winner's is below :data:`PART_SLOPE`, its initialisation is fitted aga
 the candidates' ZoomOut as rectangular as the polish's (the square one spreads a part over
 the whole target before the polish starts) and finished the same way; of the two finished
 maps, the one of lower :func:`map_energy` times landmark disagreement is returned
-(:attr:`Match.refitted`). A target that is a part of the source is not detected (send the
-part as the source).
+(:attr:`Match.refitted`). A polished map whose slope is above ``1 / PART_SLOPE`` is taken
+for a target that is a part of the source: the pair is matched again the other way (the
+target as shape 1) and, where that map's slope is below :data:`PART_SLOPE` (a part, seen
+from its side), the returned map is its inverse (:func:`lscnn.fmap.invert_p2p`; each
+source vertex takes the target vertex whose image lies nearest to it) and
+:attr:`Match.reversed` is set. Triangle meshes only: a point cloud of half another's
+density measures a slope above 1 against it without being a part (on 12 validation pairs
+of ``pc_half`` the reversal would take FAUST_r from 0.272 to 0.223 and SCAPE_r from 0.082
+to 0.109).
 
 An accepted map is returned as polished: repairing it too moves a few vertices on most
 clean pairs, and their second all-vertex ZoomOut costs more (cold p50 of
@@ -235,6 +242,11 @@ class Match:
     refitted : bool
         The source was matched as a part, and the winner fitted again with the ZoomOut of
         a part (see :func:`match`) gave the map returned.
+    reversed : bool
+        Shape 2 was matched as a part of shape 1: the map was found from shape 2 to shape
+        1 and inverted (see :func:`match`); ``init``, ``energies``, ``repaired``,
+        ``disagreements`` and ``refitted`` are that match's (``repaired`` a share of
+        shape 2's area) and ``slope`` is the inverse of its slope.
     """
 
     p2p_12: NDArray[np.int64]
@@ -244,6 +256,7 @@ class Match:
     disagreements: dict[str, float] = field(default_factory=dict)
     slope: float = 1.0
     refitted: bool = False
+    reversed: bool = False
 
 
 def _candidate(name: str, columns: Mapping[str, slice], available: int) -> tuple[slice, int]:
@@ -356,6 +369,7 @@ def match(
     repair: bool = True,
     finalists: int = FINALISTS,
     parts: bool = True,
+    reverse: bool = True,
     channels: int | None = FIT_CHANNELS,
     threads: int = 2,
 ) -> Match:
@@ -399,6 +413,11 @@ def match(
         With ``polish``, a polished map of spectral slope below :data:`PART_SLOPE`
         polished again as the map of a part (see the module docstring); False: every map
         as between complete shapes.
+    reverse : bool
+        With ``parts``, a polished map of slope above ``1 / PART_SLOPE`` (shape 2 looks like
+        a part of shape 1) matched again from shape 2 to shape 1, and that map inverted where
+        its slope is below :data:`PART_SLOPE`; triangle meshes only (both ``faces`` given:
+        a point cloud of half another's density measures a slope of 1.04–1.30 against it).
     channels : int or None
         Descriptor channels the fit uses (:func:`principal_channels`); None: all.
     threads : int
@@ -546,4 +565,22 @@ def match(
         "fmap candidates %s, finalists' disagreements %s: %s wins (%.1f%% repaired, slope %.3f%s)",
         energies, disagreements, best, 100 * repaired, slope, ", fitted again" * refitted,
     )  # fmt: skip
-    return Match(p2p_12, best, energies, repaired, disagreements, slope, refitted)
+    found = Match(p2p_12, best, energies, repaired, disagreements, slope, refitted)
+    if not (parts and reverse) or slope <= 1.0 / PART_SLOPE:
+        return found
+    if vertices1 is None or vertices2 is None or faces1 is None or faces2 is None:
+        return found
+    back = match(
+        spec2, desc2, spec1, desc1, method=method,
+        vertices1=vertices2, faces1=faces2, vertices2=vertices1, faces2=faces1,
+        candidates=candidates, accept=accept, take=take, refine=refine, polish=polish,
+        repair=repair, finalists=finalists, parts=parts, reverse=False, channels=channels,
+        threads=threads,
+    )  # fmt: skip
+    log.info("slope %.3f: matched the other way, slope %.3f", slope, back.slope)
+    if back.slope >= PART_SLOPE:
+        return found
+    return Match(
+        fmap.invert_p2p(back.p2p_12, vertices1), back.init, back.energies, back.repaired,
+        back.disagreements, 1.0 / back.slope, back.refitted, reversed=True,
+    )  # fmt: skip

@@ -68,8 +68,8 @@ from :mod:`lscnn.fmap`.
     The energy and its solver: :func:`fit_functional_map`,
     :func:`functional_map_energy`.
 :mod:`lscnn.fmap.pointmap`
-    Point maps and functional maps, one into the other, and
-    :func:`nn_correspondence`.
+    Point maps and functional maps, one into the other, :func:`nn_correspondence`
+    and :func:`invert_p2p`.
 :mod:`lscnn.fmap.refine`
     :func:`zoomout`, :func:`zoomout_p2p` (square, or rectangular onto a part).
 :mod:`lscnn.fmap.partial`
@@ -92,7 +92,7 @@ from lscnn.fmap.operators import (
 )
 from lscnn.fmap.partial import spectral_slope
 from lscnn.fmap.pipeline import SpectralBasis, fmap_correspondence
-from lscnn.fmap.pointmap import fmap_from_p2p, nn_correspondence, p2p_from_fmap
+from lscnn.fmap.pointmap import fmap_from_p2p, invert_p2p, nn_correspondence, p2p_from_fmap
 from lscnn.fmap.refine import zoomout, zoomout_p2p
 from lscnn.fmap.repair import (
     biharmonic_embedding,
@@ -110,6 +110,7 @@ __all__ = [
     "fmap_correspondence",
     "fmap_from_p2p",
     "functional_map_energy",
+    "invert_p2p",
     "landmark_disagreement",
     "multiplication_operators",
     "nn_correspondence",

@@ -1,9 +1,10 @@
 """Point maps and functional maps, one into the other. :func:`p2p_from_fmap`
 matches vertices by nearest neighbours in the spectral embedding,
 :func:`fmap_from_p2p` fits the ``A``-weighted least-squares map of a point
-map, and :func:`nn_correspondence` matches vertices by nearest neighbours in
+map, :func:`nn_correspondence` matches vertices by nearest neighbours in
 descriptor space, with the same search (a k-d tree in low dimensions, BLAS
-brute force above).
+brute force above), and :func:`invert_p2p` turns a map onto a shape into one
+from it.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from scipy.spatial import cKDTree
 from lscnn.fmap._validate import _basis, _check_fmap, _check_k, _matrix
 from lscnn.fmap.operators import _column_norms
 
-__all__ = ["fmap_from_p2p", "nn_correspondence", "p2p_from_fmap"]
+__all__ = ["fmap_from_p2p", "invert_p2p", "nn_correspondence", "p2p_from_fmap"]
 
 #: Nearest neighbours use a k-d tree up to this dimension and brute force above
 #: (5000 × 5000 points: the tree is faster at 20 dimensions, 2-7× slower at 30-150).
@@ -58,6 +59,38 @@ def _nearest(
         for start in starts:
             block(start)
     return out
+
+
+def invert_p2p(p2p_21: ArrayLike, vertices1: ArrayLike) -> NDArray[np.int64]:
+    """The map 1 -> 2 of a map 2 -> 1: each vertex of shape 1 takes the vertex of shape 2
+    whose image lies nearest to it (Euclidean, in shape 1's coordinates).
+
+    Where ``p2p_21`` is injective, its images map back to where they came from; vertices
+    of shape 1 that are no vertex's image (shape 2 covers only a part of shape 1) take the
+    vertex whose image is nearest, on the border of the part.
+
+    Parameters
+    ----------
+    p2p_21 : (N2,) int
+        ``p2p_21[j]`` is the vertex of shape 1 matched to vertex ``j`` of shape 2.
+    vertices1 : (N1, 3) float
+
+    Returns
+    -------
+    p2p_12 : (N1,) int64
+    """
+    v1 = np.asarray(vertices1, dtype=np.float64)
+    if v1.ndim != 2 or v1.shape[0] == 0:
+        raise ValueError(f"expected vertices1 of shape (N1, d) with N1 >= 1, got {v1.shape}")
+    p2p = np.asarray(p2p_21)
+    if p2p.ndim != 1 or p2p.size == 0 or not np.issubdtype(p2p.dtype, np.integer):
+        raise ValueError(
+            f"expected p2p_21 of shape (N2,) int with N2 >= 1, got {p2p.shape} {p2p.dtype}"
+        )
+    if p2p.min() < 0 or p2p.max() >= v1.shape[0]:
+        raise ValueError(f"expected p2p_21 in [0, {v1.shape[0]}), got [{p2p.min()}, {p2p.max()}]")
+    _, idx = cKDTree(v1[p2p]).query(v1, k=1)
+    return np.asarray(idx, dtype=np.int64)
 
 
 def p2p_from_fmap(C_12: ArrayLike, evecs1: ArrayLike, evecs2: ArrayLike) -> NDArray[np.int64]:

@@ -273,6 +273,7 @@ async def correspond(
             "init": found.init,
             "repaired": round(found.repaired, 4),
             "slope": round(found.slope, 4),
+            "reversed": found.reversed,
             "source_id": k1,
             "target_id": k2,
             "n_source": s1.n_vertices,

@@ -62,7 +62,15 @@ class CorrespondOut(BaseModel):
         description="fmap: the spectral slope of the map's functional map, about 1 between "
         f"complete shapes; below {PART_SLOPE} the source was matched as a part of the target (a "
         "partial scan) by a rectangular ZoomOut of that slope, which is about the share of "
-        "the target's area the source covers (biased towards 1); 1 for nn",
+        "the target's area the source covers (biased towards 1); above its inverse, with "
+        "reversed, the target was matched as a part of the source; 1 for nn",
+    )
+    reversed: bool = Field(
+        default=False,
+        description="fmap: the target was matched as a part of the source (a partial scan "
+        "sent as the target): the map was found from the target to the source, as a part's, "
+        "and inverted, each source vertex taking the target vertex whose image lies nearest "
+        "to it; init and repaired (then a share of the target's area) are that match's",
     )
     source_id: str
     target_id: str

@@ -121,6 +121,54 @@ def test_match_takes_a_part_for_a_part_and_a_whole_for_a_whole():
     assert np.mean(complete.p2p_12 == np.arange(whole.n_vertices)) > 0.9
 
 
+def test_inverting_a_part_s_map_sends_the_part_back_and_the_rest_to_its_border(whole_and_part):
+    whole, part, p2p, *_ = whole_and_part
+    back = fmap.invert_p2p(p2p, whole.vertices)  # whole vertex -> part vertex
+    assert back.shape == (whole.n_vertices,) and back.dtype == np.int64
+    np.testing.assert_array_equal(back[p2p], np.arange(part.n_vertices))
+    outside = np.setdiff1d(np.arange(whole.n_vertices), p2p)
+    # the cut is the plane x = const: the rest of the whole lands on the part's side of it
+    cut_x = part.vertices[:, 0].min()
+    assert np.all(part.vertices[back[outside], 0] < cut_x + 0.15)
+    for bad, what in (
+        (np.array([0, whole.n_vertices]), "in \\[0, "),
+        (np.array([0.5, 1.0]), "int"),
+        (np.zeros((2, 2), int), "shape \\(N2,\\)"),
+    ):
+        with pytest.raises(ValueError, match=what):
+            fmap.invert_p2p(bad, whole.vertices)
+
+
+def test_match_takes_a_target_that_is_a_part_for_a_part_the_other_way():
+    """Whole -> part: the polished map's slope is above 1 / PART_SLOPE, so the pair is
+    matched part -> whole and that map inverted; the whole's vertices on the part then land
+    on themselves, where the map found whole -> part spreads the whole over the part."""
+    whole = bumpy(3)
+    part, used, _ = cut(whole, 0.7)
+    sw = SpectralShape(whole, SpectralSettings(k=100)).spectrum
+    sp = SpectralShape(part, SpectralSettings(k=100)).spectrum
+    dw, dp = positions(whole.vertices), positions(part.vertices)
+    kw = dict(
+        vertices1=whole.vertices, faces1=whole.faces, vertices2=part.vertices, faces2=part.faces
+    )
+
+    def error(p2p_12: np.ndarray) -> float:  # on the whole's vertices that the part kept
+        return float(
+            np.mean(np.linalg.norm(part.vertices[p2p_12[used]] - whole.vertices[used], axis=1))
+        )
+
+    found = match(sw, dw, sp, dp, **kw)
+    assert found.reversed and found.slope > 1 / PART_SLOPE
+    one_way = match(sw, dw, sp, dp, reverse=False, **kw)
+    assert not one_way.reversed and one_way.slope > 1 / PART_SLOPE
+    assert error(found.p2p_12) < 0.5 * error(one_way.p2p_12)
+    # clouds (no faces) are not reversed, and complete shapes never are
+    assert not match(sw, dw, sp, dp, vertices1=whole.vertices, vertices2=part.vertices).reversed
+    assert not match(
+        sw, dw, sw, dw, **{**kw, "vertices2": whole.vertices, "faces2": whole.faces}
+    ).reversed
+
+
 def test_slopes_are_validated(whole_and_part):
     *_, w, p = whole_and_part
     c = np.eye(40)

@@ -58,6 +58,7 @@ def test_describe_correspond_similarity_and_shapes(server, shapes, tmp_path):
     assert found.p2p_12.dtype == np.int64 and found.p2p_12.shape == (s.n_vertices,)
     assert np.mean(found.p2p_12 == inv) > 0.9 and found.model == "wks"
     assert found.source_id == stored.shape_id and found.init in CANDIDATES
+    assert found.reversed is False
     models = api.models()
     assert {"hks", "wks", "gps"} <= {m["name"] for m in models["models"]}
     api.delete_shape(stored)

@@ -264,6 +264,7 @@ def test_correspond_on_a_damaged_copy_is_indexed_by_the_vertices_sent(client):
         assert body["source_working_copy"] == []
         assert body["target_working_copy"] == ["largest_component", "winding_repaired"]
         assert body["init"] in (("descriptors",) if method == "nn" else CANDIDATES)
+        assert body["reversed"] is False  # complete shapes: matched source -> target
         p2p = np.array(body["map"])
         assert p2p.shape == (642,) and p2p.min() >= 0 and p2p.max() < len(v)
         assert np.mean(p2p == np.arange(642) + nf) > 0.9, method
