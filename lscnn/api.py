@@ -530,6 +530,7 @@ class Pipeline:
                     sp1, d1, sp2, d2, method="fmap",
                     vertices1=on1.vertices, faces1=None if on1.is_point_cloud else on1.faces,
                     vertices2=on2.vertices, faces2=None if on2.is_point_cloud else on2.faces,
+                    reverse=not ({"triangulated"} & {*wc1.steps, *wc2.steps}),
                     threads=self.match_threads,
                 )  # fmt: skip
                 p2p_on = p2p_w = found.p2p_12

@@ -51,10 +51,10 @@ for a target that is a part of the source: the pair is matched again the other w
 target as shape 1) and, where that map's slope is below :data:`PART_SLOPE` (a part, seen
 from its side), the returned map is its inverse (:func:`lscnn.fmap.invert_p2p`; each
 source vertex takes the target vertex whose image lies nearest to it) and
-:attr:`Match.reversed` is set. Triangle meshes only: a point cloud of half another's
-density measures a slope above 1 against it without being a part (on 12 validation pairs
-of ``pc_half`` the reversal would take FAUST_r from 0.272 to 0.223 and SCAPE_r from 0.082
-to 0.109).
+:attr:`Match.reversed` is set. Meshes only (the service does not reverse a pair where
+either shape was a point cloud, triangulated or not): a cloud of half another's density
+measures a slope above 1 against it without being a part (benchmarks/results/README.md,
+"Partial targets").
 
 An accepted map is returned as polished: repairing it too moves a few vertices on most
 clean pairs, and their second all-vertex ZoomOut costs more (cold p50 of
@@ -416,8 +416,9 @@ def match(
     reverse : bool
         With ``parts``, a polished map of slope above ``1 / PART_SLOPE`` (shape 2 looks like
         a part of shape 1) matched again from shape 2 to shape 1, and that map inverted where
-        its slope is below :data:`PART_SLOPE`; triangle meshes only (both ``faces`` given:
-        a point cloud of half another's density measures a slope of 1.04–1.30 against it).
+        its slope is below :data:`PART_SLOPE`; triangle meshes only (both ``faces`` given;
+        :mod:`lscnn.api` passes False where either is a triangulated point cloud: a cloud
+        of half another's density measures a slope of 1.04–1.30 against it).
     channels : int or None
         Descriptor channels the fit uses (:func:`principal_channels`); None: all.
     threads : int
