@@ -33,6 +33,7 @@ import functools
 import json
 import sys
 import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -59,11 +60,16 @@ def main(argv: list[str] | None = None) -> None:
     import lscnn.api as api
     from lscnn import matching
 
+    stage: Callable[..., Any]
     if args.against == "unrepaired":
         stage = functools.partial(matching.match, repair=False)
         redo = lambda found: found.repaired > 0  # noqa: E731
     elif args.against == "one-way":
-        stage = functools.partial(matching.match, reverse=False)
+
+        def one_way(*a: Any, **kw: Any) -> Any:  # over the pipeline's own ``reverse``
+            return matching.match(*a, **{**kw, "reverse": False})
+
+        stage = one_way
         redo = lambda found: found.reversed  # noqa: E731
     elif args.against == "complete":
         stage = functools.partial(matching.match, parts=False)

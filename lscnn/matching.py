@@ -46,7 +46,7 @@ Where the winner's is below :data:`PART_SLOPE`, its initialisation is fitted aga
 the candidates' ZoomOut as rectangular as the polish's (the square one spreads a part over
 the whole target before the polish starts) and finished the same way; of the two finished
 maps, the one of lower :func:`map_energy` times landmark disagreement is returned
-(:attr:`Match.refitted`). A polished map whose slope is above ``1 / PART_SLOPE`` is taken
+(:attr:`Match.refitted`). A polished map whose slope is above :data:`REVERSE_SLOPE` is taken
 for a target that is a part of the source: the pair is matched again the other way (the
 target as shape 1) and, where that map's slope is below :data:`PART_SLOPE` (a part, seen
 from its side), the returned map is its inverse (:func:`lscnn.fmap.invert_p2p`; each
@@ -88,6 +88,7 @@ __all__ = [
     "PART_SLOPE",
     "POLISH_K",
     "POLISH_SAMPLES",
+    "REVERSE_SLOPE",
     "TAKE_ENERGY",
     "Match",
     "choose_model",
@@ -173,6 +174,12 @@ FINALISTS = 4
 #: complete``, ``val/partial_<set>.json``). Fitting the winner again with the part's ZoomOut
 #: (:attr:`Match.refitted`) takes them to 0.0861 and 0.0552 (``val/partial_refit_<set>.json``).
 PART_SLOPE = 0.95
+#: A polished map of higher slope may be onto a target that is a part of the source: the
+#: pair is matched again the other way (``match(reverse=True)``), and reversed only where
+#: that map's slope is below :data:`PART_SLOPE`. Complete meshes of the robustness
+#: validation variants measure up to 1.036 (a second match, never reversed); targets cut to
+#: 75% of their vertices 1.02-1.27.
+REVERSE_SLOPE = 1.02
 
 #: Basis size at which :func:`map_energy` compares candidate maps.
 ENERGY_K = 50
@@ -414,7 +421,7 @@ def match(
         polished again as the map of a part (see the module docstring); False: every map
         as between complete shapes.
     reverse : bool
-        With ``parts``, a polished map of slope above ``1 / PART_SLOPE`` (shape 2 looks like
+        With ``parts``, a polished map of slope above :data:`REVERSE_SLOPE` (shape 2 looks like
         a part of shape 1) matched again from shape 2 to shape 1, and that map inverted where
         its slope is below :data:`PART_SLOPE`; triangle meshes only (both ``faces`` given;
         :mod:`lscnn.api` passes False where either is a triangulated point cloud: a cloud
@@ -567,7 +574,7 @@ def match(
         energies, disagreements, best, 100 * repaired, slope, ", fitted again" * refitted,
     )  # fmt: skip
     found = Match(p2p_12, best, energies, repaired, disagreements, slope, refitted)
-    if not (parts and reverse) or slope <= 1.0 / PART_SLOPE:
+    if not (parts and reverse) or slope <= REVERSE_SLOPE:
         return found
     if vertices1 is None or vertices2 is None or faces1 is None or faces2 is None:
         return found
