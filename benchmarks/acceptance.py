@@ -51,16 +51,29 @@ RULES: tuple[tuple[float, float], ...] = (
 )
 
 
-def replay(row: Row, accept: float, take: float) -> tuple[str, float, int]:
-    """The winner under a rule (``"compared"`` where none is accepted), its error, and the
-    candidates fitted."""
+def first_accepted(row: Row, accept: float) -> tuple[str, int] | None:
+    """The candidate the pipeline's waves of two accept (the first in order of energy below
+    ``accept``, in the first wave that holds one) and the candidates fitted by then; None
+    where none is below ``accept``."""
     from lscnn.matching import CANDIDATES
 
     c = row["candidates"]
     for end in range(2, len(CANDIDATES) + 2, 2):
         ok = [n for n in CANDIDATES[:end] if c[n]["energy"] < accept]
         if ok:
-            return ok[0], c[ok[0]]["error"], min(end, len(CANDIDATES))
+            return ok[0], min(end, len(CANDIDATES))
+    return None
+
+
+def replay(row: Row, accept: float, take: float) -> tuple[str, float, int]:
+    """The winner under a rule (``"compared"`` where none is accepted), its error, and the
+    candidates fitted."""
+    from lscnn.matching import CANDIDATES
+
+    c = row["candidates"]
+    first = first_accepted(row, accept)
+    if first is not None:
+        return first[0], c[first[0]]["error"], first[1]
     lowest = min(CANDIDATES, key=lambda n: c[n]["energy"])
     if c[lowest]["energy"] < take:
         return lowest, c[lowest]["error"], len(CANDIDATES)

@@ -39,6 +39,7 @@ from typing import Any
 import numpy as np
 
 from benchmarks import robustness as rb
+from benchmarks.acceptance import first_accepted
 
 Row = Mapping[str, Any]
 
@@ -52,11 +53,10 @@ def choose(row: Row, score: Callable[[Mapping[str, float]], float], top: int) ->
     energy where none is accepted."""
     from lscnn.matching import CANDIDATES
 
+    first = first_accepted(row, WAVE_ACCEPT)
+    if first is not None:
+        return first[0]
     c = row["candidates"]
-    for end in range(2, len(CANDIDATES) + 2, 2):
-        accepted = [n for n in CANDIDATES[:end] if c[n]["energy"] < WAVE_ACCEPT]
-        if accepted:
-            return accepted[0]
     lowest = sorted(CANDIDATES, key=lambda n: c[n]["energy"])[:top]
     return min(lowest, key=lambda n: score(c[n]))
 
