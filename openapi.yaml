@@ -677,12 +677,12 @@ components:
         slope:
           type: number
           title: Slope
-          description: 'fmap: the spectral slope of the map''s functional map, about
-            1 between complete shapes; below 0.95 the source was matched as a part
-            of the target (a partial scan) by a rectangular ZoomOut of that slope,
-            which is about the share of the target''s area the source covers (biased
-            towards 1); above its inverse, with reversed, the target was matched as
-            a part of the source; 1 for nn'
+          description: 'fmap: the spectral slope of the map''s functional map, 1 between
+            complete shapes; below 0.95 the source was matched as a part of the target
+            (a partial scan) by a rectangular ZoomOut of that slope, which is about
+            the share of the target''s area the source covers (biased towards 1);
+            above its inverse, with reversed, the target was matched as a part of
+            the source; 1 for nn'
           default: 1.0
         reversed:
           type: boolean

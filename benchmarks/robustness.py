@@ -27,8 +27,8 @@ rerun skips those already there (but retries transport errors and 503s) and
 aggregates the file into ``<out>`` (JSON) and ``<out>.png`` (the plot). The key
 is (set, variant, method, pair, points, builder version), not the server's code:
 after changing the server, rerun with ``--fresh``, or with ``--redo LABEL ...`` to
-measure only those methods again (their new rows supersede the old ones, the other
-labels' rows stay).
+measure only those methods again (their new rows supersede the old ones, which the
+end of the run drops from the file; the other labels' rows stay).
 
     python -m benchmarks.robustness [--sets faust_r scape_r] [--pairs 40]
         [--variants clean decimate_2k ...] [--methods default hks wks lscnn2_oriented]
@@ -747,6 +747,21 @@ def read_jsonl(path: Path) -> dict[str, dict[str, Any]]:
     return out
 
 
+def compact_jsonl(path: Path) -> int:
+    """Rewrite the JSONL with only the last record of every key (a ``--redo`` appends the
+    new records and leaves the old ones behind); returns the number of records dropped."""
+    if not path.exists():
+        return 0
+    lines = [line for line in path.read_text().splitlines() if line.strip()]
+    kept = read_jsonl(path)
+    if len(kept) == len(lines):
+        return 0
+    from lscnn.atomic import atomic_write
+
+    atomic_write(path, "".join(json.dumps(rec) + "\n" for rec in kept.values()).encode())
+    return len(lines) - len(kept)
+
+
 # -- aggregation and plot -------------------------------------------------------------------
 def aggregate(records: Iterable[dict[str, Any]]) -> dict[str, Any]:
     """results[set][variant][method] from the records."""
@@ -1031,6 +1046,9 @@ def main(argv: Sequence[str] | None = None) -> None:
                     file=sys.stderr,
                 )
         peak = peak_rss_bytes(proc.pid)
+    dropped = compact_jsonl(jsonl)
+    if dropped:
+        print(f"{jsonl}: {dropped} superseded records dropped", file=sys.stderr)
 
     wanted = {
         record_key(s, v, m, p, args.points)

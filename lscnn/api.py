@@ -312,7 +312,7 @@ class Correspondence:
         ``nn`` and where it did not run.
     slope : float
         Spectral slope of the fmap's polished map (:attr:`lscnn.matching.Match.slope`):
-        about 1 between complete shapes; below :data:`lscnn.matching.PART_SLOPE` the
+        1 between complete shapes; below :data:`lscnn.matching.PART_SLOPE` the
         source was matched as a part of the target; above its inverse, with ``reversed``,
         the target as a part of the source. 1 for ``nn``.
     reversed : bool

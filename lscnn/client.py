@@ -95,7 +95,7 @@ class RemoteCorrespondence:
     repaired : float
         Share of the source's area the landmark repair matched again.
     slope : float
-        Spectral slope of the map: about 1 between complete shapes, below
+        Spectral slope of the map: 1 between complete shapes, below
         :data:`lscnn.matching.PART_SLOPE` where the source was matched as a part of the
         target, above its inverse where the target was (``reversed``).
     reversed : bool

@@ -54,7 +54,11 @@ source vertex takes the target vertex whose image lies nearest to it) and
 :attr:`Match.reversed` is set. Meshes only (the service does not reverse a pair where
 either shape was a point cloud, triangulated or not): a cloud of half another's density
 measures a slope above 1 against it without being a part (benchmarks/results/README.md,
-"Partial targets").
+"Partial targets"). The slope is 1 wherever the map keeps its diagonal in eigenfunction
+indices (:func:`lscnn.fmap.index_slope`), so complete bodies of another build, whose
+unit-area eigenvalues differ by up to 13%, are neither polished as parts nor matched a
+second time (``python -m benchmarks.part_slopes``, results README, "Parts of another
+body").
 
 An accepted map is returned as polished: repairing it too moves a few vertices on most
 clean pairs, and their second all-vertex ZoomOut costs more (cold p50 of
@@ -167,7 +171,9 @@ FINALISTS = 4
 #: a part of the target and polished again by the rectangular ZoomOut of its slope. On 10
 #: pairs per set of the 13 robustness validation variants, the winners of parts covering
 #: 74–84% of the source's area (``partial_75``) measure 0.79–0.93 and those of complete
-#: shapes 0.97–1.04 (one triangulated cloud 0.94; clouds subsampled to half 1.04–1.30);
+#: shapes 0.97–1.04 by their eigenvalues (one triangulated cloud 0.94; clouds subsampled to
+#: half 1.04–1.30), and complete pairs of two FAUST_r subjects 0.90–1.13, which the slope
+#: now reads as 1 (see the module docstring);
 #: polishing the parts so lowers their mean error from 0.1315 to 0.1051 (FAUST_r) and from
 #: 0.0811 to 0.0572 (SCAPE_r), nearly what the true share of the area gives (0.1034, 0.0556),
 #: and leaves the other 24 cells as they were (``python -m benchmarks.repair --against
@@ -177,8 +183,10 @@ PART_SLOPE = 0.95
 #: A polished map of higher slope may be onto a target that is a part of the source: the
 #: pair is matched again the other way (``match(reverse=True)``), and reversed only where
 #: that map's slope is below :data:`PART_SLOPE`. Complete meshes of the robustness
-#: validation variants measure up to 1.036 (a second match, never reversed); targets cut to
-#: 75% of their vertices 1.02-1.27.
+#: validation variants measured up to 1.036 by their eigenvalues alone (a second match,
+#: never reversed), complete pairs of two FAUST_r subjects up to 1.13 (a second match, and
+#: reversed on 15 of 56); with the index gate every complete validation pair measures 1;
+#: targets cut to 75% of their vertices 1.03-1.27.
 REVERSE_SLOPE = 1.02
 
 #: Basis size at which :func:`map_energy` compares candidate maps.

@@ -73,7 +73,8 @@ from :mod:`lscnn.fmap`.
 :mod:`lscnn.fmap.refine`
     :func:`zoomout`, :func:`zoomout_p2p` (square, or rectangular onto a part).
 :mod:`lscnn.fmap.partial`
-    :func:`spectral_slope`: how much of one shape another covers, from their map.
+    :func:`spectral_slope` (in eigenvalues) and :func:`index_slope` (in eigenfunction
+    indices): how much of one shape another covers, from their map.
 :mod:`lscnn.fmap.repair`
     :func:`repair_by_landmarks`: regions of a point map that disagree with the rest
     about biharmonic distances, matched again from the rest;
@@ -90,7 +91,7 @@ from lscnn.fmap.operators import (
     orientation_operators,
     wks_bands,
 )
-from lscnn.fmap.partial import spectral_slope
+from lscnn.fmap.partial import index_slope, spectral_slope
 from lscnn.fmap.pipeline import SpectralBasis, fmap_correspondence
 from lscnn.fmap.pointmap import fmap_from_p2p, invert_p2p, nn_correspondence, p2p_from_fmap
 from lscnn.fmap.refine import zoomout, zoomout_p2p
@@ -110,6 +111,7 @@ __all__ = [
     "fmap_correspondence",
     "fmap_from_p2p",
     "functional_map_energy",
+    "index_slope",
     "invert_p2p",
     "landmark_disagreement",
     "multiplication_operators",

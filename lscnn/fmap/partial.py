@@ -5,7 +5,9 @@ part of shape 1, covering a share ``r`` of its area, is scaled up by ``1/r`` in 
 its eigenvalues are ``r`` times those of the band of shape 1 they correspond to (Weyl's
 law): the functional map ``C_12`` of a correct map has a *slanted* diagonal of slope
 ``r`` (Rodolà et al., "Partial functional correspondence", 2017), where complete shapes
-have a diagonal one. :func:`spectral_slope` measures that slope;
+have a diagonal one. :func:`spectral_slope` measures that slope (in eigenfunction indices,
+:func:`index_slope`, which tells a part from a complete shape of another build, whose
+eigenvalues differ but not its diagonal, and in eigenvalues);
 :func:`lscnn.fmap.zoomout` with ``slope < 1`` refines a map onto a part with a
 rectangular functional map that follows it (as ZoomOut does for partial shapes, Melzi et al. 2019).
 """
@@ -13,11 +15,11 @@ rectangular functional map that follows it (as ZoomOut does for partial shapes, 
 from __future__ import annotations
 
 import numpy as np
-from numpy.typing import ArrayLike
+from numpy.typing import ArrayLike, NDArray
 
 from lscnn.fmap._validate import _evals
 
-__all__ = ["spectral_slope"]
+__all__ = ["index_slope", "spectral_slope"]
 
 
 def spectral_slope(
@@ -28,19 +30,24 @@ def spectral_slope(
     columns: int = 40,
     quantile: float = 0.5,
 ) -> float:
-    """Slope of a functional map's diagonal in eigenvalues: about 1 between complete
-    shapes, below 1 where shape 2 is a part of shape 1.
+    """Slope of a functional map's diagonal: 1 between complete shapes, below 1 where shape
+    2 is a part of shape 1, above 1 where shape 1 is a part of shape 2.
 
     For each eigenfunction ``j`` of shape 1 (``3 <= j < columns``), its image ``C_12[:, j]``
-    reaches the ``quantile`` of its energy ``Σ_i C_12[i, j]²`` at some eigenfunction ``i``
-    of shape 2; the slope is the median of ``λ2[i] / λ1[j]``. The first three columns are
-    skipped (the constant function, whose eigenvalue is 0, and the two lowest, whose ratios
-    are the noisiest). Scale-free with unit-area spectra, and it needs no ground truth. On
-    the service's maps it is biased towards 1 (a restricted eigenfunction of shape 1 spreads
-    over higher bands of the part, whose cut is not a boundary of the function): parts
-    covering 74–84% of the FAUST_r and SCAPE_r validation shapes measure 0.79–0.93, complete
-    shapes (clean, remeshed, noisy, holed) 0.97–1.04, and point clouds subsampled to half
-    their points 1.04–1.30 (``python -m benchmarks.repair --against complete``).
+    reaches the ``quantile`` of its energy at eigenfunction ``i`` of shape 2; the slope is
+    the median of ``λ2[i] / λ1[j]``, except where :func:`index_slope` (the median of
+    ``i / j``) is exactly 1, the map keeping its diagonal: there it is 1.
+
+    The index slope tells a part from a whole: complete bodies of another build have
+    unit-area eigenvalues that differ by up to 14% in these bands and a diagonal map, so the
+    eigenvalue slope alone measures 0.87–1.14 on complete FAUST_r validation pairs of two
+    subjects, where the index slope is 1 on 103 of 104 complete validation pairs (clean,
+    noisy, decimated, holed; one subject or two; the other, decimated, 1.027). On parts the
+    eigenvalues measure the share of the area more finely (a median of real ratios, not of
+    integer ones); both lean towards 1 (a restricted eigenfunction of shape 1 spreads over
+    higher bands of the part, whose cut is not a boundary of the function). Sources cut by a
+    plane to 75% of their vertices measure 0.79–1.03 (22 of 26 below 0.95), targets so cut
+    0.91–1.33 (``python -m benchmarks.part_slopes``, ``benchmarks/results/val/part_slopes.json``).
 
     Parameters
     ----------
@@ -60,6 +67,46 @@ def spectral_slope(
     -------
     float
     """
+    rows = _landing_rows(C_12, columns, quantile)
+    k2, k1 = np.shape(C_12)
+    l1, l2 = _evals(evals1, k1, "1"), _evals(evals2, k2, "2")
+    if np.any(l1[3:columns] <= 0):
+        raise ValueError("expected positive evals1 beyond the third")
+    if np.median(rows / np.arange(3, columns)) == 1.0:  # index_slope: the diagonal kept
+        return 1.0
+    return float(np.median(l2[rows] / l1[3:columns]))
+
+
+def index_slope(C_12: ArrayLike, *, columns: int = 40, quantile: float = 0.5) -> float:
+    """Slope of a functional map's diagonal in eigenfunction indices: 1 between complete
+    shapes, below 1 where shape 2 is a part of shape 1, above 1 where shape 1 is a part of
+    shape 2.
+
+    For each eigenfunction ``j`` of shape 1 (``3 <= j < columns``), its image ``C_12[:, j]``
+    reaches the ``quantile`` of its energy at eigenfunction ``i`` of shape 2; the slope is
+    the median of ``i / j``, exactly 1 where most columns land on the diagonal. The first
+    three columns are skipped (the constant function and the two lowest, whose ratios are
+    the noisiest). :func:`spectral_slope` says how the two readings combine.
+
+    Parameters
+    ----------
+    C_12 : (k2, k1) float
+    columns : int
+        Columns of ``C_12`` read, ``4 <= columns <= k1``.
+    quantile : float
+        In (0, 1).
+
+    Returns
+    -------
+    float
+    """
+    rows = _landing_rows(C_12, columns, quantile)
+    return float(np.median(rows / np.arange(3, columns)))
+
+
+def _landing_rows(C_12: ArrayLike, columns: int, quantile: float) -> NDArray[np.int64]:
+    """For columns ``3 <= j < columns`` of ``C_12``, the row at which the column reaches the
+    ``quantile`` of its energy."""
     c = np.asarray(C_12, dtype=np.float64)
     if c.ndim != 2 or not np.all(np.isfinite(c)):
         raise ValueError(f"expected C_12 of shape (k2, k1) with finite values, got {c.shape}")
@@ -68,11 +115,9 @@ def spectral_slope(
         raise ValueError(f"expected 4 <= columns <= k1 = {k1}, got {columns!r}")
     if not 0.0 < quantile < 1.0:
         raise ValueError(f"expected 0 < quantile < 1, got {quantile!r}")
-    l1, l2 = _evals(evals1, k1, "1"), _evals(evals2, k2, "2")
     energy = c[:, 3:columns] ** 2
     total = energy.sum(axis=0)
-    if np.any(total <= 0) or np.any(l1[3:columns] <= 0):
-        raise ValueError("expected non-zero columns of C_12 and positive evals1 beyond the third")
+    if np.any(total <= 0):
+        raise ValueError("expected non-zero columns of C_12 beyond the third")
     cum = np.cumsum(energy, axis=0) / total[None, :]
-    rows = np.minimum((cum < quantile).sum(axis=0), k2 - 1)
-    return float(np.median(l2[rows] / l1[3:columns]))
+    return np.asarray(np.minimum((cum < quantile).sum(axis=0), k2 - 1), dtype=np.int64)

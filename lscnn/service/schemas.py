@@ -59,7 +59,7 @@ class CorrespondOut(BaseModel):
     )
     slope: float = Field(
         default=1.0,
-        description="fmap: the spectral slope of the map's functional map, about 1 between "
+        description="fmap: the spectral slope of the map's functional map, 1 between "
         f"complete shapes; below {PART_SLOPE} the source was matched as a part of the target (a "
         "partial scan) by a rectangular ZoomOut of that slope, which is about the share of "
         "the target's area the source covers (biased towards 1); above its inverse, with "

@@ -201,3 +201,22 @@ def test_the_recorded_command_carries_the_server_settings(monkeypatch: pytest.Mo
     cmd = _command(["--split", "val"])
     assert cmd.startswith("LSCNN_PROXY_ABOVE=12000 python -m benchmarks.robustness --split val")
     assert "/somewhere" not in cmd
+
+
+def test_compact_jsonl_keeps_the_last_record_of_every_key(tmp_path) -> None:
+    import json
+
+    path = tmp_path / "run.jsonl"
+    rows = [
+        {"key": "a", "mean_error": 0.3},
+        {"key": "b", "mean_error": 0.2},
+        {"key": "a", "mean_error": 0.1},  # a --redo of "a"
+    ]
+    path.write_text("".join(json.dumps(r) + "\n" for r in rows))
+    assert rb.compact_jsonl(path) == 1
+    assert [json.loads(line) for line in path.read_text().splitlines()] == [
+        {"key": "a", "mean_error": 0.1},
+        {"key": "b", "mean_error": 0.2},
+    ]
+    assert rb.compact_jsonl(path) == 0  # nothing left to drop
+    assert rb.compact_jsonl(tmp_path / "missing.jsonl") == 0

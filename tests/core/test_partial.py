@@ -7,7 +7,7 @@ import pytest
 from conftest import bumpy, random_rotation
 
 from lscnn import fmap
-from lscnn.matching import PART_SLOPE, match
+from lscnn.matching import PART_SLOPE, REVERSE_SLOPE, match
 from lscnn.shape import Shape, face_areas
 from lscnn.spectrum import SpectralSettings, SpectralShape
 
@@ -52,6 +52,21 @@ def test_the_slope_is_one_for_the_identity_and_the_share_of_the_area_for_a_part(
     q = SpectralShape(moved, SpectralSettings(k=120)).spectrum
     c_moved = fmap.fmap_from_p2p(p2p, w.evecs, q.evecs, q.mass, 100)
     assert fmap.spectral_slope(c_moved, w.evals, q.evals) == pytest.approx(slope, rel=1e-6)
+
+
+def test_a_complete_shape_of_another_build_measures_one(whole_and_part):
+    """Half of the shape widened by 40% shifts its unit-area eigenvalues (their ratio alone
+    reads as a target that is a part, above REVERSE_SLOPE), not the map's diagonal."""
+    whole, *_, w, _ = whole_and_part
+    v = whole.vertices.copy()
+    v[:, 0] *= np.where(v[:, 2] > 0, 1.4, 1.0)
+    s = SpectralShape(Shape(v, whole.faces), SpectralSettings(k=120)).spectrum
+    c = fmap.fmap_from_p2p(np.arange(whole.n_vertices), w.evecs, s.evecs, s.mass, 100)
+    energy = c[:, 3:40] ** 2
+    rows = (np.cumsum(energy, axis=0) / energy.sum(axis=0) < 0.5).sum(axis=0)
+    assert np.median(s.evals[rows] / w.evals[3:40]) > REVERSE_SLOPE
+    assert fmap.index_slope(c) == 1.0
+    assert fmap.spectral_slope(c, w.evals, s.evals) == 1.0
 
 
 def test_a_rectangular_zoomout_recovers_a_part_where_the_square_one_drifts(whole_and_part):
@@ -181,5 +196,7 @@ def test_slopes_are_validated(whole_and_part):
         fmap.spectral_slope(c, w.evals, p.evals, columns=41)
     with pytest.raises(ValueError, match="0 < quantile < 1"):
         fmap.spectral_slope(c, w.evals, p.evals, quantile=1.0)
+    with pytest.raises(ValueError, match="4 <= columns <= k1"):
+        fmap.index_slope(c, columns=3)
     with pytest.raises(ValueError, match="evals2"):
         fmap.spectral_slope(np.eye(130, 40), w.evals, p.evals)
