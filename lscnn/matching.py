@@ -250,8 +250,8 @@ class Match:
         :func:`lscnn.fmap.landmark_disagreement` of each finalist's finished map, where
         no candidate was accepted and the finalists were compared (else empty).
     slope : float
-        :func:`lscnn.fmap.spectral_slope` of the winner's last square polish: about 1
-        between complete shapes; below :data:`PART_SLOPE`, shape 1 was matched as a part
+        :func:`lscnn.fmap.spectral_slope` of the winner's last square polish: 1 between
+        complete shapes (the map keeps its diagonal); below :data:`PART_SLOPE`, shape 1 was matched as a part
         of shape 2, by the rectangular ZoomOut of that slope. 1 where it was not measured
         (no polish, or ``parts=False``).
     refitted : bool
