@@ -251,9 +251,9 @@ class Match:
         no candidate was accepted and the finalists were compared (else empty).
     slope : float
         :func:`lscnn.fmap.spectral_slope` of the winner's last square polish: 1 between
-        complete shapes (the map keeps its diagonal); below :data:`PART_SLOPE`, shape 1 was matched as a part
-        of shape 2, by the rectangular ZoomOut of that slope. 1 where it was not measured
-        (no polish, or ``parts=False``).
+        complete shapes (the map keeps its diagonal); below :data:`PART_SLOPE`, shape 1 was
+        matched as a part of shape 2, by the rectangular ZoomOut of that slope. 1 where it
+        was not measured (no polish, or ``parts=False``).
     refitted : bool
         The source was matched as a part, and the winner fitted again with the ZoomOut of
         a part (see :func:`match`) gave the map returned.
