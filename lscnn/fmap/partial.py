@@ -72,7 +72,7 @@ def spectral_slope(
     l1, l2 = _evals(evals1, k1, "1"), _evals(evals2, k2, "2")
     if np.any(l1[3:columns] <= 0):
         raise ValueError("expected positive evals1 beyond the third")
-    if np.median(rows / np.arange(3, columns)) == 1.0:  # index_slope: the diagonal kept
+    if _by_index(rows, columns) == 1.0:  # the diagonal kept
         return 1.0
     return float(np.median(l2[rows] / l1[3:columns]))
 
@@ -100,7 +100,11 @@ def index_slope(C_12: ArrayLike, *, columns: int = 40, quantile: float = 0.5) ->
     -------
     float
     """
-    rows = _landing_rows(C_12, columns, quantile)
+    return _by_index(_landing_rows(C_12, columns, quantile), columns)
+
+
+def _by_index(rows: NDArray[np.int64], columns: int) -> float:
+    """Median of ``rows[j - 3] / j`` over ``3 <= j < columns``: :func:`index_slope`."""
     return float(np.median(rows / np.arange(3, columns)))
 
 
