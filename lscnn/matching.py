@@ -56,7 +56,7 @@ either shape was a point cloud, triangulated or not): a cloud of half another's 
 measures a slope above 1 against it without being a part (benchmarks/results/README.md,
 "Partial targets"). The slope is 1 wherever the map keeps its diagonal in eigenfunction
 indices (:func:`lscnn.fmap.index_slope`), so complete bodies of another build, whose
-unit-area eigenvalues differ by up to 13%, are neither polished as parts nor matched a
+unit-area eigenvalues differ by up to 14%, are neither polished as parts nor matched a
 second time (``python -m benchmarks.part_slopes``, results README, "Parts of another
 body").
 
@@ -172,8 +172,8 @@ FINALISTS = 4
 #: pairs per set of the 13 robustness validation variants, the winners of parts covering
 #: 74–84% of the source's area (``partial_75``) measure 0.79–0.93 and those of complete
 #: shapes 0.97–1.04 by their eigenvalues (one triangulated cloud 0.94; clouds subsampled to
-#: half 1.04–1.30), and complete pairs of two FAUST_r subjects 0.90–1.13, which the slope
-#: now reads as 1 (see the module docstring);
+#: half 1.04–1.30), and complete pairs of two FAUST_r subjects 0.87–1.14, which the slope
+#: now reads as 1 where their index slope is 1 (see the module docstring);
 #: polishing the parts so lowers their mean error from 0.1315 to 0.1051 (FAUST_r) and from
 #: 0.0811 to 0.0572 (SCAPE_r), nearly what the true share of the area gives (0.1034, 0.0556),
 #: and leaves the other 24 cells as they were (``python -m benchmarks.repair --against
@@ -184,8 +184,9 @@ PART_SLOPE = 0.95
 #: pair is matched again the other way (``match(reverse=True)``), and reversed only where
 #: that map's slope is below :data:`PART_SLOPE`. Complete meshes of the robustness
 #: validation variants measured up to 1.036 by their eigenvalues alone (a second match,
-#: never reversed), complete pairs of two FAUST_r subjects up to 1.13 (a second match, and
-#: reversed on 15 of 56); with the index gate every complete validation pair measures 1;
+#: never reversed), complete pairs of two FAUST_r subjects up to 1.14 (a second match, and
+#: reversed on 15 of 56); with the index gate 103 of 104 complete validation pairs measure 1
+#: (the other, decimated, 1.075: a second match, not reversed);
 #: targets cut to 75% of their vertices 1.03-1.27.
 REVERSE_SLOPE = 1.02
 
