@@ -3,9 +3,10 @@ the same subject and of different subjects.
 
 Every FAUST_r validation shape is of one subject (070–079), so the robustness benchmark's
 validation pairs never pair two different bodies. Here they are paired with one pose of
-each of seven training subjects too (000, 010, …, 060; the models were trained on those
-shapes, so their errors are optimistic, but whether a complete pair is taken for a part
-does not depend on that), in both directions; SCAPE_r is one subject. Each pair is built by
+each of seven training subjects too, in both directions
+(:func:`benchmarks.robustness.cross_subject_set`; the models were trained on those shapes,
+so their errors are optimistic, but whether a complete pair is taken for a part does not
+depend on that); SCAPE_r is one subject. Each pair is built by
 the robustness benchmark's builders (``benchmarks.robustness.make_case``) and matched by
 the library (``lscnn.api.correspond``, the service's pipeline in this process, one thread).
 
@@ -37,8 +38,6 @@ from numpy.typing import NDArray
 from benchmarks import robustness as rb
 
 VARIANTS = ("clean", "noise_0.5", "decimate_2k", "holes_10", "partial_75", "partial_target_75")
-#: One pose of each of seven FAUST_r training subjects.
-OTHER_SUBJECTS = tuple(10 * s for s in range(7))
 
 
 def slopes(c_21: NDArray[np.float64], evals1: NDArray, evals2: NDArray) -> tuple[float, float]:
@@ -55,12 +54,8 @@ def pair_groups(set_name: str, n_intra: int) -> list[tuple[str, list[tuple[Any, 
     val = rb.load_set(set_name, "val")
     groups = [("same subject", [(val[i], val[j]) for i, j in rb.chosen_pairs(n_intra, len(val))])]
     if set_name == "faust_r":
-        train = rb.load_set("faust_r", "train")
-        others = [train[i] for i in OTHER_SUBJECTS]
-        n = len(others)
-        cross = [(val[i], others[i]) for i in range(n)]
-        cross += [(others[i], val[(i + 3) % len(val)]) for i in range(n)]
-        groups.append(("other subjects", cross))
+        shapes, cross = rb.cross_subject_set()
+        groups.append(("other subjects", [(shapes[i], shapes[j]) for i, j in cross]))
     return groups
 
 

@@ -485,6 +485,25 @@ def load_set(name: str, split_name: str = "test") -> list[Clean]:
     return out
 
 
+#: One pose of each of seven FAUST_r training subjects. The FAUST_r validation shapes
+#: (070-079) are all of one subject, so ``--split val`` never pairs two bodies; ``--split
+#: val_cross`` pairs them with these (the models were trained on these shapes, so their
+#: errors are optimistic, but a pair of two builds is still one).
+OTHER_SUBJECTS = tuple(10 * s for s in range(7))
+
+
+def cross_subject_set() -> tuple[list[Clean], list[tuple[int, int]]]:
+    """The FAUST_r validation shapes followed by :data:`OTHER_SUBJECTS`, and 14 pairs of two
+    subjects (indices into that list): validation shape ``i`` onto subject ``i``, and
+    subject ``i`` onto validation shape ``(i + 3) % 10``, for ``i`` in 0..6."""
+    val = load_set("faust_r", "val")
+    train = load_set("faust_r", "train")
+    shapes = val + [train[i] for i in OTHER_SUBJECTS]
+    n, m = len(val), len(OTHER_SUBJECTS)
+    pairs = [(i, n + i) for i in range(m)] + [(n + i, (i + 3) % n) for i in range(m)]
+    return shapes, pairs
+
+
 def all_pairs(n: int = 20) -> list[tuple[int, int]]:
     return [(i, j) for i in range(n) for j in range(i + 1, n)]
 
@@ -910,9 +929,11 @@ def main(argv: Sequence[str] | None = None) -> None:
     parser.add_argument("--pairs", type=int, default=40)
     parser.add_argument(
         "--split",
-        choices=["test", "val"],
+        choices=["test", "val", "val_cross"],
         default="test",
-        help="val: the validation shapes (FAUST_r 070-079, SCAPE_r mesh046-050), for tuning",
+        help="val: the validation shapes (FAUST_r 070-079, SCAPE_r mesh046-050), for tuning; "
+        "val_cross (FAUST_r only): up to 14 pairs of a validation shape and a training subject "
+        "(cross_subject_set)",
     )
     parser.add_argument("--points", type=int, default=1000)
     parser.add_argument("--variants", nargs="+", choices=VARIANTS, default=list(VARIANTS))
@@ -944,6 +965,8 @@ def main(argv: Sequence[str] | None = None) -> None:
     )
     argv = list(sys.argv[1:] if argv is None else argv)
     args = parser.parse_args(argv)
+    if args.split == "val_cross" and args.sets != ["faust_r"]:
+        parser.error("--split val_cross: expected --sets faust_r (SCAPE_r is one subject)")
     png = args.out.with_suffix(".png")
     if args.table:
         print(table(json.loads(args.out.read_text())))
@@ -985,8 +1008,12 @@ def main(argv: Sequence[str] | None = None) -> None:
     ):
         models_info = client.get("/models").json()
         for set_name in args.sets:
-            shapes = load_set(set_name, args.split)
-            pairs = pair_lists[set_name] = chosen_pairs(args.pairs, len(shapes))
+            if args.split == "val_cross":
+                shapes, cross = cross_subject_set()
+                pairs = pair_lists[set_name] = cross[: args.pairs]
+            else:
+                shapes = load_set(set_name, args.split)
+                pairs = pair_lists[set_name] = chosen_pairs(args.pairs, len(shapes))
             names[set_name] = [s.name for s in shapes]
             for variant in args.variants:
                 t_var = time.perf_counter()
@@ -1070,10 +1097,18 @@ def main(argv: Sequence[str] | None = None) -> None:
     report = {
         "command": _command(argv),
         "protocol": (
-            f"{', '.join(args.sets)} {args.split} sets; "
-            f"{', '.join(f'{k}: {len(v)}' for k, v in pair_lists.items())} of the "
-            f"pairs (i < j) per set drawn with numpy default_rng(seed={SEED}) (indices into "
-            "the i < j list, the same for every set), source = shape i, target = shape j; "
+            (
+                f"{', '.join(args.sets)} {args.split} sets; "
+                f"{', '.join(f'{k}: {len(v)}' for k, v in pair_lists.items())} of the "
+                f"pairs (i < j) per set drawn with numpy default_rng(seed={SEED}) (indices "
+                "into the i < j list, the same for every set), source = shape i, target = "
+                "shape j; "
+                if args.split != "val_cross"
+                else "FAUST_r validation shapes paired with training subjects "
+                f"{', '.join(f'{i:03d}' for i in OTHER_SUBJECTS)} (cross_subject_set: "
+                f"the first {len(pair_lists['faust_r'])} of its 14 pairs); "
+            )
+            + 
             f"{args.points} template points drawn with default_rng({SEED}) from the 5000 "
             ".vts points, GT t2v_i[k] <-> t2v_j[k] carried through each variant by its "
             "builder's vertex map; each variant seeded by (set, variant, shape, side). "
@@ -1097,7 +1132,9 @@ def main(argv: Sequence[str] | None = None) -> None:
         "split": args.split,
         "pair_indices": {
             s: [all_pairs(len(n)).index(p) for p in pair_lists[s]] for s, n in names.items()
-        },
+        }
+        if args.split != "val_cross"
+        else None,
         "pairs": {s: [[n[i], n[j]] for i, j in pair_lists[s]] for s, n in names.items()},
         "variants": {
             v: {

@@ -220,3 +220,21 @@ def test_compact_jsonl_keeps_the_last_record_of_every_key(tmp_path) -> None:
     ]
     assert rb.compact_jsonl(path) == 0  # nothing left to drop
     assert rb.compact_jsonl(tmp_path / "missing.jsonl") == 0
+
+
+def test_cross_subject_pairs_pair_two_bodies() -> None:
+    from conftest import needs_data
+
+    needs_data("FAUST_r")
+    shapes, pairs = rb.cross_subject_set()
+    names = [s.name for s in shapes]
+    assert len(pairs) == 14 == len(set(pairs))
+    subjects = [{int(names[i][-3:]) // 10, int(names[j][-3:]) // 10} for i, j in pairs]
+    assert all(len(s) == 2 and 7 in s for s in subjects)  # validation (07x) and another subject
+    assert [names[i] for i, _ in pairs[:7]] == [f"tr_reg_{k:03d}" for k in range(70, 77)]
+    assert [names[i] for i, _ in pairs[7:]] == [f"tr_reg_{k:03d}" for k in range(0, 70, 10)]
+
+
+def test_cross_subject_split_refuses_scape_r() -> None:
+    with pytest.raises(SystemExit):
+        rb.main(["--split", "val_cross", "--sets", "scape_r", "--out", "/nonexistent/x.json"])
