@@ -1108,8 +1108,7 @@ def main(argv: Sequence[str] | None = None) -> None:
                 f"{', '.join(f'{i:03d}' for i in OTHER_SUBJECTS)} (cross_subject_set: "
                 f"the first {len(pair_lists['faust_r'])} of its 14 pairs); "
             )
-            + 
-            f"{args.points} template points drawn with default_rng({SEED}) from the 5000 "
+            + f"{args.points} template points drawn with default_rng({SEED}) from the 5000 "
             ".vts points, GT t2v_i[k] <-> t2v_j[k] carried through each variant by its "
             "builder's vertex map; each variant seeded by (set, variant, shape, side). "
             "Error: heat-method geodesic distance (potpourri3d) from the predicted to the "
