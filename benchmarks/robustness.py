@@ -668,12 +668,17 @@ def _misses(client: Any) -> int | None:
     return None
 
 
+#: Answer fields a record leaves out: the arrays, and the upload ids (content hashes that
+#: name nothing once the run's server is gone).
+LEFT_OUT = ("map", "distance", "source_id", "target_id")
+
+
 def _extra(body: dict[str, Any]) -> dict[str, Any]:
-    """The answer's fields other than ``map`` and ``distance``: scalars and strings,
-    and small lists or objects (under 500 characters of JSON)."""
+    """The answer's fields other than :data:`LEFT_OUT`: scalars and strings, and small
+    lists or objects (under 500 characters of JSON)."""
     out: dict[str, Any] = {}
     for k, v in body.items():
-        if k in ("map", "distance"):
+        if k in LEFT_OUT:
             continue
         if v is None or isinstance(v, str | int | float | bool):
             out[k] = v
@@ -766,18 +771,31 @@ def read_jsonl(path: Path) -> dict[str, dict[str, Any]]:
     return out
 
 
+def jsonl_line(rec: dict[str, Any]) -> str:
+    """One record as a JSONL line: no spaces, ``seconds`` to 0.1 ms, and without the answer
+    fields of :data:`LEFT_OUT` (records written before either lose them here)."""
+    answer = rec.get("answer")
+    if isinstance(answer, dict) and any(k in answer for k in LEFT_OUT):
+        rec = {**rec, "answer": {k: v for k, v in answer.items() if k not in LEFT_OUT}}
+    if isinstance(rec.get("seconds"), float):
+        rec = {**rec, "seconds": round(rec["seconds"], 4)}
+    return json.dumps(rec, separators=(",", ":")) + "\n"
+
+
 def compact_jsonl(path: Path) -> int:
     """Rewrite the JSONL with only the last record of every key (a ``--redo`` appends the
-    new records and leaves the old ones behind); returns the number of records dropped."""
+    new records and leaves the old ones behind), each as :func:`jsonl_line` writes it;
+    returns the number of records dropped."""
     if not path.exists():
         return 0
-    lines = [line for line in path.read_text().splitlines() if line.strip()]
+    text = path.read_text()
+    lines = [line for line in text.splitlines() if line.strip()]
     kept = read_jsonl(path)
-    if len(kept) == len(lines):
-        return 0
-    from lscnn.atomic import atomic_write
+    compact = "".join(jsonl_line(rec) for rec in kept.values())
+    if compact != text:
+        from lscnn.atomic import atomic_write
 
-    atomic_write(path, "".join(json.dumps(rec) + "\n" for rec in kept.values()).encode())
+        atomic_write(path, compact.encode())
     return len(lines) - len(kept)
 
 
@@ -1052,7 +1070,7 @@ def main(argv: Sequence[str] | None = None) -> None:
                             n_target_vertices=len(case.target.vertices),
                         )
                         done[rec["key"]] = rec
-                        sink.write(json.dumps(rec) + "\n")
+                        sink.write(jsonl_line(rec))
                         sink.flush()
                 summary = (
                     aggregate(

@@ -222,6 +222,18 @@ def test_compact_jsonl_keeps_the_last_record_of_every_key(tmp_path) -> None:
     assert rb.compact_jsonl(tmp_path / "missing.jsonl") == 0
 
 
+def test_records_leave_out_the_upload_ids(tmp_path) -> None:
+    import json
+
+    body = {"map": [0, 1], "source_id": "ab" * 16, "target_id": "cd" * 16, "init": "wks"}
+    assert rb._extra(body) == {"init": "wks"}
+    path = tmp_path / "run.jsonl"
+    old = {"key": "a", "seconds": 1.23456789, "answer": {"source_id": "ab", "init": "wks"}}
+    path.write_text(json.dumps(old) + "\n")
+    assert rb.compact_jsonl(path) == 0
+    assert path.read_text() == '{"key":"a","seconds":1.2346,"answer":{"init":"wks"}}\n'
+
+
 def test_cross_subject_pairs_pair_two_bodies() -> None:
     from conftest import needs_data
 
