@@ -9,10 +9,7 @@ own probability, Gaussian noise of σ drawn from 0.1% of √area up to a maximum
 (0.5% by default), 5 holes, and a cut by a random plane keeping a random share of the vertices
 (80–95% by default); last, the service's working copy (:func:`lscnn.working.working_copy`:
 windings made consistent, small holes closed), which is what descriptors are
-computed on. With its own probability (0 by default) the variant's vertices go to the
-working copy without their faces, as a point cloud would, and are triangulated as the
-service triangulates one (ball pivoting, its largest piece, the other points carried by
-proximity). Everything depends only on the source's name, the copy index and
+computed on. Everything depends only on the source's name, the copy index and
 the seed, so a rerun hits the spectrum cache.
 """
 
@@ -43,17 +40,13 @@ def variant(
     noise_max: float = 0.5,
     p_cut: float = 0.3,
     cut_min: float = 0.8,
-    p_cloud: float = 0.0,
 ) -> tuple[Shape, np.ndarray]:
     """One variant of ``item``: the shape and its vertex map ``(N,) int`` (-1 = removed).
 
     ``p_noise`` is the probability of vertex noise, ``noise_max`` its largest σ in
     percent of √area (σ is drawn uniformly from 0.1 to it); ``p_cut`` is the
     probability of a plane cut, which keeps a share of the vertices drawn uniformly
-    from ``cut_min`` to 0.95; ``p_cloud`` the probability that the working copy is made
-    from the vertices alone (drawn from a generator of its own, so the other draws, and
-    the variants with ``p_cloud=0``, are the same for any ``p_cloud``). A cloud the
-    service would not triangulate keeps its faces.
+    from ``cut_min`` to 0.95.
     """
     from benchmarks.robustness import add_noise, cut_plane, decimate, punch_holes
 
@@ -81,11 +74,7 @@ def variant(
         built = nxt
     assert built.faces is not None
     # what the service computes on: windings repaired, holes closed (lscnn.working)
-    work = None
-    if np.random.default_rng([seed, copy, tag, 11]).random() < p_cloud:
-        work = working_copy(Shape(built.vertices, None))
-    if work is None or work.shape.faces is None:
-        work = working_copy(Shape(built.vertices, built.faces))
+    work = working_copy(Shape(built.vertices, built.faces))
     return work.shape, np.where(vmap >= 0, work.to_work[np.maximum(vmap, 0)], -1)
 
 
@@ -102,10 +91,9 @@ def variant_items(
     noise_max: float = 0.5,
     p_cut: float = 0.3,
     cut_min: float = 0.8,
-    p_cloud: float = 0.0,
 ) -> list[Item]:
     """``copies`` variants of each item (:func:`variant`, with ``p_noise``,
-    ``noise_max``, ``p_cut``, ``cut_min`` and ``p_cloud``), spectra cached.
+    ``noise_max``, ``p_cut`` and ``cut_min``), spectra cached.
 
     A variant is named ``<name>~v<copy>``; its ``t2v`` is -1 at template
     points whose vertex was removed (:func:`lscnn.training.data.correspondence`
@@ -114,8 +102,7 @@ def variant_items(
     return derived_items(
         items, copies,
         lambda it, c: variant(
-            it, c, seed, p_noise=p_noise, noise_max=noise_max, p_cut=p_cut, cut_min=cut_min,
-            p_cloud=p_cloud,
+            it, c, seed, p_noise=p_noise, noise_max=noise_max, p_cut=p_cut, cut_min=cut_min
         ),
         "v", settings,
         cache_dir=cache_dir, workers=workers, progress=progress, desc="variants",

@@ -149,9 +149,6 @@ class TrainConfig:
         Probability that a variant is cut by a random plane.
     augment_cut_min : float
         Smallest share of its vertices a cut variant keeps (drawn from it to 0.95).
-    augment_cloud : float
-        Probability that a variant is triangulated from its vertices alone, as the service
-        triangulates a point cloud.
     optimizer : {"adadelta", "adam"}
     """
 
@@ -194,7 +191,6 @@ class TrainConfig:
     augment_noise_max: float = 0.5
     augment_cut: float = 0.3
     augment_cut_min: float = 0.8
-    augment_cloud: float = 0.0
     optimizer: str = "adadelta"
     name: str = "fast"
 
@@ -225,8 +221,6 @@ class TrainConfig:
                 "expected 0 <= augment_cut <= 1 and 0.3 <= augment_cut_min <= 0.95, got "
                 f"augment_cut={self.augment_cut}, augment_cut_min={self.augment_cut_min}"
             )
-        if not 0.0 <= self.augment_cloud <= 1.0:
-            raise ValueError(f"expected 0 <= augment_cloud <= 1, got {self.augment_cloud}")
         orientation_channels(self.orientation_scales)  # raises on 1 or < 0
         if self.orientation_scales and not 1 <= self.orientation_smooth <= self.spectral.k:
             raise ValueError(

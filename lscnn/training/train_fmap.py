@@ -227,7 +227,7 @@ def train_fmap(
                 its, cfg.augment_copies, cfg.spectral, seed=cfg.seed, cache_dir=cache_dir,
                 workers=threads or 1, progress=progress, p_noise=cfg.augment_noise,
                 noise_max=cfg.augment_noise_max, p_cut=cfg.augment_cut,
-                cut_min=cfg.augment_cut_min, p_cloud=cfg.augment_cloud,
+                cut_min=cfg.augment_cut_min,
             )  # fmt: skip
     train_sets = {c: _prepare(cfg, its) for c, its in train_sets.items()}
     val_sets = {c: _prepare(cfg, its) for c, its in val_sets.items()}

@@ -128,8 +128,6 @@ def test_configs_refuse_unknown_losses():
         named_config("fmap_tiny", augment_noise_max=0.05)
     with pytest.raises(ValueError, match="augment_cut_min"):
         named_config("fmap_tiny", augment_cut_min=0.99)
-    with pytest.raises(ValueError, match="augment_cloud"):
-        named_config("fmap_tiny", augment_cloud=-0.1)
 
 
 def test_cut_variants_keep_the_share_of_vertices_asked_for():
@@ -160,37 +158,6 @@ def test_cut_variants_keep_the_share_of_vertices_asked_for():
     assert min(deep) < 0.8, deep  # below the default range (0.8-0.95)
     assert all(0.87 <= s <= 0.97 for s in shallow), shallow
     assert kept(0, p_cut=0.0) == 1.0
-
-
-def test_cloud_variants_are_the_service_triangulation_of_the_same_points():
-    """``p_cloud=1``: the variant's working copy is made from its vertices alone (new
-    faces over the same points, each template vertex still mapped onto a working vertex at
-    its own position or next to it); ``p_cloud=0`` gives the variant of the default call."""
-    import types
-    from pathlib import Path
-
-    import trimesh
-
-    from lscnn.shape import Shape
-    from lscnn.training.augment import variant
-    from lscnn.training.data import ShapeRef
-
-    sphere = trimesh.creation.icosphere(subdivisions=5)
-    item = types.SimpleNamespace(
-        ref=ShapeRef("test", "sphere", Path("sphere.off")),
-        shape=Shape(np.asarray(sphere.vertices), np.asarray(sphere.faces)),
-    )
-    mesh, vmap = variant(item, 0, 0, p_noise=0.0, p_cut=0.0)
-    same, same_map = variant(item, 0, 0, p_noise=0.0, p_cut=0.0, p_cloud=0.0)
-    np.testing.assert_array_equal(same.faces, mesh.faces)
-    np.testing.assert_array_equal(same_map, vmap)
-    cloud, cmap = variant(item, 0, 0, p_noise=0.0, p_cut=0.0, p_cloud=1.0)
-    assert cloud.faces is not None and len(cloud.faces) > 0
-    assert not np.array_equal(cloud.faces, mesh.faces)
-    assert cmap.min() >= 0 and cmap.max() < cloud.n_vertices
-    gap = np.linalg.norm(cloud.vertices[cmap] - mesh.vertices[vmap], axis=1)
-    spacing = np.median(np.linalg.norm(np.diff(mesh.vertices[mesh.faces[:, :2]], axis=1), axis=2))
-    assert np.median(gap) == 0.0 and gap.max() < 3 * spacing
 
 
 def test_gt_fmap_stays_bounded_when_shape_1_is_partial():
