@@ -718,13 +718,18 @@ components:
             type: string
           type: array
           title: Source Working Copy
-          description: see DescriptorsOut.working_copy
+          description: 'see DescriptorsOut.working_copy. fmap with a point cloud:
+            the pair is matched with the clouds triangulated and again as bare points
+            (their own point-cloud Laplacian, with the cloud model auto stands for,
+            where the model serves clouds), and the map of lower functional-map energy
+            in the bare points'' eigenbases is returned; a cloud without triangulated
+            here was matched as bare points'
         target_working_copy:
           items:
             type: string
           type: array
           title: Target Working Copy
-          description: see DescriptorsOut.working_copy
+          description: see source_working_copy
         map:
           items:
             type: integer

@@ -34,7 +34,7 @@ import threading
 import time
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from pathlib import Path
 from typing import Any, Protocol
@@ -45,15 +45,15 @@ from scipy.spatial import cKDTree
 
 from lscnn import fmap
 from lscnn.cache import LRU
-from lscnn.errors import TooFewVerticesError
+from lscnn.errors import ShapeError, TooFewVerticesError
 from lscnn.io import load_shape
 from lscnn.limits import compute_checked
-from lscnn.matching import METHODS, Match, choose_model, match
+from lscnn.matching import METHODS, Match, choose_model, map_energy, match
 from lscnn.proxy import PROXY_VERTICES, Proxy, make_proxy
 from lscnn.registry import AUTO, Descriptor, ModelRegistry
 from lscnn.shape import Shape, validate_shape
 from lscnn.spectrum import SpectralSettings, SpectralShape, Spectrum, SpectrumCache, hash_shape
-from lscnn.working import WorkingCopy, working_copy
+from lscnn.working import WorkingCopy, as_is, working_copy
 
 __all__ = [
     "PROXY_ABOVE",
@@ -482,6 +482,14 @@ class Pipeline:
     ) -> Correspondence:
         """Dense map from ``source`` to ``target``, each ``(id, user shape)``.
 
+        A point cloud's working copy is its ball-pivoting triangulation, whose gaps and
+        joins change the spectrum. For ``fmap`` where either shape is such a cloud, the
+        pair is matched a second time with the clouds as bare points (their own
+        point-cloud Laplacian, the model ``model`` stands for on clouds) where that model
+        serves clouds, and the map of lower :func:`lscnn.matching.map_energy` in the
+        bare points' eigenbases is returned; ``source_steps`` and ``target_steps`` say
+        which (no ``"triangulated"``: the bare points). ``seconds`` adds up both runs.
+
         Raises
         ------
         ValueError
@@ -492,12 +500,62 @@ class Pipeline:
         (k1, s1), (k2, s2) = source, target
         sec1: dict[str, float] = {}
         sec2: dict[str, float] = {}
-        seconds: dict[str, float] = {}
         with ThreadPoolExecutor(2, thread_name_prefix="lscnn-pair") as pair:
             w1 = pair.submit(self._timed, sec1, self.work, k1, s1)
             w2 = pair.submit(self._timed, sec2, self.work, k2, s2)
             (wk1, wc1), (wk2, wc2) = w1.result(), w2.result()
         m = self.model(model, method, (k1, s1), (k2, s2))
+        found, _ = self._matched(s1, wk1, wc1, s2, wk2, wc2, m, method, sec1, sec2)
+        if method != "fmap" or "triangulated" not in {*wc1.steps, *wc2.steps}:
+            return found
+        points = self._points_model(model)
+        if points is None:
+            return found
+        bk1, bc1 = (f"{k1}:points", as_is(s1)) if "triangulated" in wc1.steps else (wk1, wc1)
+        bk2, bc2 = (f"{k2}:points", as_is(s2)) if "triangulated" in wc2.steps else (wk2, wc2)
+        try:
+            other, basis = self._matched(s1, bk1, bc1, s2, bk2, bc2, points, method, {}, {})
+        except ShapeError as exc:  # the points alone are no shape the pipeline takes
+            log.info("cloud not matched as bare points: %s", exc)
+            return found
+        t0 = time.perf_counter()
+        mine, theirs = basis.energy(found.p2p_12), basis.energy(other.p2p_12)
+        self._local.seconds = seconds = dict(found.seconds)
+        try:
+            self._stage("match", t0)
+        finally:
+            self._local.seconds = None
+        for name, sec in other.seconds.items():
+            seconds[name] = seconds.get(name, 0.0) + sec
+        log.info("cloud matched triangulated (energy %.4f) and as points (%.4f)", mine, theirs)
+        return replace(other if theirs < mine else found, seconds=seconds)
+
+    def _points_model(self, model: str | None) -> Descriptor | None:
+        """The model a fmap between bare point clouds runs with for ``model`` (None where
+        that model does not serve point clouds)."""
+        if model is None and self.registry.default != AUTO:
+            model = self.registry.default
+        if model is None or model == AUTO:
+            support = self.registry.point_cloud_support()
+            return self.registry.get(choose_model(support, "fmap", meshes=False))
+        return self.registry.get(model) if self.registry.point_cloud_support()[model] else None
+
+    def _matched(
+        self,
+        s1: Shape,
+        wk1: str,
+        wc1: WorkingCopy,
+        s2: Shape,
+        wk2: str,
+        wc2: WorkingCopy,
+        m: Descriptor,
+        method: str,
+        sec1: dict[str, float],
+        sec2: dict[str, float],
+    ) -> tuple[Correspondence, _Basis]:
+        """The correspondence between two user shapes through the given working copies
+        (ids ``wk1``, ``wk2``), and the eigenbases it was computed in."""
+        seconds: dict[str, float] = {}
         _check_working(s1, wc1, m.settings.k, "source")
         _check_working(s2, wc2, m.settings.k, "target")
         if wk1 == wk2:
@@ -564,6 +622,29 @@ class Pipeline:
             target_steps=tuple(wc2.steps),
             source_computed_on=on1.n_vertices,
             target_computed_on=on2.n_vertices,
+        ), _Basis(s1, s2, on1, on2, sp1, sp2)
+
+
+@dataclass(frozen=True)
+class _Basis:
+    """The eigenbases a correspondence was computed in (on ``on1``, ``on2``: working
+    shapes or their proxies) and the user shapes ``s1``, ``s2`` they stand for."""
+
+    s1: Shape
+    s2: Shape
+    on1: Shape
+    on2: Shape
+    sp1: Spectrum
+    sp2: Spectrum
+
+    def energy(self, p2p_12: NDArray[np.int64]) -> float:
+        """:func:`lscnn.matching.map_energy` in these bases of a map between the user
+        shapes: each vertex of ``on1`` reads the match of the user vertex nearest to it,
+        and that match's nearest vertex of ``on2`` is its image."""
+        user1 = _nearest(self.on1, self.s1)
+        p2p_on = cKDTree(self.on2.vertices).query(self.s2.vertices[p2p_12[user1]])[1]
+        return map_energy(
+            p2p_on, self.sp1.evals, self.sp1.evecs, self.sp1.mass, self.sp2.evals, self.sp2.evecs
         )
 
 

@@ -76,6 +76,7 @@ __all__ = [
     "MIN_SURFACE_SHARE",
     "TRIANGULATION_TIMEOUT_S",
     "WorkingCopy",
+    "as_is",
     "boundary_loops",
     "bridge_parts",
     "consistent_winding",
@@ -169,7 +170,9 @@ class WorkingCopy:
         return p2p if self.identity else self.to_user[p2p]
 
 
-def _identity(shape: Shape) -> WorkingCopy:
+def as_is(shape: Shape) -> WorkingCopy:
+    """The working copy that is ``shape`` itself (no steps): what a point cloud is
+    matched as where it is not triangulated."""
     ids = np.arange(shape.n_vertices, dtype=np.int64)
     return WorkingCopy(shape, ids, ids, ())
 
@@ -625,10 +628,10 @@ def working_copy(shape: Shape) -> WorkingCopy:
             faces = triangulate_point_cloud(v)
         except RuntimeError as exc:
             log.warning("point cloud used as is: %s", exc)
-            return _identity(shape)
+            return as_is(shape)
         if faces.shape[0] == 0:
             log.info("ball pivoting found no faces: the point cloud is used as is")
-            return _identity(shape)
+            return as_is(shape)
         steps.append("triangulated")
     else:
         assert shape.faces is not None
@@ -651,7 +654,7 @@ def working_copy(shape: Shape) -> WorkingCopy:
             keep.size,
             v.shape[0],
         )
-        return _identity(shape)
+        return as_is(shape)
     if n_comp > 1 or keep.size < v.shape[0]:
         steps.append("largest_component")
     remap = np.full(v.shape[0], -1, dtype=np.int64)
@@ -666,7 +669,7 @@ def working_copy(shape: Shape) -> WorkingCopy:
     if holes:
         steps.append("holes_filled")
     if not steps:
-        return _identity(shape)
+        return as_is(shape)
     to_work = remap.copy()
     lost = to_work < 0
     if lost.any():

@@ -78,8 +78,14 @@ class CorrespondOut(BaseModel):
     n_target: int
     source_computed_on: int = Field(description="see DescriptorsOut.computed_on")
     target_computed_on: int = Field(description="see DescriptorsOut.computed_on")
-    source_working_copy: list[str] = Field(description="see DescriptorsOut.working_copy")
-    target_working_copy: list[str] = Field(description="see DescriptorsOut.working_copy")
+    source_working_copy: list[str] = Field(
+        description="see DescriptorsOut.working_copy. fmap with a point cloud: the pair is "
+        "matched with the clouds triangulated and again as bare points (their own point-cloud "
+        "Laplacian, with the cloud model auto stands for, where the model serves clouds), and "
+        "the map of lower functional-map energy in the bare points' eigenbases is returned; "
+        "a cloud without triangulated here was matched as bare points"
+    )
+    target_working_copy: list[str] = Field(description="see source_working_copy")
     map: list[int] = Field(description="map[i]: target vertex matched to source vertex i")
     distance: list[float] = Field(description="descriptor distance of each matched pair")
 

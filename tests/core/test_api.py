@@ -146,6 +146,59 @@ def test_point_clouds_and_bad_inputs(pair, no_models):
         lscnn.describe("/nonexistent/shape.off", model_dir=no_models)
 
 
+def test_a_cloud_pair_returns_the_lower_energy_of_its_triangulated_and_bare_matches(
+    no_models, caplog
+):
+    """fmap between point clouds matches the pair through the triangulations and as bare
+    points, and returns the map of lower energy in the bare points' eigenbases."""
+    from conftest import permuted
+
+    from lscnn.working import as_is
+
+    s = bumpy(3)
+    t, gt_12 = permuted(s)
+    c1, c2 = Shape(s.vertices, None), Shape(t.vertices, None)
+    pipe = Pipeline(default_registry(no_models), Cache())
+    k1, k2 = pipe.key(c1), pipe.key(c2)
+    (wk1, wc1), (wk2, wc2) = pipe.work(k1, c1), pipe.work(k2, c2)
+    assert "triangulated" in wc1.steps and "triangulated" in wc2.steps
+    model = pipe.model("auto", "fmap", (k1, c1), (k2, c2))
+    points = pipe._points_model("auto")
+    assert points is not None
+    tri, _ = pipe._matched(c1, wk1, wc1, c2, wk2, wc2, model, "fmap", {}, {})
+    bare, basis = pipe._matched(
+        c1, f"{k1}:points", as_is(c1), c2, f"{k2}:points", as_is(c2), points, "fmap", {}, {}
+    )
+    energies = basis.energy(tri.p2p_12), basis.energy(bare.p2p_12)
+    assert energies[0] != energies[1]
+    with caplog.at_level("INFO", logger="lscnn.api"):
+        got = pipe.correspond((k1, c1), (k2, c2), "auto", "fmap")
+    assert "and as points" in caplog.text
+    want = bare if energies[1] < energies[0] else tri
+    assert np.array_equal(got.p2p_12, want.p2p_12)
+    assert got.source_steps == want.source_steps and got.model == want.model
+    assert np.mean(got.p2p_12 == gt_12) > 0.5
+    # a mesh pair, and nn, are matched once
+    caplog.clear()
+    with caplog.at_level("INFO", logger="lscnn.api"):
+        pipe.correspond((pipe.key(s), s), (pipe.key(t), t), "auto", "fmap")
+        pipe.correspond((k1, c1), (k2, c2), "auto", "nn")
+    assert "and as points" not in caplog.text
+
+
+def test_the_model_of_bare_clouds():
+    """auto and cloud-serving models match bare points; a model with orientation
+    channels (which needs faces) does not."""
+    pipe = Pipeline(default_registry(), Cache())
+    support = pipe.registry.point_cloud_support()
+    auto = pipe._points_model("auto")
+    assert auto is not None and support[auto.name]
+    for name, serves in support.items():
+        got = pipe._points_model(name)
+        assert (got is not None and got.name == name) if serves else got is None
+    assert not all(support.values())  # the shipped models include one that needs faces
+
+
 def test_the_package_root_exports_every_error():
     """Every error the library and the client raise to a caller is ``lscnn.<Name>``."""
     import inspect
