@@ -98,6 +98,7 @@ __all__ = [
     "choose_model",
     "map_energy",
     "match",
+    "orientation_kept",
     "principal_channels",
 ]
 
@@ -364,6 +365,59 @@ def map_energy(
     l2 = np.asarray(evals2, dtype=np.float64)[:k]
     comm = float(np.sum((c * l2[None, :] - l1[:, None] * c) ** 2)) / float(np.sum(l1**2))
     return orth + comm
+
+
+def orientation_kept(
+    p2p_12: NDArray[np.int64],
+    vertices1: NDArray,
+    faces1: NDArray,
+    vertices2: NDArray,
+    faces2: NDArray,
+) -> float:
+    """Share of shape 1's area whose triangles keep their winding through a point map.
+
+    A face of shape 1 keeps its winding where the normal of its image triangle (its
+    corners' images on shape 2, in its corner order) points the way of shape 2's
+    area-weighted vertex normals at those images. Faces whose image is degenerate (two
+    corners on one vertex) are left out. About 1 for a map that preserves orientation
+    between consistently wound meshes, about 0 for a mirror image (left for right), which
+    an energy of the eigenbases alone cannot tell apart.
+
+    Parameters
+    ----------
+    p2p_12 : (N1,) int
+    vertices1 : (N1, 3) float
+    faces1 : (F1, 3) int
+        Consistently wound.
+    vertices2 : (N2, 3) float
+    faces2 : (F2, 3) int
+        Consistently wound.
+
+    Returns
+    -------
+    float
+        In ``[0, 1]``; 0.5 where no face has a proper image.
+    """
+    v1 = np.asarray(vertices1, dtype=np.float64)
+    f1 = np.asarray(faces1, dtype=np.int64)
+    v2 = np.asarray(vertices2, dtype=np.float64)
+    f2 = np.asarray(faces2, dtype=np.int64)
+    fn2 = np.cross(v2[f2[:, 1]] - v2[f2[:, 0]], v2[f2[:, 2]] - v2[f2[:, 0]])
+    n2 = np.zeros_like(v2)
+    for c in range(3):
+        np.add.at(n2, f2[:, c], fn2)
+    img = np.asarray(p2p_12, dtype=np.int64)[f1]
+    q = v2[img]
+    normal = np.cross(q[:, 1] - q[:, 0], q[:, 2] - q[:, 0])
+    proper = (img[:, 0] != img[:, 1]) & (img[:, 1] != img[:, 2]) & (img[:, 2] != img[:, 0])
+    area = 0.5 * np.linalg.norm(
+        np.cross(v1[f1[:, 1]] - v1[f1[:, 0]], v1[f1[:, 2]] - v1[f1[:, 0]]), axis=1
+    )
+    weight = area * proper
+    if weight.sum() <= 0:
+        return 0.5
+    kept = np.einsum("ij,ij->i", normal, n2[img].sum(axis=1)) > 0
+    return float(np.sum(weight * kept) / np.sum(weight))
 
 
 def match(

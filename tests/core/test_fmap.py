@@ -362,3 +362,23 @@ def test_faust_r_pair_geodesic_error():
     points = np.arange(0, len(gts[0]), 25)  # 200 of the 5000 template points
     err = [solver.compute_distance(int(gts[1][t]))[p2p_12[gts[0][t]]] for t in points]
     assert np.mean(err) < 0.04
+
+
+def test_orientation_kept_tells_a_mirror_image_from_the_map():
+    """1 for the identity between consistently wound meshes, 0 for a mirror image (each
+    vertex onto the vertex nearest its reflection) and for the target wound the other way."""
+    from scipy.spatial import cKDTree
+
+    from lscnn.matching import orientation_kept
+
+    s = bumpy(3)
+    v, f = s.vertices, s.faces
+    ids = np.arange(len(v))
+    assert orientation_kept(ids, v, f, v, f) == pytest.approx(1.0)
+    assert orientation_kept(ids, v, f, v, f[:, ::-1]) == pytest.approx(0.0)
+    mirrored = v * np.array([-1.0, 1.0, 1.0])
+    p2p = cKDTree(v).query(mirrored)[1]
+    mirror_img = np.asarray(p2p)
+    assert orientation_kept(mirror_img, v, f, v, f) < 0.1
+    # every face onto one vertex: no proper image
+    assert orientation_kept(np.zeros(len(v), dtype=np.int64), v, f, v, f) == 0.5
