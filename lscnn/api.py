@@ -493,8 +493,10 @@ class Pipeline:
         pair is matched a second time with the clouds as bare points (their own
         point-cloud Laplacian, the model ``model`` stands for on clouds) where that model
         serves clouds, and the map of lower :func:`lscnn.matching.map_energy` in the
-        bare points' eigenbases is returned; ``source_steps`` and ``target_steps`` say
-        which (no ``"triangulated"``: the bare points). ``seconds`` adds up both runs.
+        bare points' eigenbases is returned, the bare points' map only where it keeps the
+        winding of at least :data:`CLOUD_MIN_KEPT` of the source's area on the
+        triangulated copies; ``source_steps`` and ``target_steps`` say which (no
+        ``"triangulated"``: the bare points). ``seconds`` adds up both runs.
 
         Raises
         ------
