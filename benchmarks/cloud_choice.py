@@ -6,9 +6,8 @@ cloud model) and returns the map of lower :func:`lscnn.matching.map_energy` in t
 points' eigenbases. This benchmark matches every pair both ways through the library (the
 service's pipeline), scores both maps against the ground truth and records, for each map, its
 energy and landmark disagreement (:func:`lscnn.fmap.landmark_disagreement`) in both runs'
-eigenbases and the share of the source's area whose winding it keeps on the triangulated
-working copies (:func:`lscnn.matching.orientation_kept`), then replays choosing rules on those
-rows:
+eigenbases and its handedness (:func:`lscnn.matching.map_handedness`), then replays choosing
+rules on those rows:
 
     python -m benchmarks.cloud_choice --out benchmarks/results/val/cloud_choice.json
 
@@ -31,7 +30,6 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from benchmarks import robustness as rb
-from lscnn.api import CLOUD_MIN_KEPT
 
 ROOT = Path(__file__).resolve().parents[1]
 DEFAULT_OUT = ROOT / "benchmarks/results/val/cloud_choice.json"
@@ -43,10 +41,10 @@ Row = dict[str, Any]
 RULES: dict[str, Callable[[Row, Row], bool]] = {
     "triangulated": lambda tri, bare: False,
     "bare points": lambda tri, bare: True,
-    "energy, bare bases (served)": lambda tri, bare: (
-        bare["e_bare"] < tri["e_bare"] and (bare["kept"] is None or bare["kept"] >= CLOUD_MIN_KEPT)
+    "energy, bare bases, same handedness (served)": lambda tri, bare: (
+        bare["e_bare"] < tri["e_bare"] and bare["hand"] == tri["hand"]
     ),
-    "energy, bare bases, orientation not checked": lambda tri, bare: bare["e_bare"] < tri["e_bare"],
+    "energy, bare bases": lambda tri, bare: bare["e_bare"] < tri["e_bare"],
     "energy, triangulated bases": lambda tri, bare: bare["e_tri"] < tri["e_tri"],
     "energy, both bases": lambda tri, bare: (
         bare["e_bare"] + bare["e_tri"] < tri["e_bare"] + tri["e_tri"]
@@ -73,7 +71,7 @@ def _disagreement(basis: Any, p2p_12: np.ndarray) -> float:
 
 def both_ways(pipe: Any, case: rb.Case) -> dict[str, Row]:
     """Both maps of one case, each with its error, energies and disagreements."""
-    from lscnn.api import _orientation_kept
+    from lscnn.matching import map_handedness
     from lscnn.shape import Shape
     from lscnn.working import as_is
 
@@ -95,7 +93,7 @@ def both_ways(pipe: Any, case: rb.Case) -> dict[str, Row]:
             "e_tri": tri_basis.energy(found.p2p_12),
             "d_bare": _disagreement(bare_basis, found.p2p_12),
             "d_tri": _disagreement(tri_basis, found.p2p_12),
-            "kept": _orientation_kept(found.p2p_12, wc1, wc2),
+            "hand": map_handedness(found.p2p_12, s1.vertices, s2.vertices),
             "model": found.model,
             "init": found.init,
         }

@@ -48,7 +48,7 @@ from lscnn.cache import LRU
 from lscnn.errors import ShapeError, TooFewVerticesError
 from lscnn.io import load_shape
 from lscnn.limits import compute_checked
-from lscnn.matching import METHODS, Match, choose_model, map_energy, match, orientation_kept
+from lscnn.matching import METHODS, Match, choose_model, map_energy, map_handedness, match
 from lscnn.proxy import PROXY_VERTICES, Proxy, make_proxy
 from lscnn.registry import AUTO, Descriptor, ModelRegistry
 from lscnn.shape import Shape, validate_shape
@@ -56,7 +56,6 @@ from lscnn.spectrum import SpectralSettings, SpectralShape, Spectrum, SpectrumCa
 from lscnn.working import WorkingCopy, as_is, working_copy
 
 __all__ = [
-    "CLOUD_MIN_KEPT",
     "PROXY_ABOVE",
     "Cache",
     "CacheSnapshot",
@@ -77,11 +76,6 @@ log = logging.getLogger(__name__)
 PROXY_ABOVE = 30_000
 #: Basis size of the returned functional map (the final ZoomOut size of the fmap stage).
 FMAP_K = 100
-#: A point cloud's map as bare points is returned only where at least this share of the
-#: source's area keeps its winding through it on the triangulated working copies
-#: (:func:`lscnn.matching.orientation_kept`): the bare points have no orientation term, and
-#: a mirror image (left for right) has the energy of the right map.
-CLOUD_MIN_KEPT = 0.5
 
 ShapeLike = Any  # str | os.PathLike | Shape | trimesh.Trimesh | (V, F) tuple | (N, 3) array
 
@@ -493,10 +487,11 @@ class Pipeline:
         pair is matched a second time with the clouds as bare points (their own
         point-cloud Laplacian, the model ``model`` stands for on clouds) where that model
         serves clouds, and the map of lower :func:`lscnn.matching.map_energy` in the
-        bare points' eigenbases is returned, the bare points' map only where it keeps the
-        winding of at least :data:`CLOUD_MIN_KEPT` of the source's area on the
-        triangulated copies; ``source_steps`` and ``target_steps`` say which (no
-        ``"triangulated"``: the bare points). ``seconds`` adds up both runs.
+        bare points' eigenbases is returned, the bare points' map only where it has the
+        triangulated map's :func:`lscnn.matching.map_handedness` (the bare points have no
+        orientation term, and a mirror image has the energy of the right map);
+        ``source_steps`` and ``target_steps`` say which (no ``"triangulated"``: the bare
+        points). ``seconds`` adds up both runs.
 
         Raises
         ------
@@ -528,7 +523,7 @@ class Pipeline:
             return found
         t0 = time.perf_counter()
         mine, theirs = basis.energy(found.p2p_12), basis.energy(other.p2p_12)
-        kept = _orientation_kept(other.p2p_12, wc1, wc2)
+        hands = [map_handedness(c.p2p_12, s1.vertices, s2.vertices) for c in (found, other)]
         self._local.seconds = seconds = dict(found.seconds)
         try:
             self._stage("match", t0)
@@ -536,10 +531,10 @@ class Pipeline:
             self._local.seconds = None
         for name, sec in other.seconds.items():
             seconds[name] = seconds.get(name, 0.0) + sec
-        bare = theirs < mine and (kept is None or kept >= CLOUD_MIN_KEPT)
+        bare = theirs < mine and hands[1] == hands[0]
         log.info(
-            "cloud matched triangulated (energy %.4f) and as points (%.4f, orientation kept %s)",
-            mine, theirs, "n/a" if kept is None else f"{kept:.2f}",
+            "cloud matched triangulated (energy %.4f, handedness %+.0f) and as points "
+            "(%.4f, %+.0f)", mine, hands[0], theirs, hands[1],
         )  # fmt: skip
         return replace(other if bare else found, seconds=seconds)
 
@@ -659,18 +654,6 @@ class _Basis:
         return map_energy(
             p2p_on, self.sp1.evals, self.sp1.evecs, self.sp1.mass, self.sp2.evals, self.sp2.evecs
         )
-
-
-def _orientation_kept(
-    p2p_12: NDArray[np.int64], wc1: WorkingCopy, wc2: WorkingCopy
-) -> float | None:
-    """:func:`lscnn.matching.orientation_kept` of a user map on two working copies (None
-    where either has no faces)."""
-    s1, s2 = wc1.shape, wc2.shape
-    if s1.is_point_cloud or s2.is_point_cloud or s1.faces is None or s2.faces is None:
-        return None
-    p2p_w = wc2.to_work[p2p_12[wc1.to_user]]
-    return orientation_kept(p2p_w, s1.vertices, s1.faces, s2.vertices, s2.faces)
 
 
 def _nearest(points_of: Shape, onto: Shape) -> NDArray[np.int64]:

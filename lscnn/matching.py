@@ -97,8 +97,8 @@ __all__ = [
     "Match",
     "choose_model",
     "map_energy",
+    "map_handedness",
     "match",
-    "orientation_kept",
     "principal_channels",
 ]
 
@@ -367,57 +367,35 @@ def map_energy(
     return orth + comm
 
 
-def orientation_kept(
-    p2p_12: NDArray[np.int64],
-    vertices1: NDArray,
-    faces1: NDArray,
-    vertices2: NDArray,
-    faces2: NDArray,
-) -> float:
-    """Share of shape 1's area whose triangles keep their winding through a point map.
+def map_handedness(p2p_12: NDArray[np.int64], vertices1: NDArray, vertices2: NDArray) -> float:
+    """Whether a point map keeps handedness: the sign of the orthogonal transform that best
+    aligns shape 1's vertices with their images.
 
-    A face of shape 1 keeps its winding where the normal of its image triangle (its
-    corners' images on shape 2, in its corner order) points the way of shape 2's
-    area-weighted vertex normals at those images. Faces whose image is degenerate (two
-    corners on one vertex) are left out. About 1 for a map that preserves orientation
-    between consistently wound meshes, about 0 for a mirror image (left for right), which
-    an energy of the eigenbases alone cannot tell apart.
+    The orthogonal Procrustes solution ``R = U Vᵀ`` of the centred points ``X`` of shape 1
+    and ``Y = vertices2[p2p_12]`` (``Xᵀ Y = U S Vᵀ``) is a rotation (+1) or a reflection
+    (-1). A map between two poses of a body keeps left on the left: +1; its mirror image
+    (left for right), which the energy of the eigenbases cannot tell from it, gives -1.
+    Invariant to rigid motion and scale of either shape.
 
     Parameters
     ----------
     p2p_12 : (N1,) int
     vertices1 : (N1, 3) float
-    faces1 : (F1, 3) int
-        Consistently wound.
     vertices2 : (N2, 3) float
-    faces2 : (F2, 3) int
-        Consistently wound.
 
     Returns
     -------
     float
-        In ``[0, 1]``; 0.5 where no face has a proper image.
+        ``+1.0``, ``-1.0``, or ``0.0`` where the images or the points span no volume
+        (the sign is then arbitrary).
     """
-    v1 = np.asarray(vertices1, dtype=np.float64)
-    f1 = np.asarray(faces1, dtype=np.int64)
-    v2 = np.asarray(vertices2, dtype=np.float64)
-    f2 = np.asarray(faces2, dtype=np.int64)
-    fn2 = np.cross(v2[f2[:, 1]] - v2[f2[:, 0]], v2[f2[:, 2]] - v2[f2[:, 0]])
-    n2 = np.zeros_like(v2)
-    for c in range(3):
-        np.add.at(n2, f2[:, c], fn2)
-    img = np.asarray(p2p_12, dtype=np.int64)[f1]
-    q = v2[img]
-    normal = np.cross(q[:, 1] - q[:, 0], q[:, 2] - q[:, 0])
-    proper = (img[:, 0] != img[:, 1]) & (img[:, 1] != img[:, 2]) & (img[:, 2] != img[:, 0])
-    area = 0.5 * np.linalg.norm(
-        np.cross(v1[f1[:, 1]] - v1[f1[:, 0]], v1[f1[:, 2]] - v1[f1[:, 0]]), axis=1
-    )
-    weight = area * proper
-    if weight.sum() <= 0:
-        return 0.5
-    kept = np.einsum("ij,ij->i", normal, n2[img].sum(axis=1)) > 0
-    return float(np.sum(weight * kept) / np.sum(weight))
+    x = np.asarray(vertices1, dtype=np.float64)
+    y = np.asarray(vertices2, dtype=np.float64)[np.asarray(p2p_12, dtype=np.int64)]
+    h = (x - x.mean(axis=0)).T @ (y - y.mean(axis=0))
+    u, sv, vt = np.linalg.svd(h)
+    if sv[2] <= 1e-9 * sv[0] or sv[0] == 0.0:  # the third axis, hence the sign, is arbitrary
+        return 0.0
+    return float(np.sign(np.linalg.det(u @ vt)))
 
 
 def match(

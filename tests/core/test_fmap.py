@@ -13,6 +13,7 @@ from conftest import (
     mirror_symmetric,
     needs_data,
     permuted,
+    random_rotation,
     reflected,
     reflection_permutation,
 )
@@ -364,21 +365,19 @@ def test_faust_r_pair_geodesic_error():
     assert np.mean(err) < 0.04
 
 
-def test_orientation_kept_tells_a_mirror_image_from_the_map():
-    """1 for the identity between consistently wound meshes, 0 for a mirror image (each
-    vertex onto the vertex nearest its reflection) and for the target wound the other way."""
+def test_map_handedness_tells_a_mirror_image_from_the_map():
+    """+1 for a map that keeps left on the left, also after a rigid motion and a scaling of
+    the target; -1 for a mirror image (each vertex onto the vertex nearest its reflection)."""
     from scipy.spatial import cKDTree
 
-    from lscnn.matching import orientation_kept
+    from lscnn.matching import map_handedness
 
-    s = bumpy(3)
-    v, f = s.vertices, s.faces
+    v = bumpy(3).vertices
     ids = np.arange(len(v))
-    assert orientation_kept(ids, v, f, v, f) == pytest.approx(1.0)
-    assert orientation_kept(ids, v, f, v, f[:, ::-1]) == pytest.approx(0.0)
-    mirrored = v * np.array([-1.0, 1.0, 1.0])
-    p2p = cKDTree(v).query(mirrored)[1]
-    mirror_img = np.asarray(p2p)
-    assert orientation_kept(mirror_img, v, f, v, f) < 0.1
-    # every face onto one vertex: no proper image
-    assert orientation_kept(np.zeros(len(v), dtype=np.int64), v, f, v, f) == 0.5
+    moved = 2.5 * v @ random_rotation(3).T + np.array([1.0, -2.0, 0.5])
+    assert map_handedness(ids, v, v) == 1.0
+    assert map_handedness(ids, v, moved) == 1.0
+    mirror = np.asarray(cKDTree(v).query(v * np.array([-1.0, 1.0, 1.0]))[1])
+    assert map_handedness(mirror, v, v) == -1.0
+    assert map_handedness(mirror, v, moved) == -1.0
+    assert map_handedness(np.zeros(len(v), dtype=np.int64), v, v) == 0.0
