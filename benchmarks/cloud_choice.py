@@ -41,7 +41,11 @@ Row = dict[str, Any]
 RULES: dict[str, Callable[[Row, Row], bool]] = {
     "triangulated": lambda tri, bare: False,
     "bare points": lambda tri, bare: True,
-    "energy, bare bases, same handedness (served)": lambda tri, bare: (
+    "proper first, then energy, bare bases (served)": lambda tri, bare: (
+        bare["hand"] > tri["hand"]
+        or (bare["hand"] == tri["hand"] and bare["e_bare"] < tri["e_bare"])
+    ),
+    "energy, bare bases, same handedness": lambda tri, bare: (
         bare["e_bare"] < tri["e_bare"] and bare["hand"] == tri["hand"]
     ),
     "energy, bare bases": lambda tri, bare: bare["e_bare"] < tri["e_bare"],

@@ -487,9 +487,10 @@ class Pipeline:
         pair is matched a second time with the clouds as bare points (their own
         point-cloud Laplacian, the model ``model`` stands for on clouds) where that model
         serves clouds, and the map of lower :func:`lscnn.matching.map_energy` in the
-        bare points' eigenbases is returned, the bare points' map only where it has the
-        triangulated map's :func:`lscnn.matching.map_handedness` (the bare points have no
-        orientation term, and a mirror image has the energy of the right map);
+        bare points' eigenbases is returned, except that a map whose
+        :func:`lscnn.matching.map_handedness` is +1 goes before one whose handedness is
+        lower (a mirror image, left for right, has the energy of the right map, and the bare
+        points have no orientation term);
         ``source_steps`` and ``target_steps`` say which (no ``"triangulated"``: the bare
         points). ``seconds`` adds up both runs.
 
@@ -531,7 +532,8 @@ class Pipeline:
             self._local.seconds = None
         for name, sec in other.seconds.items():
             seconds[name] = seconds.get(name, 0.0) + sec
-        bare = theirs < mine and hands[1] == hands[0]
+        # a proper map before an improper one (a mirror image, left for right), then energy
+        bare = hands[1] > hands[0] or (hands[1] == hands[0] and theirs < mine)
         log.info(
             "cloud matched triangulated (energy %.4f, handedness %+.0f) and as points "
             "(%.4f, %+.0f)", mine, hands[0], theirs, hands[1],

@@ -83,8 +83,8 @@ class CorrespondOut(BaseModel):
         "matched with the clouds triangulated and again as bare points (their own point-cloud "
         "Laplacian, with the cloud model auto stands for, where the model serves clouds), and "
         "the map of lower functional-map energy in the bare points' eigenbases is returned "
-        "(the bare points' map only where it keeps the winding of at least half the source's "
-        "area: not a mirror image); a cloud without triangulated here was matched as bare points"
+        "(a map that keeps left and right before a mirror image); a cloud without triangulated "
+        "here was matched as bare points"
     )
     target_working_copy: list[str] = Field(description="see source_working_copy")
     map: list[int] = Field(description="map[i]: target vertex matched to source vertex i")

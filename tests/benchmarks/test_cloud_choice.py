@@ -33,9 +33,14 @@ def test_replay_takes_each_rules_map_per_cell():
         {"a/pc": 0.21, "b/pc": 0.10, "c/pc": 0.03, "sum": 0.34}
     )
     assert got["bare points"]["a/pc"] == pytest.approx(0.17)
-    assert got["energy, bare bases, same handedness (served)"]["a/pc"] == pytest.approx(0.17)
-    assert got["energy, bare bases, same handedness (served)"]["b/pc"] == pytest.approx(0.10)
+    assert got["proper first, then energy, bare bases (served)"]["a/pc"] == pytest.approx(0.17)
+    assert got["proper first, then energy, bare bases (served)"]["b/pc"] == pytest.approx(0.10)
     assert got["energy, triangulated bases"]["b/pc"] == pytest.approx(0.20)
-    assert got["energy, bare bases, same handedness (served)"]["c/pc"] == pytest.approx(0.03)
+    assert got["proper first, then energy, bare bases (served)"]["c/pc"] == pytest.approx(0.03)
     assert got["energy, bare bases"]["c/pc"] == pytest.approx(0.45)
+    # an improper triangulated map gives way to a proper bare one of higher energy
+    mirrored = _row(
+        "d", "pc", (0.40, 0.05, 0.05, 0.01, 0.01, -1.0), (0.05, 0.10, 0.10, 0.01, 0.01, 1.0)
+    )
+    assert replay([mirrored])["proper first, then energy, bare bases (served)"]["d/pc"] == 0.05
     assert got["oracle"] == pytest.approx({"a/pc": 0.03, "b/pc": 0.10, "c/pc": 0.03, "sum": 0.16})
