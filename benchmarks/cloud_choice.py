@@ -2,12 +2,13 @@
 
 For ``fmap`` with a point cloud, :meth:`lscnn.api.Pipeline.correspond` matches the pair twice
 (the clouds' ball-pivoting triangulations with the mesh model, and the bare points with the
-cloud model) and returns the map of lower :func:`lscnn.matching.map_energy` in the bare
-points' eigenbases. This benchmark matches every pair both ways through the library (the
-service's pipeline), scores both maps against the ground truth and records, for each map, its
-energy and landmark disagreement (:func:`lscnn.fmap.landmark_disagreement`) in both runs'
-eigenbases and its handedness (:func:`lscnn.matching.map_handedness`), then replays choosing
-rules on those rows:
+cloud model) and returns a map of handedness +1 (:func:`lscnn.matching.map_handedness`) before
+a mirror image, and of two maps of one handedness the one of lower
+:func:`lscnn.matching.map_energy` in the bare points' eigenbases. This benchmark matches every
+pair both ways through the library (the service's pipeline), scores both maps against the
+ground truth and records, for each map, its energy and landmark disagreement
+(:func:`lscnn.fmap.landmark_disagreement`) in both runs' eigenbases and its handedness, then
+replays choosing rules on those rows:
 
     python -m benchmarks.cloud_choice --out benchmarks/results/val/cloud_choice.json
 
@@ -27,7 +28,6 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from benchmarks import robustness as rb
 
@@ -65,19 +65,18 @@ RULES: dict[str, Callable[[Row, Row], bool]] = {
 
 def _disagreement(basis: Any, p2p_12: np.ndarray) -> float:
     """:func:`lscnn.fmap.landmark_disagreement` of a user map in ``basis``."""
-    from lscnn import api, fmap
+    from lscnn import fmap
 
-    user1 = api._nearest(basis.on1, basis.s1)
-    p2p_on = cKDTree(basis.on2.vertices).query(basis.s2.vertices[p2p_12[user1]])[1]
     sp1, sp2 = basis.sp1, basis.sp2
+    p2p_on = basis.on_map(p2p_12)
     return fmap.landmark_disagreement(p2p_on, sp1.evals, sp1.evecs, sp2.evals, sp2.evecs, k=100)
 
 
 def both_ways(pipe: Any, case: rb.Case) -> dict[str, Row]:
     """Both maps of one case, each with its error, energies and disagreements."""
+    from lscnn.api import _as_points
     from lscnn.matching import map_handedness
     from lscnn.shape import Shape
-    from lscnn.working import as_is
 
     s1 = Shape(case.source.vertices, case.source.faces)
     s2 = Shape(case.target.vertices, case.target.faces)
@@ -85,8 +84,7 @@ def both_ways(pipe: Any, case: rb.Case) -> dict[str, Row]:
     (wk1, wc1), (wk2, wc2) = pipe.work(k1, s1), pipe.work(k2, s2)
     model = pipe.model("auto", "fmap", (k1, s1), (k2, s2))
     tri, tri_basis = pipe._matched(s1, wk1, wc1, s2, wk2, wc2, model, "fmap", {}, {})
-    bk1, bc1 = (f"{k1}:points", as_is(s1)) if "triangulated" in wc1.steps else (wk1, wc1)
-    bk2, bc2 = (f"{k2}:points", as_is(s2)) if "triangulated" in wc2.steps else (wk2, wc2)
+    (bk1, bc1), (bk2, bc2) = _as_points(k1, s1, wk1, wc1), _as_points(k2, s2, wk2, wc2)
     points = pipe._points_model("auto")
     bare, bare_basis = pipe._matched(s1, bk1, bc1, s2, bk2, bc2, points, "fmap", {}, {})
     out = {}

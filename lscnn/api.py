@@ -35,7 +35,7 @@ import time
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field, replace
-from functools import lru_cache
+from functools import cached_property, lru_cache
 from pathlib import Path
 from typing import Any, Protocol
 
@@ -515,8 +515,7 @@ class Pipeline:
         points = self._points_model(model)
         if points is None:
             return found
-        bk1, bc1 = (f"{k1}:points", as_is(s1)) if "triangulated" in wc1.steps else (wk1, wc1)
-        bk2, bc2 = (f"{k2}:points", as_is(s2)) if "triangulated" in wc2.steps else (wk2, wc2)
+        (bk1, bc1), (bk2, bc2) = _as_points(k1, s1, wk1, wc1), _as_points(k2, s2, wk2, wc2)
         try:
             other, basis = self._matched(s1, bk1, bc1, s2, bk2, bc2, points, method, {}, {})
         except ShapeError as exc:  # the points alone are no shape the pipeline takes
@@ -647,15 +646,34 @@ class _Basis:
     sp1: Spectrum
     sp2: Spectrum
 
+    @cached_property
+    def _user1(self) -> NDArray[np.int64]:
+        return _nearest(self.on1, self.s1)
+
+    @cached_property
+    def _tree2(self) -> cKDTree:
+        return cKDTree(self.on2.vertices)
+
+    def on_map(self, p2p_12: NDArray[np.int64]) -> NDArray[np.int64]:
+        """A map between the user shapes as a map from ``on1`` to ``on2``: each vertex of
+        ``on1`` reads the match of the user vertex nearest to it, and that match's nearest
+        vertex of ``on2`` is its image."""
+        return np.asarray(self._tree2.query(self.s2.vertices[p2p_12[self._user1]])[1])
+
     def energy(self, p2p_12: NDArray[np.int64]) -> float:
         """:func:`lscnn.matching.map_energy` in these bases of a map between the user
-        shapes: each vertex of ``on1`` reads the match of the user vertex nearest to it,
-        and that match's nearest vertex of ``on2`` is its image."""
-        user1 = _nearest(self.on1, self.s1)
-        p2p_on = cKDTree(self.on2.vertices).query(self.s2.vertices[p2p_12[user1]])[1]
+        shapes (carried by :meth:`on_map`)."""
         return map_energy(
-            p2p_on, self.sp1.evals, self.sp1.evecs, self.sp1.mass, self.sp2.evals, self.sp2.evecs
-        )
+            self.on_map(p2p_12),
+            self.sp1.evals, self.sp1.evecs, self.sp1.mass, self.sp2.evals, self.sp2.evecs,
+        )  # fmt: skip
+
+
+def _as_points(key: str, shape: Shape, wkey: str, wc: WorkingCopy) -> tuple[str, WorkingCopy]:
+    """The id and working copy a shape is matched with as bare points: a triangulated
+    cloud as is (under an id of its own, so that nothing cached for its triangulation is
+    taken), any other shape by its working copy."""
+    return (f"{key}:points", as_is(shape)) if "triangulated" in wc.steps else (wkey, wc)
 
 
 def _nearest(points_of: Shape, onto: Shape) -> NDArray[np.int64]:

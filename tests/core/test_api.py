@@ -146,14 +146,14 @@ def test_point_clouds_and_bad_inputs(pair, no_models):
         lscnn.describe("/nonexistent/shape.off", model_dir=no_models)
 
 
-def test_a_cloud_pair_returns_the_lower_energy_of_its_triangulated_and_bare_matches(
-    no_models, caplog
-):
+def test_a_cloud_pair_returns_the_proper_then_lower_energy_of_its_two_matches(no_models, caplog):
     """fmap between point clouds matches the pair through the triangulations and as bare
-    points, and returns the map of lower energy in the bare points' eigenbases."""
+    points, and returns a map of handedness +1 before a mirror image, then the map of
+    lower energy in the bare points' eigenbases."""
     from conftest import permuted
 
-    from lscnn.working import as_is
+    from lscnn.api import _as_points
+    from lscnn.matching import map_handedness
 
     s = bumpy(3)
     t, gt_12 = permuted(s)
@@ -166,15 +166,17 @@ def test_a_cloud_pair_returns_the_lower_energy_of_its_triangulated_and_bare_matc
     points = pipe._points_model("auto")
     assert points is not None
     tri, _ = pipe._matched(c1, wk1, wc1, c2, wk2, wc2, model, "fmap", {}, {})
-    bare, basis = pipe._matched(
-        c1, f"{k1}:points", as_is(c1), c2, f"{k2}:points", as_is(c2), points, "fmap", {}, {}
-    )
+    (bk1, bc1), (bk2, bc2) = _as_points(k1, c1, wk1, wc1), _as_points(k2, c2, wk2, wc2)
+    assert bc1.identity and bc2.identity and bk1 != wk1
+    bare, basis = pipe._matched(c1, bk1, bc1, c2, bk2, bc2, points, "fmap", {}, {})
     energies = basis.energy(tri.p2p_12), basis.energy(bare.p2p_12)
     assert energies[0] != energies[1]
+    hands = [map_handedness(m.p2p_12, c1.vertices, c2.vertices) for m in (tri, bare)]
     with caplog.at_level("INFO", logger="lscnn.api"):
         got = pipe.correspond((k1, c1), (k2, c2), "auto", "fmap")
     assert "and as points" in caplog.text
-    want = bare if energies[1] < energies[0] else tri
+    bare_wins = hands[1] > hands[0] or (hands[1] == hands[0] and energies[1] < energies[0])
+    want = bare if bare_wins else tri
     assert np.array_equal(got.p2p_12, want.p2p_12)
     assert got.source_steps == want.source_steps and got.model == want.model
     assert np.mean(got.p2p_12 == gt_12) > 0.5
