@@ -693,6 +693,14 @@ components:
             whose image lies nearest to it; init and repaired (then a share of the
             target''s area) are that match''s'
           default: false
+        share:
+          type: number
+          title: Share
+          description: 'fmap: below 1, the source was matched a second time as a part
+            covering this share of the target''s area (read from the first map), its
+            WKS bands at the target''s scale, and that map was returned; 1 otherwise
+            and for nn'
+          default: 1.0
         source_id:
           type: string
           title: Source Id

@@ -319,6 +319,10 @@ class Correspondence:
         The target was matched as a part of the source: the map was found target ->
         source and inverted (:attr:`lscnn.matching.Match.reversed`; ``init`` and
         ``repaired``, then a share of the target's area, are that match's).
+    share : float
+        Below 1: the source was matched a second time as a part covering this share of
+        the target's area, its WKS bands at the target's scale, and that map was returned
+        (:attr:`lscnn.matching.Match.share`); 1 otherwise, and for ``nn``.
     seconds : dict
         Seconds per stage: ``working_copy``, ``proxy``, ``spectrum``, ``descriptor``,
         ``match`` (only the stages that ran; cache hits take ~0).
@@ -339,6 +343,7 @@ class Correspondence:
     repaired: float = 0.0
     slope: float = 1.0
     reversed: bool = False
+    share: float = 1.0
     seconds: dict[str, float] = field(default_factory=dict)
     source_steps: tuple[str, ...] = ()
     target_steps: tuple[str, ...] = ()
@@ -585,6 +590,8 @@ class Pipeline:
             d1, d2 = self.describe_working(pk1, on1, m), self.describe_working(pk2, on2, m)
             sp1 = self.store.spectral(pk1, on1, m.settings).spectrum
             sp2 = self.store.spectral(pk2, on2, m.settings).spectrum
+            triangulated = "triangulated" in {*wc1.steps, *wc2.steps}
+            meshes = not (triangulated or on1.is_point_cloud or on2.is_point_cloud)
             if method == "nn":
                 found = Match(fmap.nn_correspondence(e1, e2), "descriptors")
                 p2p_w = found.p2p_12
@@ -597,7 +604,7 @@ class Pipeline:
                     sp1, d1, sp2, d2, method="fmap",
                     vertices1=on1.vertices, faces1=None if on1.is_point_cloud else on1.faces,
                     vertices2=on2.vertices, faces2=None if on2.is_point_cloud else on2.faces,
-                    reverse=not ({"triangulated"} & {*wc1.steps, *wc2.steps}),
+                    reverse=not triangulated, share=None if meshes else 1.0,
                     threads=self.match_threads,
                 )  # fmt: skip
                 p2p_on = p2p_w = found.p2p_12
@@ -626,6 +633,7 @@ class Pipeline:
             repaired=found.repaired,
             slope=found.slope,
             reversed=found.reversed,
+            share=found.share,
             seconds=seconds,
             source_steps=tuple(wc1.steps),
             target_steps=tuple(wc2.steps),

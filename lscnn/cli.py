@@ -168,7 +168,7 @@ def _correspond(args: argparse.Namespace) -> int:
         back = pipe.correspond((k2, s2), (k1, s1), found.model, args.method)
         _write_transfer_ply(Path(args.ply), s2, position_colors(s1.vertices)[back.p2p_12])
     log.info(
-        "%s -> %s: %s (%s, init %s, repaired %.3f, slope %.3f%s), %d source vertices -> %s; %s",
+        "%s -> %s: %s (%s, init %s, repaired %.3f, slope %.3f%s%s), %d source vertices -> %s; %s",
         args.source,
         args.target,
         found.method,
@@ -177,6 +177,7 @@ def _correspond(args: argparse.Namespace) -> int:
         found.repaired,
         found.slope,
         ", the target matched as a part" * found.reversed,
+        f", matched as a part of share {found.share:.3f}" * (found.share < 1.0),
         len(found.p2p_12),
         args.output,
         {k: round(v, 3) for k, v in found.seconds.items()},

@@ -101,6 +101,9 @@ class RemoteCorrespondence:
     reversed : bool
         The target was matched as a part of the source (the map found target -> source and
         inverted).
+    share : float
+        Below 1: the source was matched as a part covering this share of the target's
+        area (:attr:`lscnn.api.Correspondence.share`).
     """
 
     p2p_12: NDArray[np.int64]
@@ -115,6 +118,7 @@ class RemoteCorrespondence:
     repaired: float = 0.0
     slope: float = 1.0
     reversed: bool = False
+    share: float = 1.0
 
 
 def _off_bytes(shape: Shape) -> bytes:
@@ -253,6 +257,7 @@ class Client:
             repaired=float(body.get("repaired", 0.0)),
             slope=float(body.get("slope", 1.0)),
             reversed=bool(body.get("reversed", False)),
+            share=float(body.get("share", 1.0)),
         )
 
     def put_shape(self, shape: ShapeLike) -> StoredShape:

@@ -46,7 +46,13 @@ Where the winner's is below :data:`PART_SLOPE`, its initialisation is fitted aga
 the candidates' ZoomOut as rectangular as the polish's (the square one spreads a part over
 the whole target before the polish starts) and finished the same way; of the two finished
 maps, the one of lower :func:`map_energy` times landmark disagreement is returned
-(:attr:`Match.refitted`). A polished map whose slope is above :data:`REVERSE_SLOPE` is taken
+(:attr:`Match.refitted`). A part's descriptors are those of a shape scaled up to unit area:
+where the map returned so far has a slope below 1 (between meshes), the pair is matched a
+second time, every candidate again, with the part's WKS bands read at the target's
+energies for the share of the target's area that map lands on
+(:func:`lscnn.fmap.covered_share`, :func:`lscnn.fmap.wks_bands` with ``like``), and the
+map of lower energy times landmark disagreement is returned (:attr:`Match.share`). A
+polished map whose slope is above :data:`REVERSE_SLOPE` is taken
 for a target that is a part of the source: the pair is matched again the other way (the
 target as shape 1) and, where that map's slope is below :data:`PART_SLOPE` (a part, seen
 from its side), the returned map is its inverse (:func:`lscnn.fmap.invert_p2p`; each
@@ -190,6 +196,8 @@ PART_SLOPE = 0.95
 #: (the other, decimated, 1.075: a second match, not reversed);
 #: targets cut to 75% of their vertices 1.03-1.27.
 REVERSE_SLOPE = 1.02
+#: The least share of the area a part is matched at (:func:`match`'s second match).
+MIN_SHARE = 0.3
 
 #: Basis size at which :func:`map_energy` compares candidate maps.
 ENERGY_K = 50
@@ -264,6 +272,9 @@ class Match:
         1 and inverted (see :func:`match`); ``init``, ``energies``, ``repaired``,
         ``disagreements`` and ``refitted`` are that match's (``repaired`` a share of
         shape 2's area) and ``slope`` is the inverse of its slope.
+    share : float
+        Share of shape 2's area the WKS bands of shape 1, a part, were read at, where the
+        part's second match gave the map returned (see :func:`match`); 1: its own bands.
     """
 
     p2p_12: NDArray[np.int64]
@@ -274,6 +285,7 @@ class Match:
     slope: float = 1.0
     refitted: bool = False
     reversed: bool = False
+    share: float = 1.0
 
 
 def _candidate(name: str, columns: Mapping[str, slice], available: int) -> tuple[slice, int]:
@@ -420,6 +432,7 @@ def match(
     reverse: bool = True,
     channels: int | None = FIT_CHANNELS,
     threads: int = 2,
+    share: float | None = None,
 ) -> Match:
     """Vertex map from shape 1 to shape 2.
 
@@ -474,6 +487,17 @@ def match(
         accepted one; ``t > 1`` fits them in waves of ``t`` side by side, stops after
         the first wave that holds an accepted one and keeps the same winner (the
         energies of every candidate fitted are reported).
+    share : float, optional
+        Below 1: shape 1 is a part covering this share of shape 2's area, its WKS bands
+        read at shape 2's energies (:func:`lscnn.fmap.wks_bands` with ``like``). 1: its
+        own bands. Either way no second match as a part is made. None: its own bands,
+        and with ``parts`` (and ``vertices2`` given) a polished map of slope below 1 is
+        taken for a part's and the pair matched a second time with the share that map
+        covers (:func:`lscnn.fmap.covered_share`, at least :data:`MIN_SHARE`); the second
+        map is returned where its energy times landmark disagreement is lower. The match
+        the other way (``reverse``) reads its own bands: on the validation targets cut to
+        75% (``partial_target_75``) a second match there lost more pairs than it won.
+        :mod:`lscnn.api` passes 1 where either shape is a point cloud or a triangulated one.
 
     Returns
     -------
@@ -485,7 +509,12 @@ def match(
         return Match(fmap.nn_correspondence(desc1, desc2), "descriptors")
     if threads < 1 or finalists < 1:
         raise ValueError(f"expected threads >= 1 and finalists >= 1, got {threads}, {finalists}")
-    bands1 = fmap.wks_bands(spec1.evals, spec1.evecs)
+    if share is not None and not 0.0 < share <= 1.0:
+        raise ValueError(f"expected 0 < share <= 1 or None, got {share!r}")
+    if share is None or share == 1.0:
+        bands1 = fmap.wks_bands(spec1.evals, spec1.evecs)
+    else:
+        bands1 = fmap.wks_bands(spec1.evals, spec1.evecs, like=spec2.evals, share=share)
     bands2 = fmap.wks_bands(spec2.evals, spec2.evecs)
     d1, d2 = np.asarray(desc1, np.float64), np.asarray(desc2, np.float64)
     if channels is not None:
@@ -614,8 +643,28 @@ def match(
         "fmap candidates %s, finalists' disagreements %s: %s wins (%.1f%% repaired, slope %.3f%s)",
         energies, disagreements, best, 100 * repaired, slope, ", fitted again" * refitted,
     )  # fmt: skip
-    found = Match(p2p_12, best, energies, repaired, disagreements, slope, refitted)
-    if not (parts and reverse) or slope <= REVERSE_SLOPE:
+    found = Match(
+        p2p_12, best, energies, repaired, disagreements, slope, refitted,
+        share=1.0 if share is None else share,
+    )  # fmt: skip
+    if parts and share is None and slope < 1.0 and vertices2 is not None:
+        covered = max(MIN_SHARE, fmap.covered_share(p2p_12, vertices2, spec2.mass))
+        part = match(
+            spec1, desc1, spec2, desc2, method=method,
+            vertices1=vertices1, faces1=faces1, vertices2=vertices2, faces2=faces2,
+            candidates=candidates, accept=accept, take=take, refine=refine, polish=polish,
+            repair=repair, finalists=finalists, parts=parts, reverse=False, channels=channels,
+            threads=threads, share=min(covered, 1.0),
+        )  # fmt: skip
+        mine = disagreements[best] if disagreements else disagreement(p2p_12)
+        ours, theirs = energy(p2p_12) * mine, energy(part.p2p_12) * disagreement(part.p2p_12)
+        log.info(
+            "slope %.3f: matched again as a part of share %.3f (energy x disagreement "
+            "%.4f, against %.4f)", slope, covered, theirs, ours,
+        )  # fmt: skip
+        if theirs < ours:
+            found = part
+    if not (parts and reverse) or found.slope <= REVERSE_SLOPE:
         return found
     if vertices1 is None or vertices2 is None or faces1 is None or faces2 is None:
         return found
@@ -624,7 +673,7 @@ def match(
         vertices1=vertices2, faces1=faces2, vertices2=vertices1, faces2=faces1,
         candidates=candidates, accept=accept, take=take, refine=refine, polish=polish,
         repair=repair, finalists=finalists, parts=parts, reverse=False, channels=channels,
-        threads=threads,
+        threads=threads, share=1.0,
     )  # fmt: skip
     log.info("slope %.3f: matched the other way, slope %.3f", slope, back.slope)
     if back.slope >= PART_SLOPE:

@@ -74,7 +74,8 @@ from :mod:`lscnn.fmap`.
     :func:`zoomout`, :func:`zoomout_p2p` (square, or rectangular onto a part).
 :mod:`lscnn.fmap.partial`
     :func:`spectral_slope` (in eigenvalues) and :func:`index_slope` (in eigenfunction
-    indices): how much of one shape another covers, from their map.
+    indices): how much of one shape another covers, from their map;
+    :func:`covered_share`, the share of the area a map lands on.
 :mod:`lscnn.fmap.repair`
     :func:`repair_by_landmarks`: regions of a point map that disagree with the rest
     about biharmonic distances, matched again from the rest;
@@ -91,7 +92,7 @@ from lscnn.fmap.operators import (
     orientation_operators,
     wks_bands,
 )
-from lscnn.fmap.partial import index_slope, spectral_slope
+from lscnn.fmap.partial import covered_share, index_slope, spectral_slope
 from lscnn.fmap.pipeline import SpectralBasis, fmap_correspondence
 from lscnn.fmap.pointmap import fmap_from_p2p, invert_p2p, nn_correspondence, p2p_from_fmap
 from lscnn.fmap.refine import zoomout, zoomout_p2p
@@ -105,6 +106,7 @@ from lscnn.fmap.repair import (
 __all__ = [
     "SpectralBasis",
     "biharmonic_embedding",
+    "covered_share",
     "descriptor_coefficients",
     "farthest_points",
     "fit_functional_map",

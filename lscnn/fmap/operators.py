@@ -190,24 +190,46 @@ def orientation_operators(
     return ops
 
 
-def wks_bands(evals: ArrayLike, evecs: ArrayLike) -> NDArray[np.float64]:
+def wks_bands(
+    evals: ArrayLike,
+    evecs: ArrayLike,
+    *,
+    like: ArrayLike | None = None,
+    share: float = 1.0,
+) -> NDArray[np.float64]:
     """20 WKS bands to fit a functional map on, beside (or instead of) a descriptor.
 
     A 16-dimensional descriptor constrains a 30 × 30 map weakly; like pyFM we
     add wave kernel signatures: 100 log-energies over the first 200
-    eigenpairs, every 5th kept.
+    eigenpairs, every 5th kept. The energies span the shape's own spectrum,
+    or with ``like`` another shape's, at which this shape's eigenvalues
+    divided by ``share`` are read: a part covering a share ``r`` of a whole's
+    area has, both at unit area, ``r`` times the eigenvalues of the whole where
+    they correspond (Weyl's law), so ``like=evals_whole, share=r`` gives the
+    part the bands of the whole at the same places.
 
     Parameters
     ----------
     evals : (K,) float
     evecs : (N, K) float
+    like : (K2,) float, optional
+        Eigenvalues of the shape whose energies the bands take.
+    share : float
+        In (0, 1]; with ``like`` only.
 
     Returns
     -------
     bands : (N, 20) float64
     """
-    from lscnn.descriptors import wks
+    from lscnn.descriptors import wks, wks_energies
 
     ev = np.asarray(evals, dtype=np.float64)
     k = min(200, ev.shape[0])
-    return wks(ev[:k], np.asarray(evecs, dtype=np.float64)[:, :k], q=100)[:, ::5]
+    phi = np.asarray(evecs, dtype=np.float64)[:, :k]
+    if like is None:
+        return wks(ev[:k], phi, q=100)[:, ::5]
+    if not 0.0 < share <= 1.0:
+        raise ValueError(f"expected 0 < share <= 1, got {share!r}")
+    other = np.asarray(like, dtype=np.float64)
+    energies, sigma = wks_energies(other[: min(200, other.shape[0])], 100)
+    return wks(ev[:k] / share, phi, energies, sigma)[:, ::5]

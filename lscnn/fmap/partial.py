@@ -19,7 +19,12 @@ from numpy.typing import ArrayLike, NDArray
 
 from lscnn.fmap._validate import _evals
 
-__all__ = ["index_slope", "spectral_slope"]
+#: :func:`covered_share` counts a vertex of shape 2 as covered within this many times the
+#: spacing of the map's image points (1.2–1.4 read the share of validation parts with a
+#: mean error of -0.04 to +0.02; 1.35 is unbiased there).
+REACH = 1.35
+
+__all__ = ["covered_share", "index_slope", "spectral_slope"]
 
 
 def spectral_slope(
@@ -125,3 +130,60 @@ def _landing_rows(C_12: ArrayLike, columns: int, quantile: float) -> NDArray[np.
         raise ValueError("expected non-zero columns of C_12 beyond the third")
     cum = np.cumsum(energy, axis=0) / total[None, :]
     return np.asarray(np.minimum((cum < quantile).sum(axis=0), k2 - 1), dtype=np.int64)
+
+
+def covered_share(
+    p2p_12: ArrayLike, vertices2: ArrayLike, mass2: ArrayLike, *, reach: float = REACH
+) -> float:
+    """Share of shape 2's area that a vertex map from shape 1 lands on.
+
+    The vertices of shape 2 within ``reach`` times the spacing of the map's image
+    points of an image point are covered; the share is their mass over the total. The
+    spacing is shape 2's (the mean distance of a vertex to its nearest neighbour) where
+    the image is as dense as shape 2, and grows as the square root of the thinning
+    otherwise, the image taken to cover the share being measured (one fixed-point step).
+    A map from a part of shape 2 lands on about the part's share of the area whether it
+    lands right or on a mirror image of it, as long as it is spread over the part; a map
+    that folds onto a smaller region reads less. On the service's first maps of the
+    validation sources cut to 75% of their vertices (74–84% of the area; 14 FAUST_r pairs
+    of two subjects, 10 SCAPE_r pairs, right or wrong), it reads the share with a mean
+    error of +0.005 and -0.002 (standard deviations 0.036 and 0.024, at most 0.068); the
+    reach :data:`REACH` was chosen there.
+
+    Parameters
+    ----------
+    p2p_12 : (N1,) int
+        Vertex of shape 2 for every vertex of shape 1.
+    vertices2 : (N2, 3) float
+    mass2 : (N2,) float
+        Lumped areas of shape 2 (any positive scale).
+    reach : float
+        Positive.
+
+    Returns
+    -------
+    float
+        In [0, 1].
+    """
+    from scipy.spatial import cKDTree
+
+    v2 = np.asarray(vertices2, dtype=np.float64)
+    m2 = np.asarray(mass2, dtype=np.float64)
+    p2p = np.asarray(p2p_12)
+    if v2.ndim != 2 or v2.shape[1] != 3 or len(v2) < 2:
+        raise ValueError(f"expected vertices2 of shape (N2 >= 2, 3), got {v2.shape}")
+    if m2.shape != (len(v2),) or np.any(m2 < 0) or m2.sum() <= 0:
+        raise ValueError(f"expected non-negative mass2 of shape ({len(v2)},), got {m2.shape}")
+    if p2p.ndim != 1 or len(p2p) == 0 or p2p.min() < 0 or p2p.max() >= len(v2):
+        raise ValueError(f"expected p2p_12 of shape (N1,) with values in [0, {len(v2)})")
+    if not reach > 0:
+        raise ValueError(f"expected reach > 0, got {reach!r}")
+    spacing = float(cKDTree(v2).query(v2, k=2)[0][:, 1].mean())
+    image = np.unique(p2p)
+    dist = cKDTree(v2[image]).query(v2)[0]
+    total = float(m2.sum())
+    share = float(m2[dist <= reach * spacing].sum()) / total
+    thinning = share * len(v2) / len(image)  # shape 2's vertices per image point, on the share
+    if thinning > 1.0:
+        share = float(m2[dist <= reach * spacing * np.sqrt(thinning)].sum()) / total
+    return share

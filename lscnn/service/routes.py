@@ -274,6 +274,7 @@ async def correspond(
             "repaired": round(found.repaired, 4),
             "slope": round(found.slope, 4),
             "reversed": found.reversed,
+            "share": round(found.share, 4),
             "source_id": k1,
             "target_id": k2,
             "n_source": s1.n_vertices,

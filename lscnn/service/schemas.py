@@ -72,6 +72,12 @@ class CorrespondOut(BaseModel):
         "and inverted, each source vertex taking the target vertex whose image lies nearest "
         "to it; init and repaired (then a share of the target's area) are that match's",
     )
+    share: float = Field(
+        default=1.0,
+        description="fmap: below 1, the source was matched a second time as a part covering "
+        "this share of the target's area (read from the first map), its WKS bands at the "
+        "target's scale, and that map was returned; 1 otherwise and for nn",
+    )
     source_id: str
     target_id: str
     n_source: int

@@ -200,3 +200,82 @@ def test_slopes_are_validated(whole_and_part):
         fmap.index_slope(c, columns=3)
     with pytest.raises(ValueError, match="evals2"):
         fmap.spectral_slope(np.eye(130, 40), w.evals, p.evals)
+
+
+def test_covered_share_reads_the_share_of_the_area_a_part_s_map_lands_on(whole_and_part):
+    whole, part, p2p, share, w, _ = whole_and_part
+    mass = w.mass
+    assert abs(fmap.covered_share(p2p, whole.vertices, mass) - share) < 0.05
+    # as many image points as half the part's vertices, or its map's nearest vertices
+    # after a jitter of one spacing: the same share (the reach follows the image's density)
+    assert abs(fmap.covered_share(p2p[::2], whole.vertices, mass) - share) < 0.06
+    spacing = np.linalg.norm(whole.vertices[p2p[1:]] - whole.vertices[p2p[:-1]], axis=1).min()
+    rng = np.random.default_rng(0)
+    moved = whole.vertices[p2p] + rng.normal(scale=max(spacing, 1e-3), size=(p2p.size, 3))
+    nearest = np.argmin(
+        np.linalg.norm(moved[:, None, :] - whole.vertices[None, :, :], axis=2), axis=1
+    )
+    assert abs(fmap.covered_share(nearest, whole.vertices, mass) - share) < 0.08
+    # the whole's identity covers it; a map that folds onto one vertex covers next to nothing
+    assert fmap.covered_share(np.arange(whole.n_vertices), whole.vertices, mass) > 0.97
+    assert fmap.covered_share(np.zeros(part.n_vertices, int), whole.vertices, mass) < 0.02
+    # blind to the masses' scale and to rigid motion
+    turned = 3.0 * whole.vertices @ random_rotation(1).T
+    assert fmap.covered_share(p2p, turned, 7.0 * mass) == pytest.approx(
+        fmap.covered_share(p2p, whole.vertices, mass)
+    )
+    for bad, what in (
+        (dict(p2p_12=np.array([whole.n_vertices])), "values in"),
+        (dict(mass2=-mass), "non-negative mass2"),
+        (dict(vertices2=whole.vertices[:, :2]), "vertices2 of shape"),
+        (dict(reach=0.0), "reach > 0"),
+    ):
+        args = dict(p2p_12=p2p, vertices2=whole.vertices, mass2=mass) | bad
+        with pytest.raises(ValueError, match=what):
+            fmap.covered_share(**args)
+
+
+def test_a_part_s_wks_bands_at_the_whole_s_energies_undo_its_scale(whole_and_part):
+    """At unit area a part covering a share r of the whole has r times the eigenvalues
+    of the whole where they correspond: read at the whole's energies with ``share=r``, a
+    spectrum scaled by r gives the bands of the unscaled one."""
+    *_, w, _ = whole_and_part
+    ev, phi = np.asarray(w.evals, np.float64), np.asarray(w.evecs, np.float64)
+    own = fmap.wks_bands(ev, phi)
+    np.testing.assert_allclose(fmap.wks_bands(ev, phi, like=ev), own, rtol=1e-12)
+    np.testing.assert_allclose(fmap.wks_bands(0.7 * ev, phi, like=ev, share=0.7), own, rtol=1e-9)
+    # read at its own energies instead, the scaled spectrum's bands are not the whole's
+    assert not np.allclose(fmap.wks_bands(0.7 * ev, phi), own, rtol=1e-3)
+    for bad in (0.0, 1.5):
+        with pytest.raises(ValueError, match="0 < share <= 1"):
+            fmap.wks_bands(ev, phi, like=ev, share=bad)
+
+
+def test_match_matches_a_part_again_at_the_share_its_map_covers(caplog):
+    """A part's first map (slope below 1) leads to a second match with the part's bands at
+    the whole's energies and the share of the area that map covers; the share is kept on
+    the map returned where the second one wins, and ``share`` given makes no second match."""
+    whole = bumpy(3)
+    part, _, true_share = cut(whole, 0.7)
+    sw = SpectralShape(whole, SpectralSettings(k=100)).spectrum
+    sp = SpectralShape(part, SpectralSettings(k=100)).spectrum
+    dp, dw = positions(part.vertices), positions(whole.vertices)
+    kw = dict(
+        vertices1=part.vertices, faces1=part.faces, vertices2=whole.vertices,
+        candidates=("model+wks", "wks"),
+    )  # fmt: skip
+    with caplog.at_level("INFO", logger="lscnn.matching"):
+        found = match(sp, dp, sw, dw, **kw)
+    again = [r.getMessage() for r in caplog.records if "matched again as a part" in r.getMessage()]
+    assert len(again) == 1
+    read = float(again[0].split("share ")[1].split(" ")[0])
+    assert abs(read - true_share) < 0.08
+    assert found.share == 1.0 or abs(found.share - read) < 1e-3
+    caplog.clear()
+    with caplog.at_level("INFO", logger="lscnn.matching"):
+        given = match(sp, dp, sw, dw, share=0.6, **kw)
+        own = match(sp, dp, sw, dw, share=1.0, **kw)
+    assert not any("matched again" in r.getMessage() for r in caplog.records)
+    assert given.share == 0.6 and own.share == 1.0
+    with pytest.raises(ValueError, match="0 < share <= 1"):
+        match(sp, dp, sw, dw, share=0.0, **kw)
