@@ -74,19 +74,15 @@ def _disagreement(basis: Any, p2p_12: np.ndarray) -> float:
 
 def both_ways(pipe: Any, case: rb.Case) -> dict[str, Row]:
     """Both maps of one case, each with its error, energies and disagreements."""
-    from lscnn.api import _as_points
     from lscnn.matching import map_handedness
     from lscnn.shape import Shape
 
     s1 = Shape(case.source.vertices, case.source.faces)
     s2 = Shape(case.target.vertices, case.target.faces)
-    k1, k2 = pipe.key(s1), pipe.key(s2)
-    (wk1, wc1), (wk2, wc2) = pipe.work(k1, s1), pipe.work(k2, s2)
-    model = pipe.model("auto", "fmap", (k1, s1), (k2, s2))
-    tri, tri_basis = pipe._matched(s1, wk1, wc1, s2, wk2, wc2, model, "fmap", {}, {})
-    (bk1, bc1), (bk2, bc2) = _as_points(k1, s1, wk1, wc1), _as_points(k2, s2, wk2, wc2)
-    points = pipe._points_model("auto")
-    bare, bare_basis = pipe._matched(s1, bk1, bc1, s2, bk2, bc2, points, "fmap", {}, {})
+    maps = pipe.maps((pipe.key(s1), s1), (pipe.key(s2), s2))
+    if len(maps) != 2:
+        raise RuntimeError(f"expected a cloud pair matched both ways, got {len(maps)} map")
+    (tri, tri_basis), (bare, bare_basis) = maps
     out = {}
     for name, found in (("tri", tri), ("bare", bare)):
         out[name] = {

@@ -57,6 +57,7 @@ from lscnn.working import WorkingCopy, as_is, working_copy
 
 __all__ = [
     "PROXY_ABOVE",
+    "Basis",
     "Cache",
     "CacheSnapshot",
     "Correspondence",
@@ -504,28 +505,11 @@ class Pipeline:
         ValueError
             For a method other than ``"nn"`` or ``"fmap"``.
         """
-        if method not in METHODS:
-            raise ValueError(f"expected method in {METHODS}, got {method!r}")
-        (k1, s1), (k2, s2) = source, target
-        sec1: dict[str, float] = {}
-        sec2: dict[str, float] = {}
-        with ThreadPoolExecutor(2, thread_name_prefix="lscnn-pair") as pair:
-            w1 = pair.submit(self._timed, sec1, self.work, k1, s1)
-            w2 = pair.submit(self._timed, sec2, self.work, k2, s2)
-            (wk1, wc1), (wk2, wc2) = w1.result(), w2.result()
-        m = self.model(model, method, (k1, s1), (k2, s2))
-        found, _ = self._matched(s1, wk1, wc1, s2, wk2, wc2, m, method, sec1, sec2)
-        if method != "fmap" or "triangulated" not in {*wc1.steps, *wc2.steps}:
-            return found
-        points = self._points_model(model)
-        if points is None:
-            return found
-        (bk1, bc1), (bk2, bc2) = _as_points(k1, s1, wk1, wc1), _as_points(k2, s2, wk2, wc2)
-        try:
-            other, basis = self._matched(s1, bk1, bc1, s2, bk2, bc2, points, method, {}, {})
-        except ShapeError as exc:  # the points alone are no shape the pipeline takes
-            log.info("cloud not matched as bare points: %s", exc)
-            return found
+        maps = self.maps(source, target, model, method)
+        if len(maps) == 1:
+            return maps[0][0]
+        (found, _), (other, basis) = maps
+        s1, s2 = basis.s1, basis.s2
         t0 = time.perf_counter()
         mine, theirs = basis.energy(found.p2p_12), basis.energy(other.p2p_12)
         hands = [map_handedness(c.p2p_12, s1.vertices, s2.vertices) for c in (found, other)]
@@ -543,6 +527,48 @@ class Pipeline:
             "(%.4f, %+.0f)", mine, hands[0], theirs, hands[1],
         )  # fmt: skip
         return replace(other if bare else found, seconds=seconds)
+
+    def maps(
+        self,
+        source: tuple[str, Shape],
+        target: tuple[str, Shape],
+        model: str | None = AUTO,
+        method: str = "fmap",
+    ) -> list[tuple[Correspondence, Basis]]:
+        """Every map :meth:`correspond` weighs for a pair, each with the eigenbases it was
+        computed in: one, or for ``fmap`` where either shape is a triangulated point
+        cloud, the map through the triangulations and then the bare points' map (where
+        the model ``model`` stands for on clouds serves them and the bare points are a
+        shape the pipeline takes).
+
+        Raises
+        ------
+        ValueError
+            For a method other than ``"nn"`` or ``"fmap"``.
+        """
+        if method not in METHODS:
+            raise ValueError(f"expected method in {METHODS}, got {method!r}")
+        (k1, s1), (k2, s2) = source, target
+        sec1: dict[str, float] = {}
+        sec2: dict[str, float] = {}
+        with ThreadPoolExecutor(2, thread_name_prefix="lscnn-pair") as pair:
+            w1 = pair.submit(self._timed, sec1, self.work, k1, s1)
+            w2 = pair.submit(self._timed, sec2, self.work, k2, s2)
+            (wk1, wc1), (wk2, wc2) = w1.result(), w2.result()
+        m = self.model(model, method, (k1, s1), (k2, s2))
+        first = self._matched(s1, wk1, wc1, s2, wk2, wc2, m, method, sec1, sec2)
+        if method != "fmap" or "triangulated" not in {*wc1.steps, *wc2.steps}:
+            return [first]
+        points = self._points_model(model)
+        if points is None:
+            return [first]
+        (bk1, bc1), (bk2, bc2) = _as_points(k1, s1, wk1, wc1), _as_points(k2, s2, wk2, wc2)
+        try:
+            second = self._matched(s1, bk1, bc1, s2, bk2, bc2, points, method, {}, {})
+        except ShapeError as exc:  # the points alone are no shape the pipeline takes
+            log.info("cloud not matched as bare points: %s", exc)
+            return [first]
+        return [first, second]
 
     def _points_model(self, model: str | None) -> Descriptor | None:
         """The model a fmap between bare point clouds runs with for ``model`` (None where
@@ -566,7 +592,7 @@ class Pipeline:
         method: str,
         sec1: dict[str, float],
         sec2: dict[str, float],
-    ) -> tuple[Correspondence, _Basis]:
+    ) -> tuple[Correspondence, Basis]:
         """The correspondence between two user shapes through the given working copies
         (ids ``wk1``, ``wk2``), and the eigenbases it was computed in."""
         seconds: dict[str, float] = {}
@@ -639,13 +665,14 @@ class Pipeline:
             target_steps=tuple(wc2.steps),
             source_computed_on=on1.n_vertices,
             target_computed_on=on2.n_vertices,
-        ), _Basis(s1, s2, on1, on2, sp1, sp2)
+        ), Basis(s1, s2, on1, on2, sp1, sp2)
 
 
 @dataclass(frozen=True)
-class _Basis:
+class Basis:
     """The eigenbases a correspondence was computed in (on ``on1``, ``on2``: working
-    shapes or their proxies) and the user shapes ``s1``, ``s2`` they stand for."""
+    shapes, proxies or bare points) and the user shapes ``s1``, ``s2`` they stand for
+    (:meth:`Pipeline.maps`)."""
 
     s1: Shape
     s2: Shape

@@ -47,10 +47,10 @@ the candidates' ZoomOut as rectangular as the polish's (the square one spreads a
 the whole target before the polish starts) and finished the same way; of the two finished
 maps, the one of lower :func:`map_energy` times landmark disagreement is returned
 (:attr:`Match.refitted`). A part's descriptors are those of a shape scaled up to unit area:
-where the map returned so far has a slope below 1 (between meshes), the pair is matched a
-second time, every candidate again, with the part's WKS bands read at the target's
-energies for the share of the target's area that map lands on
-(:func:`lscnn.fmap.covered_share`, :func:`lscnn.fmap.wks_bands` with ``like``), and the
+where the map returned so far has a slope below 1 (between meshes) and lands on less than
+:data:`PART_SLOPE` of the target's area (:func:`lscnn.fmap.covered_share`), the pair is
+matched a second time, every candidate again, with the part's WKS bands read at the
+target's energies for that share (:func:`lscnn.fmap.wks_bands` with ``like``), and the
 map of lower energy times landmark disagreement is returned (:attr:`Match.share`). A
 polished map whose slope is above :data:`REVERSE_SLOPE` is taken
 for a target that is a part of the source: the pair is matched again the other way (the
@@ -492,9 +492,10 @@ def match(
         read at shape 2's energies (:func:`lscnn.fmap.wks_bands` with ``like``). 1: its
         own bands. Either way no second match as a part is made. None: its own bands,
         and with ``parts`` (and ``vertices2`` given) a polished map of slope below 1 is
-        taken for a part's and the pair matched a second time with the share that map
-        covers (:func:`lscnn.fmap.covered_share`, at least :data:`MIN_SHARE`); the second
-        map is returned where its energy times landmark disagreement is lower. The match
+        taken for a part's and, where that map covers less than :data:`PART_SLOPE` of
+        shape 2's area (:func:`lscnn.fmap.covered_share`), the pair is matched a second
+        time with that share (at least :data:`MIN_SHARE`); the second map is returned
+        where its energy times landmark disagreement is lower. The match
         the other way (``reverse``) reads its own bands: on the validation targets cut to
         75% (``partial_target_75``) a second match there lost more pairs than it won.
         :mod:`lscnn.api` passes 1 where either shape is a point cloud or a triangulated one.
@@ -647,14 +648,16 @@ def match(
         p2p_12, best, energies, repaired, disagreements, slope, refitted,
         share=1.0 if share is None else share,
     )  # fmt: skip
+    covered = 1.0
     if parts and share is None and slope < 1.0 and vertices2 is not None:
         covered = max(MIN_SHARE, fmap.covered_share(p2p_12, vertices2, spec2.mass))
+    if covered < PART_SLOPE:
         part = match(
             spec1, desc1, spec2, desc2, method=method,
             vertices1=vertices1, faces1=faces1, vertices2=vertices2, faces2=faces2,
             candidates=candidates, accept=accept, take=take, refine=refine, polish=polish,
             repair=repair, finalists=finalists, parts=parts, reverse=False, channels=channels,
-            threads=threads, share=min(covered, 1.0),
+            threads=threads, share=covered,
         )  # fmt: skip
         mine = disagreements[best] if disagreements else disagreement(p2p_12)
         ours, theirs = energy(p2p_12) * mine, energy(part.p2p_12) * disagreement(part.p2p_12)

@@ -152,7 +152,6 @@ def test_a_cloud_pair_returns_the_proper_then_lower_energy_of_its_two_matches(no
     lower energy in the bare points' eigenbases."""
     from conftest import permuted
 
-    from lscnn.api import _as_points
     from lscnn.matching import map_handedness
 
     s = bumpy(3)
@@ -160,15 +159,11 @@ def test_a_cloud_pair_returns_the_proper_then_lower_energy_of_its_two_matches(no
     c1, c2 = Shape(s.vertices, None), Shape(t.vertices, None)
     pipe = Pipeline(default_registry(no_models), Cache())
     k1, k2 = pipe.key(c1), pipe.key(c2)
-    (wk1, wc1), (wk2, wc2) = pipe.work(k1, c1), pipe.work(k2, c2)
-    assert "triangulated" in wc1.steps and "triangulated" in wc2.steps
-    model = pipe.model("auto", "fmap", (k1, c1), (k2, c2))
-    points = pipe._points_model("auto")
-    assert points is not None
-    tri, _ = pipe._matched(c1, wk1, wc1, c2, wk2, wc2, model, "fmap", {}, {})
-    (bk1, bc1), (bk2, bc2) = _as_points(k1, c1, wk1, wc1), _as_points(k2, c2, wk2, wc2)
-    assert bc1.identity and bc2.identity and bk1 != wk1
-    bare, basis = pipe._matched(c1, bk1, bc1, c2, bk2, bc2, points, "fmap", {}, {})
+    (tri, tri_basis), (bare, basis) = pipe.maps((k1, c1), (k2, c2), "auto", "fmap")
+    assert "triangulated" in tri.source_steps and "triangulated" in tri.target_steps
+    assert "triangulated" not in bare.source_steps + bare.target_steps
+    assert tri_basis.on1.faces is not None and basis.on1.faces is None  # the bare points
+    assert bare.model == pipe._points_model("auto").name
     energies = basis.energy(tri.p2p_12), basis.energy(bare.p2p_12)
     assert energies[0] != energies[1]
     hands = [map_handedness(m.p2p_12, c1.vertices, c2.vertices) for m in (tri, bare)]
@@ -186,6 +181,8 @@ def test_a_cloud_pair_returns_the_proper_then_lower_energy_of_its_two_matches(no
         pipe.correspond((pipe.key(s), s), (pipe.key(t), t), "auto", "fmap")
         pipe.correspond((k1, c1), (k2, c2), "auto", "nn")
     assert "and as points" not in caplog.text
+    assert len(pipe.maps((pipe.key(s), s), (pipe.key(t), t))) == 1
+    assert len(pipe.maps((k1, c1), (k2, c2), "auto", "nn")) == 1
 
 
 def test_the_model_of_bare_clouds():
