@@ -414,6 +414,12 @@ SPECS: dict[str, VariantSpec] = {
         "target: cut by a plane as partial_75 cuts the source; template points whose GT "
         "vertex went are not evaluated",
     ),
+    "partial_50": VariantSpec(
+        partial(cut_plane, keep=0.5),
+        None,
+        "source: cut by a plane as partial_75, keeping 50% of the vertices (a scan of "
+        "one side); template points whose source vertex went are not evaluated",
+    ),
     "holes_10": VariantSpec(
         punch_holes,
         punch_holes,
