@@ -93,12 +93,15 @@ def test_noise_has_the_requested_sigma(sphere, percent):
     assert np.array_equal(b.faces, f)
 
 
-def test_cut_plane_keeps_coordinates_and_marks_removed(sphere):
+@pytest.mark.parametrize("variant, keep", [("partial_75", 0.75), ("partial_50", 0.5)])
+def test_cut_plane_keeps_coordinates_and_marks_removed(sphere, variant, keep):
     v, f = sphere
-    b = rb.cut_plane(v, f, rng(), keep=0.75)
+    build = rb.SPECS[variant].source
+    assert build is not None and rb.SPECS[variant].target is None
+    b = build(v, f, rng())
     check_valid(b, len(v))
     kept = b.vertex_map >= 0
-    assert 0.65 < kept.mean() <= 0.76
+    assert keep - 0.1 < kept.mean() <= keep + 0.01
     assert np.array_equal(b.vertices[b.vertex_map[kept]], v[kept])
     assert np.array_equal(b.origin, np.flatnonzero(kept))
     # every kept face is an original face, re-indexed
