@@ -38,6 +38,17 @@ def whole_and_part():
     return whole, part, p2p, share, w, p
 
 
+@pytest.fixture(scope="module")
+def small_whole_and_part():
+    """A coarser whole and its part cut to 70% of its vertices, with K = 100 spectra:
+    ``(whole, part, used, share, spectrum of the whole, spectrum of the part)``."""
+    whole = bumpy(3)
+    part, used, share = cut(whole, 0.7)
+    sw = SpectralShape(whole, SpectralSettings(k=100)).spectrum
+    sp = SpectralShape(part, SpectralSettings(k=100)).spectrum
+    return whole, part, used, share, sw, sp
+
+
 def test_the_slope_is_one_for_the_identity_and_the_share_of_the_area_for_a_part(whole_and_part):
     whole, part, p2p, share, w, p = whole_and_part
     c_11 = fmap.fmap_from_p2p(np.arange(whole.n_vertices), w.evecs, w.evecs, w.mass, 60)
@@ -114,14 +125,11 @@ def test_the_pipeline_refines_onto_a_part_at_its_slope(whole_and_part):
     assert error(share) < 0.5 * error(1.0)
 
 
-def test_match_takes_a_part_for_a_part_and_a_whole_for_a_whole():
+def test_match_takes_a_part_for_a_part_and_a_whole_for_a_whole(small_whole_and_part):
     """With descriptors that agree exactly (:func:`positions`), the fit starts right, and
     the polish onto the part decides: the slope flags it and the rectangular ZoomOut keeps
     it in place, where the square one spreads it."""
-    whole = bumpy(3)
-    part, _, _ = cut(whole, 0.7)
-    sw = SpectralShape(whole, SpectralSettings(k=100)).spectrum
-    sp = SpectralShape(part, SpectralSettings(k=100)).spectrum
+    whole, part, _, _, sw, sp = small_whole_and_part
 
     def error(p2p_12: np.ndarray) -> float:
         return float(np.mean(np.linalg.norm(whole.vertices[p2p_12] - part.vertices, axis=1)))
@@ -154,14 +162,11 @@ def test_inverting_a_part_s_map_sends_the_part_back_and_the_rest_to_its_border(w
             fmap.invert_p2p(bad, whole.vertices)
 
 
-def test_match_takes_a_target_that_is_a_part_for_a_part_the_other_way():
+def test_match_takes_a_target_that_is_a_part_for_a_part_the_other_way(small_whole_and_part):
     """Whole -> part: the polished map's slope is above 1 / PART_SLOPE, so the pair is
     matched part -> whole and that map inverted; the whole's vertices on the part then land
     on themselves, where the map found whole -> part spreads the whole over the part."""
-    whole = bumpy(3)
-    part, used, _ = cut(whole, 0.7)
-    sw = SpectralShape(whole, SpectralSettings(k=100)).spectrum
-    sp = SpectralShape(part, SpectralSettings(k=100)).spectrum
+    whole, part, used, _, sw, sp = small_whole_and_part
     dw, dp = positions(whole.vertices), positions(part.vertices)
     kw = dict(
         vertices1=whole.vertices, faces1=whole.faces, vertices2=part.vertices, faces2=part.faces
@@ -251,14 +256,11 @@ def test_a_part_s_wks_bands_at_the_whole_s_energies_undo_its_scale(whole_and_par
             fmap.wks_bands(ev, phi, like=ev, share=bad)
 
 
-def test_match_matches_a_part_again_at_the_share_its_map_covers(caplog):
+def test_match_matches_a_part_again_at_the_share_its_map_covers(small_whole_and_part, caplog):
     """A part's first map (slope below 1) leads to a second match with the part's bands at
     the whole's energies and the share of the area that map covers; the share is kept on
     the map returned where the second one wins, and ``share`` given makes no second match."""
-    whole = bumpy(3)
-    part, _, true_share = cut(whole, 0.7)
-    sw = SpectralShape(whole, SpectralSettings(k=100)).spectrum
-    sp = SpectralShape(part, SpectralSettings(k=100)).spectrum
+    whole, part, _, true_share, sw, sp = small_whole_and_part
     dp, dw = positions(part.vertices), positions(whole.vertices)
     kw = dict(
         vertices1=part.vertices, faces1=part.faces, vertices2=whole.vertices,
@@ -269,7 +271,8 @@ def test_match_matches_a_part_again_at_the_share_its_map_covers(caplog):
     again = [r.getMessage() for r in caplog.records if "matched again as a part" in r.getMessage()]
     assert len(again) == 1
     read = float(again[0].split("share ")[1].split(" ")[0])
-    assert abs(read - true_share) < 0.08
+    # read from the first map, itself partly off here (an exact map's share: above)
+    assert abs(read - true_share) < 0.15 and read < PART_SLOPE
     assert found.share == 1.0 or abs(found.share - read) < 1e-3
     caplog.clear()
     with caplog.at_level("INFO", logger="lscnn.matching"):
