@@ -659,7 +659,7 @@ def match(
             repair=repair, finalists=finalists, parts=parts, reverse=False, channels=channels,
             threads=threads, share=covered,
         )  # fmt: skip
-        mine = disagreements[best] if disagreements else disagreement(p2p_12)
+        mine = disagreements[best] if disagreements and not refitted else disagreement(p2p_12)
         ours, theirs = energy(p2p_12) * mine, energy(part.p2p_12) * disagreement(part.p2p_12)
         log.info(
             "slope %.3f: matched again as a part of share %.3f (energy x disagreement "
