@@ -137,9 +137,9 @@ def covered_share(
 ) -> float:
     """Share of shape 2's area that a vertex map from shape 1 lands on.
 
-    The vertices of shape 2 within ``reach`` times the spacing of the map's image
-    points of an image point are covered; the share is their mass over the total. The
-    spacing is shape 2's (the mean distance of a vertex to its nearest neighbour) where
+    A vertex of shape 2 is covered where an image point (a vertex some vertex of shape 1
+    maps to) lies within ``reach`` spacings of it; the share is the covered mass over the
+    total. The spacing is shape 2's (the mean distance of a vertex to its nearest neighbour) where
     the image is as dense as shape 2, and grows as the square root of the thinning
     otherwise, the image taken to cover the share being measured (one fixed-point step).
     A map from a part of shape 2 lands on about the part's share of the area whether it
@@ -174,8 +174,17 @@ def covered_share(
         raise ValueError(f"expected vertices2 of shape (N2 >= 2, 3), got {v2.shape}")
     if m2.shape != (len(v2),) or np.any(m2 < 0) or m2.sum() <= 0:
         raise ValueError(f"expected non-negative mass2 of shape ({len(v2)},), got {m2.shape}")
-    if p2p.ndim != 1 or len(p2p) == 0 or p2p.min() < 0 or p2p.max() >= len(v2):
-        raise ValueError(f"expected p2p_12 of shape (N1,) with values in [0, {len(v2)})")
+    if (
+        p2p.ndim != 1
+        or len(p2p) == 0
+        or not np.issubdtype(p2p.dtype, np.integer)
+        or p2p.min() < 0
+        or p2p.max() >= len(v2)
+    ):
+        raise ValueError(
+            f"expected p2p_12 of shape (N1,) int with values in [0, {len(v2)}), got "
+            f"{p2p.shape} {p2p.dtype}"
+        )
     if not reach > 0:
         raise ValueError(f"expected reach > 0, got {reach!r}")
     spacing = float(cKDTree(v2).query(v2, k=2)[0][:, 1].mean())

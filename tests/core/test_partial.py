@@ -231,6 +231,7 @@ def test_covered_share_reads_the_share_of_the_area_a_part_s_map_lands_on(whole_a
     )
     for bad, what in (
         (dict(p2p_12=np.array([whole.n_vertices])), "values in"),
+        (dict(p2p_12=p2p.astype(float)), "int with values in"),
         (dict(mass2=-mass), "non-negative mass2"),
         (dict(vertices2=whole.vertices[:, :2]), "vertices2 of shape"),
         (dict(reach=0.0), "reach > 0"),
