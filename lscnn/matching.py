@@ -635,11 +635,27 @@ def match(
         best = min(chosen, key=lambda name: energies[name] * disagreements[name])
     p2p_12, repaired, slope = results[best]
     refitted = False
+
+    def rematch(swapped: bool, part_share: float) -> Match:
+        """This match once more, shape 2 to shape 1 where ``swapped``, never reversed,
+        with ``share=part_share``."""
+        one = (spec1, desc1, vertices1, faces1)
+        two = (spec2, desc2, vertices2, faces2)
+        (s1, e1, v1, f1), (s2, e2, v2, f2) = (two, one) if swapped else (one, two)
+        return match(
+            s1, e1, s2, e2, method=method, vertices1=v1, faces1=f1, vertices2=v2, faces2=f2,
+            candidates=candidates, accept=accept, take=take, refine=refine, polish=polish,
+            repair=repair, finalists=finalists, parts=parts, reverse=False, channels=channels,
+            threads=threads, share=part_share,
+        )  # fmt: skip
+
+    score = None  # energy times landmark disagreement of p2p_12, where it was computed
     if slope < PART_SLOPE:  # the winner fitted again with the ZoomOut of a part
         again = finished(refined(best, slope)[0], threads)
         mine = disagreements[best] if disagreements else disagreement(p2p_12)
-        if energy(again[0]) * disagreement(again[0]) < energy(p2p_12) * mine:
-            (p2p_12, repaired, slope), refitted = again, True
+        score, theirs = energy(p2p_12) * mine, energy(again[0]) * disagreement(again[0])
+        if theirs < score:
+            (p2p_12, repaired, slope), refitted, score = again, True, theirs
     log.info(
         "fmap candidates %s, finalists' disagreements %s: %s wins (%.1f%% repaired, slope %.3f%s)",
         energies, disagreements, best, 100 * repaired, slope, ", fitted again" * refitted,
@@ -652,15 +668,11 @@ def match(
     if parts and share is None and slope < 1.0 and vertices2 is not None:
         covered = max(MIN_SHARE, fmap.covered_share(p2p_12, vertices2, spec2.mass))
     if covered < PART_SLOPE:
-        part = match(
-            spec1, desc1, spec2, desc2, method=method,
-            vertices1=vertices1, faces1=faces1, vertices2=vertices2, faces2=faces2,
-            candidates=candidates, accept=accept, take=take, refine=refine, polish=polish,
-            repair=repair, finalists=finalists, parts=parts, reverse=False, channels=channels,
-            threads=threads, share=covered,
-        )  # fmt: skip
-        mine = disagreements[best] if disagreements and not refitted else disagreement(p2p_12)
-        ours, theirs = energy(p2p_12) * mine, energy(part.p2p_12) * disagreement(part.p2p_12)
+        part = rematch(swapped=False, part_share=covered)
+        if score is None:
+            mine = disagreements[best] if disagreements else disagreement(p2p_12)
+            score = energy(p2p_12) * mine
+        ours, theirs = score, energy(part.p2p_12) * disagreement(part.p2p_12)
         log.info(
             "slope %.3f: matched again as a part of share %.3f (energy x disagreement "
             "%.4f, against %.4f)", slope, covered, theirs, ours,
@@ -671,13 +683,7 @@ def match(
         return found
     if vertices1 is None or vertices2 is None or faces1 is None or faces2 is None:
         return found
-    back = match(
-        spec2, desc2, spec1, desc1, method=method,
-        vertices1=vertices2, faces1=faces2, vertices2=vertices1, faces2=faces1,
-        candidates=candidates, accept=accept, take=take, refine=refine, polish=polish,
-        repair=repair, finalists=finalists, parts=parts, reverse=False, channels=channels,
-        threads=threads, share=1.0,
-    )  # fmt: skip
+    back = rematch(swapped=True, part_share=1.0)
     log.info("slope %.3f: matched the other way, slope %.3f", slope, back.slope)
     if back.slope >= PART_SLOPE:
         return found

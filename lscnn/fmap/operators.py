@@ -230,6 +230,5 @@ def wks_bands(
         return wks(ev[:k], phi, q=100)[:, ::5]
     if not 0.0 < share <= 1.0:
         raise ValueError(f"expected 0 < share <= 1, got {share!r}")
-    other = np.asarray(like, dtype=np.float64)
-    energies, sigma = wks_energies(other[: min(200, other.shape[0])], 100)
+    energies, sigma = wks_energies(np.asarray(like, dtype=np.float64)[:200], 100)
     return wks(ev[:k] / share, phi, energies, sigma)[:, ::5]
