@@ -359,6 +359,26 @@ def subsample_points(
     return Built(new_v, None, _nearest(new_v, vertices), kept.astype(np.int64))
 
 
+def compose(*steps: Builder) -> Builder:
+    """The builders applied in turn, each to the mesh the one before built, with one
+    random generator; the vertex maps and origins composed, so the ground truth is
+    carried through every step (a vertex removed by any step is -1)."""
+
+    def built(vertices: Vertices, faces: Faces, rng: np.random.Generator) -> Built:
+        v, f = vertices, faces
+        vmap, origin = _identity(len(v)), _identity(len(v))
+        for step in steps:
+            b = step(v, f, rng)
+            if b.faces is None:
+                raise ValueError("compose expects mesh builders, got a point cloud step")
+            vmap = np.where(vmap >= 0, b.vertex_map[np.maximum(vmap, 0)], -1)
+            origin = origin[b.origin]
+            v, f = b.vertices, b.faces
+        return Built(v, f, vmap, origin)
+
+    return built
+
+
 @dataclass(frozen=True)
 class VariantSpec:
     """Builders for the source and the target side (None: the clean shape)."""
@@ -438,6 +458,21 @@ SPECS: dict[str, VariantSpec] = {
         "copied from (their share is reported)",
     ),
     "flip_30": VariantSpec(None, flip_faces, "target: 30% of the faces with reversed winding"),
+    "scan": VariantSpec(
+        compose(partial(remesh_isotropic, n_vertices=6000), add_noise, punch_holes, flip_faces),
+        compose(
+            partial(remesh_isotropic, n_vertices=12000),
+            add_noise,
+            punch_holes,
+            add_fragments,
+            flip_faces,
+        ),
+        "both as a scanner would give them, each step as in its own variant: source "
+        "remeshed isotropically to ~6000 vertices, target to ~12000, then on both noise "
+        "0.25% of sqrt(area), 10 holes and 30% of the faces flipped, and on the target "
+        "also one extremity detached and 20 floating fragments (before the flips); GT "
+        "composed through the steps (nearest new vertex for the remeshing)",
+    ),
     "pc_both": VariantSpec(
         point_cloud, point_cloud, "both: bare point clouds (PLY, no faces)", meshes=False
     ),

@@ -253,3 +253,38 @@ def test_cross_subject_pairs_pair_two_bodies() -> None:
 def test_cross_subject_split_refuses_scape_r() -> None:
     with pytest.raises(SystemExit):
         rb.main(["--split", "val_cross", "--sets", "scape_r", "--out", "/nonexistent/x.json"])
+
+
+def test_composed_builders_carry_the_ground_truth_through_every_step(capsule):
+    """compose: a vertex's image is where its image after the first step went in the
+    second, and a new vertex's origin is its origin's origin."""
+    v, f = capsule
+    first, second = rb.punch_holes, rb.add_fragments
+    both = rb.compose(first, second)(v, f, rng(3))
+    check_valid(both, len(v))
+    r = rng(3)
+    a = first(v, f, r)
+    assert a.faces is not None
+    b = second(a.vertices, a.faces, r)
+    want = np.where(a.vertex_map >= 0, b.vertex_map[np.maximum(a.vertex_map, 0)], -1)
+    np.testing.assert_array_equal(both.vertex_map, want)
+    np.testing.assert_array_equal(both.origin, a.origin[b.origin])
+    kept = both.vertex_map >= 0
+    assert np.array_equal(both.vertices[both.vertex_map[kept]], v[kept])
+    # removed by the holes or by the detached extremity's band: -1 either way
+    assert (a.vertex_map < 0).sum() < (~kept).sum()
+    with pytest.raises(ValueError, match="mesh builders"):
+        rb.compose(rb.point_cloud, rb.flip_faces)(v, f, rng())
+
+
+def test_the_scan_variant_is_remeshed_noisy_holed_fragmented_and_flipped(capsule):
+    v, f = capsule
+    spec = rb.SPECS["scan"]
+    assert spec.source is not None and spec.target is not None and spec.meshes
+    t = spec.target(v, f, rng(5))
+    check_valid(t, len(v))
+    assert t.faces is not None
+    assert rb.n_components(t.faces, len(t.vertices)) >= 1 + 1 + 20
+    mesh = trimesh.Trimesh(t.vertices, t.faces, process=False)
+    assert not mesh.is_winding_consistent and not mesh.is_watertight
+    assert (t.vertex_map >= 0).mean() > 0.5
