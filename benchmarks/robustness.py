@@ -948,10 +948,12 @@ def plot(report: dict[str, Any], path: Path) -> None:
                 xs = [i + (k - (len(labels) - 1) / 2) * width for i in range(len(variants))]
                 keep = [(x, y) for x, y in zip(xs, ys, strict=True) if y is not None]
                 if keep:
+                    counts = {results[s][v][m]["pairs"] for v in variants if m in results[s][v]}
+                    first = f"first {counts.pop()} pairs" if len(counts) == 1 else "first pairs"
                     ax.bar(
                         *zip(*keep, strict=True),
                         width=width,
-                        label="pyfm (first pair only)" if m == "pyfm" else m.split("/")[0],
+                        label=f"pyfm ({first} only)" if m == "pyfm" else m.split("/")[0],
                     )
             ax.set_xticks(range(len(variants)))
             ax.set_xticklabels(variants, rotation=30, ha="right")
