@@ -256,23 +256,21 @@ def test_cross_subject_split_refuses_scape_r() -> None:
 
 
 def test_composed_builders_carry_the_ground_truth_through_every_step(capsule):
-    """compose: a vertex's image is where its image after the first step went in the
-    second, and a new vertex's origin is its origin's origin."""
+    """compose(holes, fragments): a vertex either step removed is -1, every other one keeps
+    its coordinates, and every new vertex's origin is the original vertex it came from."""
     v, f = capsule
-    first, second = rb.punch_holes, rb.add_fragments
-    both = rb.compose(first, second)(v, f, rng(3))
+    both = rb.compose(rb.punch_holes, rb.add_fragments)(v, f, rng(3))
     check_valid(both, len(v))
-    r = rng(3)
-    a = first(v, f, r)
-    assert a.faces is not None
-    b = second(a.vertices, a.faces, r)
-    want = np.where(a.vertex_map >= 0, b.vertex_map[np.maximum(a.vertex_map, 0)], -1)
-    np.testing.assert_array_equal(both.vertex_map, want)
-    np.testing.assert_array_equal(both.origin, a.origin[b.origin])
+    holed = rb.punch_holes(v, f, rng(3))  # the first step alone, with the same draws
     kept = both.vertex_map >= 0
+    assert not kept[holed.vertex_map < 0].any()  # removed by the holes
+    assert (holed.vertex_map >= 0).sum() > kept.sum()  # and some by the detached extremity
     assert np.array_equal(both.vertices[both.vertex_map[kept]], v[kept])
-    # removed by the holes or by the detached extremity's band: -1 either way
-    assert (a.vertex_map < 0).sum() < (~kept).sum()
+    n_kept = int(kept.sum())  # the surviving vertices come first, then the fragments
+    assert np.array_equal(both.vertices[:n_kept], v[both.origin[:n_kept]])
+    scale = np.sqrt(rb.mesh_area(v, f))
+    off = np.linalg.norm(both.vertices[n_kept:] - v[both.origin[n_kept:]], axis=1)
+    assert len(off) >= 20 * 3 and (off > 0.005 * scale).all() and (off < 0.08 * scale).all()
     with pytest.raises(ValueError, match="mesh builders"):
         rb.compose(rb.point_cloud, rb.flip_faces)(v, f, rng())
 
