@@ -1,7 +1,7 @@
 """Input validation shared by the stages of :mod:`lscnn.fmap`. Descriptor and
 vertex matrices, eigenbases with their masses, eigenvalues, basis sizes and
-square functional maps are checked and converted to float64 arrays, with a
-``ValueError`` that names the argument and the shape expected.
+square functional maps are checked and converted to float64 arrays, and vertex maps
+to int64 ones, with a ``ValueError`` that names the argument and the shape expected.
 """
 
 from __future__ import annotations
@@ -57,6 +57,22 @@ def _check_k(k: int, name: str = "k") -> int:
     if isinstance(k, bool) or not isinstance(k, int | np.integer) or k < 1:
         raise ValueError(f"expected {name} to be a positive int, got {k!r}")
     return int(k)
+
+
+def _p2p(p2p: ArrayLike, n_to: int, name: str, n_from: int | None = None) -> NDArray[np.int64]:
+    """A vertex map of ``n_from`` entries (any positive number where None), integers in
+    ``[0, n_to)``."""
+    a = np.asarray(p2p)
+    length = a.ndim == 1 and (a.size > 0 if n_from is None else a.shape[0] == n_from)
+    if not length or not np.issubdtype(a.dtype, np.integer):
+        rows = "N1" if n_from is None else n_from
+        raise ValueError(
+            f"expected {name} of shape ({rows},) int with values in [0, {n_to}), got "
+            f"{a.shape} {a.dtype}"
+        )
+    if a.size and (a.min() < 0 or a.max() >= n_to):
+        raise ValueError(f"expected {name} values in [0, {n_to}), got [{a.min()}, {a.max()}]")
+    return a.astype(np.int64)
 
 
 def _check_fmap(c: ArrayLike) -> NDArray[np.float64]:

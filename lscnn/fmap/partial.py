@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from lscnn.fmap._validate import _evals
+from lscnn.fmap._validate import _evals, _p2p
 
 #: :func:`covered_share` counts a vertex of shape 2 as covered within this many times the
 #: spacing of the map's image points (1.2–1.4 read the share of validation parts with a
@@ -169,22 +169,11 @@ def covered_share(
 
     v2 = np.asarray(vertices2, dtype=np.float64)
     m2 = np.asarray(mass2, dtype=np.float64)
-    p2p = np.asarray(p2p_12)
     if v2.ndim != 2 or v2.shape[1] != 3 or len(v2) < 2:
         raise ValueError(f"expected vertices2 of shape (N2 >= 2, 3), got {v2.shape}")
     if m2.shape != (len(v2),) or np.any(m2 < 0) or m2.sum() <= 0:
         raise ValueError(f"expected non-negative mass2 of shape ({len(v2)},), got {m2.shape}")
-    if (
-        p2p.ndim != 1
-        or len(p2p) == 0
-        or not np.issubdtype(p2p.dtype, np.integer)
-        or p2p.min() < 0
-        or p2p.max() >= len(v2)
-    ):
-        raise ValueError(
-            f"expected p2p_12 of shape (N1,) int with values in [0, {len(v2)}), got "
-            f"{p2p.shape} {p2p.dtype}"
-        )
+    p2p = _p2p(p2p_12, len(v2), "p2p_12")
     if not reach > 0:
         raise ValueError(f"expected reach > 0, got {reach!r}")
     spacing = float(cKDTree(v2).query(v2, k=2)[0][:, 1].mean())

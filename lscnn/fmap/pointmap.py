@@ -15,7 +15,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.spatial import cKDTree
 
-from lscnn.fmap._validate import _basis, _check_fmap, _check_k, _matrix
+from lscnn.fmap._validate import _basis, _check_fmap, _check_k, _matrix, _p2p
 from lscnn.fmap.operators import _column_norms
 
 __all__ = ["fmap_from_p2p", "invert_p2p", "nn_correspondence", "p2p_from_fmap"]
@@ -144,7 +144,7 @@ def fmap_from_p2p(
     phi1, _ = _basis(evecs1, None, k, "1")
     phi2, m2 = _basis(evecs2, mass2, k, "2")
     assert m2 is not None
-    p2p = _check_p2p(p2p_21, phi2.shape[0], phi1.shape[0], "p2p_21")
+    p2p = _p2p(p2p_21, phi1.shape[0], "p2p_21", phi2.shape[0])
     return _fmap_from_p2p(p2p, phi1, phi2, m2)
 
 
@@ -156,15 +156,6 @@ def _fmap_from_p2p(
 ) -> NDArray[np.float64]:
     weighted = phi2.T * mass2[None, :]  # Φ2ᵀ A2
     return np.asarray(np.linalg.solve(weighted @ phi2, weighted @ phi1[p2p_21]), dtype=np.float64)
-
-
-def _check_p2p(p2p: ArrayLike, n_from: int, n_to: int, name: str) -> NDArray[np.int64]:
-    a = np.asarray(p2p)
-    if a.shape != (n_from,) or not np.issubdtype(a.dtype, np.integer):
-        raise ValueError(f"expected {name} of shape ({n_from},) int, got {a.shape} {a.dtype}")
-    if a.size and (a.min() < 0 or a.max() >= n_to):
-        raise ValueError(f"expected {name} values in [0, {n_to}), got [{a.min()}, {a.max()}]")
-    return a.astype(np.int64)
 
 
 def nn_correspondence(

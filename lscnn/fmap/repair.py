@@ -21,7 +21,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from lscnn.fmap._validate import _basis, _check_k
+from lscnn.fmap._validate import _basis, _check_k, _p2p
 from lscnn.fmap.pointmap import _nearest
 
 __all__ = [
@@ -107,15 +107,6 @@ def _embeddings(
     return e1[:, :width], e2[:, :width]
 
 
-def _checked_map(p2p_12: ArrayLike, n1: int, n2: int) -> NDArray[np.int64]:
-    p2p = np.asarray(p2p_12)
-    if p2p.shape != (n1,) or not np.issubdtype(p2p.dtype, np.integer):
-        raise ValueError(f"expected p2p_12 of shape ({n1},) int, got {p2p.shape}")
-    if p2p.size and (p2p.min() < 0 or p2p.max() >= n2):
-        raise ValueError(f"expected p2p_12 values in [0, {n2}), got others")
-    return p2p.astype(np.int64)
-
-
 def _disagreement(
     p2p: NDArray[np.int64], e1: NDArray[np.float64], e2: NDArray[np.float64], anchors: int
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], float] | None:
@@ -178,7 +169,7 @@ def landmark_disagreement(
     if not 0.0 < quantile <= 1.0:
         raise ValueError(f"expected 0 < quantile <= 1, got {quantile}")
     e1, e2 = _embeddings(evals1, evecs1, evals2, evecs2, k)
-    p2p = _checked_map(p2p_12, e1.shape[0], e2.shape[0])
+    p2p = _p2p(p2p_12, e2.shape[0], "p2p_12", e1.shape[0])
     found = _disagreement(p2p, e1, e2, anchors)
     if found is None:
         return 0.0
@@ -246,7 +237,7 @@ def repair_by_landmarks(
         The vertices matched again.
     """
     e1, e2 = _embeddings(evals1, evecs1, evals2, evecs2, k)
-    p2p = _checked_map(p2p_12, e1.shape[0], e2.shape[0])
+    p2p = _p2p(p2p_12, e2.shape[0], "p2p_12", e1.shape[0])
     if not 0.0 < quantile <= 1.0 or tol <= 0.0 or relative < 0.0:
         raise ValueError(
             "expected 0 < quantile <= 1, tol > 0 and relative >= 0, got "
