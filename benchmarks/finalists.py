@@ -5,13 +5,15 @@ For every pair, each candidate is matched alone (``candidates=(name,)``, ``accep
 ``take=0``: its refined map polished, repaired and polished again, as
 :func:`lscnn.matching.match` finishes a winner where none was accepted) and its energy
 (:func:`lscnn.matching.map_energy`, of the refined map as ranked), the landmark
-disagreement of its finished map (:func:`lscnn.fmap.landmark_disagreement`) and that map's
-error are recorded. The summary replays the pipeline's waves (the first accepted candidate
-in order, energy below :data:`WAVE_ACCEPT`, wins) and, where none is accepted, compares
-choosing rules: the lowest energy, the lowest energy times disagreement among the ``t``
-candidates of lowest energy, and the best map (an oracle). Errors are the robustness
-benchmark's (``benchmarks.robustness.score``: mean geodesic error over sqrt(area) at 1000
-template points); ``served`` is the default pipeline's own error.
+disagreement of its finished map (:func:`lscnn.fmap.landmark_disagreement`), that map's
+:func:`lscnn.matching.nn_gap` to the descriptors' nearest-neighbour map and its error are
+recorded. The summary replays the pipeline's waves (the first accepted candidate in order,
+energy below :data:`WAVE_ACCEPT`, wins) and, where none is accepted, compares choosing
+rules: the lowest energy, the lowest energy times disagreement among the ``t`` candidates
+of lowest energy (also among those of them that :func:`lscnn.matching.agreeing` keeps,
+as served at :data:`lscnn.matching.AGREEMENT`), and the best map (an oracle). Errors are
+the robustness benchmark's (``benchmarks.robustness.score``: mean geodesic error over
+sqrt(area) at 1000 template points); ``served`` is the default pipeline's own error.
 
     python -m benchmarks.finalists --sets scape_r --variants holes_10 clean noise_0.5 \\
         partial_75 --pairs 10 --out benchmarks/results/val/finalists_scape_r.json
@@ -48,38 +50,49 @@ Row = Mapping[str, Any]
 WAVE_ACCEPT = 0.06
 
 
-def choose(row: Row, score: Callable[[Mapping[str, float]], float], top: int) -> str:
+def choose(
+    row: Row, score: Callable[[Mapping[str, float]], float], top: int, agreement: float | None
+) -> str:
     """The candidate the pipeline's waves take, with ``score`` among the ``top`` of lowest
-    energy where none is accepted."""
-    from lscnn.matching import CANDIDATES
+    energy where none is accepted (with ``agreement``, among those of them that
+    :func:`lscnn.matching.agreeing` keeps)."""
+    from lscnn.matching import CANDIDATES, agreeing
 
     first = first_accepted(row, WAVE_ACCEPT)
     if first is not None:
         return first[0]
     c = row["candidates"]
     lowest = sorted(CANDIDATES, key=lambda n: c[n]["energy"])[:top]
+    if agreement is not None:
+        bands = {n for n in lowest if n.partition("@")[0] == "wks"}
+        lowest = agreeing({n: c[n]["gap"] for n in lowest}, bands, agreement)
     return min(lowest, key=lambda n: score(c[n]))
 
 
 def summary(rows: Sequence[Row]) -> dict[str, dict[str, float]]:
     """Mean error per ``set/variant`` and choosing rule, with the sum over the cells."""
-    rules: dict[str, tuple[Callable[[Mapping[str, float]], float], int]] = {
-        "lowest energy": (lambda c: c["energy"], 6),
+    from lscnn.matching import AGREEMENT
+
+    def product(c: Mapping[str, float]) -> float:
+        return c["energy"] * c["disagreement"]
+
+    Rule = tuple[Callable[[Mapping[str, float]], float], int, float | None]
+    rules: dict[str, Rule] = {
+        "lowest energy": (lambda c: c["energy"], 6, None),
+        **{f"energy x disagreement, {t} finalists": (product, t, None) for t in (2, 3, 4, 6)},
         **{
-            f"energy x disagreement, {t} finalists": (
-                lambda c: c["energy"] * c["disagreement"],
-                t,
-            )
-            for t in (2, 3, 4, 6)
+            f"energy x disagreement, 4 finalists, gap <= {a} x smallest": (product, 4, a)
+            for a in sorted({1.25, AGREEMENT, 2.0})
         },
-        "oracle": (lambda c: c["error"], 6),
+        "oracle": (lambda c: c["error"], 6, None),
     }
     cells: dict[str, dict[str, list[float]]] = {}
     for r in rows:
         cell = cells.setdefault(f"{r['set']}/{r['variant']}", {"served": []})
         cell["served"].append(r["served"])
-        for name, (score, top) in rules.items():
-            cell.setdefault(name, []).append(r["candidates"][choose(r, score, top)]["error"])
+        for name, (score, top, agreement) in rules.items():
+            chosen = choose(r, score, top, agreement)
+            cell.setdefault(name, []).append(r["candidates"][chosen]["error"])
     out = {key: {k: float(np.mean(v)) for k, v in cell.items()} for key, cell in cells.items()}
     out["sum"] = {k: float(sum(cell[k] for cell in out.values())) for k in next(iter(out.values()))}
     return out
@@ -128,7 +141,7 @@ def main(argv: list[str] | None = None) -> None:
     def correspond(src: Shape, tgt: Shape, **kw: Any) -> Any:
         def stage(*a: Any, **k: Any) -> Any:
             k.update(kw)
-            last["args"], last["match"] = a, matching.match(*a, **k)
+            last["args"], last["kwargs"], last["match"] = a, k, matching.match(*a, **k)
             return last["match"]
 
         api.match = stage
@@ -155,13 +168,16 @@ def main(argv: list[str] | None = None) -> None:
                 }
                 for name in matching.CANDIDATES:
                     alone = correspond(src, tgt, candidates=(name,), accept=0.0, take=0.0)
-                    s1, s2 = last["args"][0], last["args"][2]
+                    s1, e1, s2, e2 = last["args"][:4]
+                    p2p = last["match"].p2p_12
                     disagreement = fmap.landmark_disagreement(
-                        last["match"].p2p_12, s1.evals, s1.evecs, s2.evals, s2.evecs, k=100
+                        p2p, s1.evals, s1.evecs, s2.evals, s2.evecs, k=100
                     )
+                    nn_12 = fmap.nn_correspondence(e1, e2)
                     row["candidates"][name] = {
                         "energy": last["match"].energies[name],
                         "disagreement": disagreement,
+                        "gap": matching.nn_gap(p2p, nn_12, last["kwargs"]["vertices2"], s2.mass),
                         "error": rb.score(case, np.asarray(alone.p2p_12))["mean_error"],
                     }
                 rows.append(row)

@@ -30,8 +30,11 @@ Where no candidate was accepted, the energy alone does not rank them well (a leg
 for the other, or a region of a holed shape sent away, can keep an orthogonal,
 commuting map): the :data:`FINALISTS` of lowest energy are each polished and repaired,
 and the one of lowest energy times :func:`lscnn.fmap.landmark_disagreement` of its
-finished map wins (:attr:`Match.disagreements`). The repair: the vertices whose
-biharmonic distances to farthest-point anchors disagree with their images'
+finished map wins (:attr:`Match.disagreements`); a finalist fitted on the WKS bands alone
+is not chosen where its finished map lies far from the descriptors' nearest-neighbour map
+(:func:`nn_gap` above :data:`AGREEMENT` times the smallest finalist's, :func:`agreeing`,
+:attr:`Match.gaps`; with ``vertices2``, and not in a part's second match). The repair: the
+vertices whose biharmonic distances to farthest-point anchors disagree with their images'
 (:func:`lscnn.fmap.repair_by_landmarks`) are matched again from the anchors that agree,
 and the result is refined by the same all-vertex ZoomOut. That mends maps that send a
 region far away (on the validation variants: noisy, coarse, partial and holed shapes);
@@ -77,7 +80,7 @@ robustness validation cells' summed error, 1.309 against 1.326).
 from __future__ import annotations
 
 import logging
-from collections.abc import Mapping
+from collections.abc import Collection, Mapping
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 
@@ -89,6 +92,7 @@ from lscnn.registry import AUTO
 
 __all__ = [
     "ACCEPT_ENERGY",
+    "AGREEMENT",
     "AUTO",
     "AUTO_MODELS",
     "CANDIDATES",
@@ -101,10 +105,12 @@ __all__ = [
     "REVERSE_SLOPE",
     "TAKE_ENERGY",
     "Match",
+    "agreeing",
     "choose_model",
     "map_energy",
     "map_handedness",
     "match",
+    "nn_gap",
     "principal_channels",
 ]
 
@@ -173,6 +179,23 @@ CANDIDATES = ("model+wks", "model+wks@20", "wks", "model", "wks@20", "model@20")
 #: four and six finalists (an oracle: 0.382). Four take the same two rounds as three on two
 #: threads.
 FINALISTS = 4
+
+#: A finalist fitted on the WKS bands alone whose finished map lies farther from the
+#: descriptors' nearest-neighbour map than this many times the closest finalist's
+#: (:func:`nn_gap`) is not chosen (:func:`agreeing`). The nearest-neighbour map of the
+#: learned descriptors is noisy but lands on the right side of a body; a candidate fitted
+#: on the WKS bands alone can turn a noisy body front to back with an orthogonal,
+#: commuting map of low landmark disagreement. On six FAUST_r ``scan`` validation pairs
+#: (two subjects) finished maps that land measured gaps of 0.042-0.047 √area, the WKS
+#: candidates' front-to-back turns 0.124-0.165. The candidates fitted on the descriptors
+#: are not judged by the map of those same descriptors: in the bare-points match of a
+#: cloud of half the density, where that map is poor, the descriptors-alone candidates
+#: agreed with it (gaps 0.13) and the map that lands did not (0.42). A part's
+#: nearest-neighbour map is poor too (its descriptors change near the cut; maps of FAUST_r
+#: parts that land measured 0.09-0.16), so a part's second match (``share`` below 1) does
+#: without the veto: with it, two of 14 val_cross parts fell from 0.05 and 0.11 to 0.31
+#: and 0.52.
+AGREEMENT = 1.5
 
 #: A polished map of lower :func:`lscnn.fmap.spectral_slope` is taken for a source that is
 #: a part of the target and polished again by the rectangular ZoomOut of its slope. On 10
@@ -259,6 +282,10 @@ class Match:
     disagreements : dict
         :func:`lscnn.fmap.landmark_disagreement` of each finalist's finished map, where
         no candidate was accepted and the finalists were compared (else empty).
+    gaps : dict
+        :func:`nn_gap` of each finalist's finished map, where the finalists were compared
+        with ``vertices2`` given, other than in a part's match (else empty); those fitted
+        on the WKS bands alone above :data:`AGREEMENT` times the smallest were not chosen.
     slope : float
         :func:`lscnn.fmap.spectral_slope` of the winner's last square polish: 1 between
         complete shapes (the map keeps its diagonal); below :data:`PART_SLOPE`, shape 1 was
@@ -270,7 +297,7 @@ class Match:
     reversed : bool
         Shape 2 was matched as a part of shape 1: the map was found from shape 2 to shape
         1 and inverted (see :func:`match`); ``init``, ``energies``, ``repaired``,
-        ``disagreements`` and ``refitted`` are that match's (``repaired`` a share of
+        ``disagreements``, ``gaps`` and ``refitted`` are that match's (``repaired`` a share of
         shape 2's area) and ``slope`` is the inverse of its slope.
     share : float
         Share of shape 2's area the WKS bands of shape 1, a part, were read at, where the
@@ -286,6 +313,7 @@ class Match:
     refitted: bool = False
     reversed: bool = False
     share: float = 1.0
+    gaps: dict[str, float] = field(default_factory=dict)
 
 
 def _candidate(name: str, columns: Mapping[str, slice], available: int) -> tuple[slice, int]:
@@ -379,6 +407,57 @@ def map_energy(
     return orth + comm
 
 
+def nn_gap(
+    p2p_12: NDArray[np.int64], nn_12: NDArray[np.int64], vertices2: NDArray, mass2: NDArray
+) -> float:
+    """How far a vertex map lies from another on shape 2: the median distance between the
+    images of each vertex of shape 1, over sqrt(area).
+
+    Parameters
+    ----------
+    p2p_12, nn_12 : (N1,) int
+        Two maps from shape 1 to shape 2 (in :func:`match`, a finalist's and the
+        descriptors' nearest-neighbour map).
+    vertices2 : (N2, 3) float
+    mass2 : (N2,) float
+        Shape 2's vertex areas (their sum is its area).
+
+    Returns
+    -------
+    float
+        0 where the maps agree; invariant to rigid motion and scale of shape 2.
+    """
+    x2 = np.asarray(vertices2, dtype=np.float64)
+    a = fmap._validate._p2p(p2p_12, x2.shape[0], "p2p_12")
+    b = fmap._validate._p2p(nn_12, x2.shape[0], "nn_12", n_from=a.shape[0])
+    area = float(np.sum(np.asarray(mass2, dtype=np.float64)))
+    if not area > 0.0:
+        raise ValueError(f"expected mass2 of positive sum, got {area!r}")
+    return float(np.median(np.linalg.norm(x2[a] - x2[b], axis=1)) / np.sqrt(area))
+
+
+def agreeing(gaps: Mapping[str, float], bands: Collection[str], agreement: float) -> list[str]:
+    """The finalists :func:`match` may choose: every one but those fitted on the WKS bands
+    alone (``bands``) whose gap to the nearest-neighbour map (:func:`nn_gap`) is above
+    ``agreement`` times the smallest finalist's.
+
+    Parameters
+    ----------
+    gaps : mapping
+        Finalist name -> its gap, in the finalists' order.
+    bands : collection of str
+        The finalists fitted on the WKS bands alone.
+    agreement : float
+
+    Returns
+    -------
+    list of str
+        In the order of ``gaps``; never empty (the finalist of the smallest gap stays).
+    """
+    far = agreement * min(gaps.values())
+    return [name for name, gap in gaps.items() if gap <= far or name not in bands]
+
+
 def map_handedness(p2p_12: NDArray[np.int64], vertices1: NDArray, vertices2: NDArray) -> float:
     """Whether a point map keeps handedness: the sign of the orthogonal transform that best
     aligns shape 1's vertices with their images.
@@ -428,6 +507,7 @@ def match(
     polish: bool = True,
     repair: bool = True,
     finalists: int = FINALISTS,
+    agreement: float | None = AGREEMENT,
     parts: bool = True,
     reverse: bool = True,
     channels: int | None = FIT_CHANNELS,
@@ -470,6 +550,11 @@ def match(
     finalists : int
         With ``polish``, candidates finished and compared where none is accepted
         (1: the lowest energy wins).
+    agreement : float or None
+        With ``vertices2``, finalists fitted on the WKS bands alone whose :func:`nn_gap` to
+        the nearest-neighbour map of ``desc1`` on ``desc2`` exceeds this many times the
+        smallest finalist's are not chosen (:func:`agreeing`), except in a part's match
+        (``share`` below 1), where the cut spoils that map; None: every finalist may be.
     parts : bool
         With ``polish``, a polished map of spectral slope below :data:`PART_SLOPE`
         polished again as the map of a part (see the module docstring); False: every map
@@ -510,6 +595,8 @@ def match(
         return Match(fmap.nn_correspondence(desc1, desc2), "descriptors")
     if threads < 1 or finalists < 1:
         raise ValueError(f"expected threads >= 1 and finalists >= 1, got {threads}, {finalists}")
+    if agreement is not None and not agreement >= 1.0:
+        raise ValueError(f"expected agreement >= 1 or None, got {agreement!r}")
     if share is not None and not 0.0 < share <= 1.0:
         raise ValueError(f"expected 0 < share <= 1 or None, got {share!r}")
     if share is None or share == 1.0:
@@ -624,15 +711,25 @@ def match(
         return p2p, float(mass1[again].sum() / mass1.sum()), slope
 
     chosen = [best] if accepted else sorted(energies, key=energies.__getitem__)[:finalists]
+    disagreements: dict[str, float] = {}
+    gaps: dict[str, float] = {}
     if len(chosen) == 1:
         results = {best: finished(done[best][0], threads)}
-        disagreements: dict[str, float] = {}
     else:  # the finalists side by side, each on one thread of the searches
         with ThreadPoolExecutor(max(1, min(threads, len(chosen))), "lscnn-fmap") as ex:
             runs = ex.map(lambda name: finished(done[name][0], 1), chosen)
             results = dict(zip(chosen, runs, strict=True))
         disagreements = {name: disagreement(p2p) for name, (p2p, _, _) in results.items()}
-        best = min(chosen, key=lambda name: energies[name] * disagreements[name])
+        eligible = chosen
+        if agreement is not None and vertices2 is not None and (share is None or share == 1.0):
+            nn_12 = fmap.nn_correspondence(desc1, desc2)
+            gaps = {
+                name: nn_gap(p2p, nn_12, vertices2, spec2.mass)
+                for name, (p2p, _, _) in results.items()
+            }
+            bands = {n for n in chosen if fits[n][0] == columns["wks"]}
+            eligible = agreeing(gaps, bands, agreement)
+        best = min(eligible, key=lambda name: energies[name] * disagreements[name])
     p2p_12, repaired, slope = results[best]
     refitted = False
 
@@ -645,8 +742,8 @@ def match(
         return match(
             s1, e1, s2, e2, method=method, vertices1=v1, faces1=f1, vertices2=v2, faces2=f2,
             candidates=candidates, accept=accept, take=take, refine=refine, polish=polish,
-            repair=repair, finalists=finalists, parts=parts, reverse=False, channels=channels,
-            threads=threads, share=part_share,
+            repair=repair, finalists=finalists, agreement=agreement, parts=parts, reverse=False,
+            channels=channels, threads=threads, share=part_share,
         )  # fmt: skip
 
     score = None  # energy times landmark disagreement of p2p_12, where it was computed
@@ -657,12 +754,13 @@ def match(
         if theirs < score:
             (p2p_12, repaired, slope), refitted, score = again, True, theirs
     log.info(
-        "fmap candidates %s, finalists' disagreements %s: %s wins (%.1f%% repaired, slope %.3f%s)",
-        energies, disagreements, best, 100 * repaired, slope, ", fitted again" * refitted,
+        "fmap candidates %s, finalists' disagreements %s, gaps %s: %s wins (%.1f%% repaired, "
+        "slope %.3f%s)", energies, disagreements, gaps, best, 100 * repaired, slope,
+        ", fitted again" * refitted,
     )  # fmt: skip
     found = Match(
         p2p_12, best, energies, repaired, disagreements, slope, refitted,
-        share=1.0 if share is None else share,
+        share=1.0 if share is None else share, gaps=gaps,
     )  # fmt: skip
     covered = 1.0
     if parts and share is None and slope < 1.0 and vertices2 is not None:
@@ -689,5 +787,5 @@ def match(
         return found
     return Match(
         fmap.invert_p2p(back.p2p_12, vertices1), back.init, back.energies, back.repaired,
-        back.disagreements, 1.0 / back.slope, back.refitted, reversed=True,
+        back.disagreements, 1.0 / back.slope, back.refitted, reversed=True, gaps=back.gaps,
     )  # fmt: skip

@@ -5,17 +5,20 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import trimesh
-from conftest import bumpy, permuted
+from conftest import bumpy, permuted, random_rotation
 
 from lscnn.errors import DegenerateShapeError
 from lscnn.matching import (
+    AGREEMENT,
     AUTO_MODELS,
     CANDIDATES,
     FINALISTS,
     FIT_K,
+    agreeing,
     choose_model,
     map_energy,
     match,
+    nn_gap,
     principal_channels,
 )
 from lscnn.orientation import orientation_sign, winding_consistent
@@ -282,6 +285,60 @@ def test_match_recovers_the_identity_and_names_the_winner():
         match(sh.spectrum, d, sh.spectrum, d, threads=0)
     with pytest.raises(ValueError, match="finalists >= 1"):
         match(sh.spectrum, d, sh.spectrum, d, finalists=0)
+
+
+def test_nn_gap_is_the_median_image_distance_over_sqrt_area():
+    """Two maps whose images lie 0, 1 and 3 apart on a shape of area 4: the median gap is
+    1 / 2, under any rigid motion of the shape and at any scale (area scaling with it)."""
+    x2 = np.array([[0.0, 0, 0], [1, 0, 0], [3, 0, 0], [0, 2, 0]])
+    mass2 = np.ones(4)
+    a, b = np.array([0, 0, 0]), np.array([0, 1, 2])
+    assert nn_gap(a, b, x2, mass2) == pytest.approx(0.5)
+    assert nn_gap(b, b, x2, mass2) == 0.0
+    moved = 2.5 * x2 @ random_rotation(3).T + np.array([4.0, -1, 7])
+    assert nn_gap(a, b, moved, 2.5**2 * mass2) == pytest.approx(0.5)
+    with pytest.raises(ValueError, match="nn_12"):
+        nn_gap(a, b[:2], x2, mass2)
+    with pytest.raises(ValueError, match="p2p_12"):
+        nn_gap(np.array([0, 0, 4]), b, x2, mass2)
+    with pytest.raises(ValueError, match="positive sum"):
+        nn_gap(a, b, x2, np.zeros(4))
+
+
+def test_only_wks_finalists_far_from_the_nearest_neighbour_map_are_dropped():
+    """A finalist on the WKS bands alone is dropped above ``agreement`` times the smallest
+    gap (here 0.06); one on the descriptors is kept however far, the closest always."""
+    gaps = {"model+wks": 0.04, "wks": 0.061, "model": 0.2, "wks@20": 0.06}
+    bands = {"wks", "wks@20"}
+    assert agreeing(gaps, bands, 1.5) == ["model+wks", "model", "wks@20"]
+    assert agreeing(gaps, bands, 1.0) == ["model+wks", "model"]
+    assert agreeing(gaps, bands, 2.0) == list(gaps)
+    assert agreeing({"wks": 0.3, "wks@20": 0.1}, bands, 1.0) == ["wks@20"]
+
+
+def test_finalists_record_their_gaps_and_the_winner_keeps_the_rule():
+    """With shape 2's vertices the finalists' gaps to the descriptors' nearest-neighbour
+    map are recorded and the winner is the lowest energy x disagreement of those
+    :func:`agreeing` keeps; ``agreement=None``, and a part's match, compare every
+    finalist and record no gaps."""
+    s = bumpy(3)
+    copy, gt_12 = permuted(s)
+    sh1, sh2 = SpectralShape(s, SpectralSettings(k=60)), SpectralShape(copy, SpectralSettings(k=60))
+    args = (sh1.spectrum, sh1.hks(), sh2.spectrum, sh2.hks())
+    kw = dict(method="fmap", accept=0.0, take=0.0, vertices2=copy.vertices)
+    found = match(*args, **kw)
+    assert sorted(found.gaps) == sorted(found.disagreements) and len(found.gaps) == FINALISTS
+    assert all(gap < 0.05 for gap in found.gaps.values())  # the same shape: every map lands
+    kept = agreeing(found.gaps, {n for n in found.gaps if n.startswith("wks")}, AGREEMENT)
+    score = {n: found.energies[n] * found.disagreements[n] for n in found.gaps}
+    assert found.init == min(kept, key=score.__getitem__)
+    assert np.mean(found.p2p_12 == gt_12) > 0.9
+    free = match(*args, **kw, agreement=None)
+    assert free.gaps == {} and free.init == min(score, key=score.__getitem__)
+    part = match(*args, **kw, share=0.8)  # a part's match: its finalists go without the veto
+    assert part.disagreements and part.gaps == {}
+    with pytest.raises(ValueError, match="agreement >= 1"):
+        match(*args, **kw, agreement=0.5)
 
 
 def test_a_big_source_is_polished_on_samples_and_mapped_on_every_vertex(monkeypatch):
