@@ -6,7 +6,7 @@ For every pair, each candidate is matched alone (``candidates=(name,)``, ``accep
 :func:`lscnn.matching.match` finishes a winner where none was accepted) and its energy
 (:func:`lscnn.matching.map_energy`, of the refined map as ranked), the landmark
 disagreement of its finished map (:func:`lscnn.fmap.landmark_disagreement`), that map's
-:func:`lscnn.matching.nn_gap` to the descriptors' nearest-neighbour map and its error are
+:func:`lscnn.fmap.map_gap` to the descriptors' nearest-neighbour map and its error are
 recorded. The summary replays the pipeline's waves (the first accepted candidate in order,
 energy below :data:`WAVE_ACCEPT`, wins) and, where none is accepted, compares choosing
 rules: the lowest energy, the lowest energy times disagreement among the ``t`` candidates
@@ -177,7 +177,7 @@ def main(argv: list[str] | None = None) -> None:
                     row["candidates"][name] = {
                         "energy": last["match"].energies[name],
                         "disagreement": disagreement,
-                        "gap": matching.nn_gap(p2p, nn_12, last["kwargs"]["vertices2"], s2.mass),
+                        "gap": fmap.map_gap(p2p, nn_12, last["kwargs"]["vertices2"], s2.mass),
                         "error": rb.score(case, np.asarray(alone.p2p_12))["mean_error"],
                     }
                 rows.append(row)

@@ -32,7 +32,7 @@ commuting map): the :data:`FINALISTS` of lowest energy are each polished and rep
 and the one of lowest energy times :func:`lscnn.fmap.landmark_disagreement` of its
 finished map wins (:attr:`Match.disagreements`); a finalist fitted on the WKS bands alone
 is not chosen where its finished map lies far from the descriptors' nearest-neighbour map
-(:func:`nn_gap` above :data:`AGREEMENT` times the smallest finalist's, :func:`agreeing`,
+(:func:`lscnn.fmap.map_gap` above :data:`AGREEMENT` times the smallest finalist's, :func:`agreeing`,
 :attr:`Match.gaps`; with ``vertices2``, and not in a part's second match). The repair: the
 vertices whose biharmonic distances to farthest-point anchors disagree with their images'
 (:func:`lscnn.fmap.repair_by_landmarks`) are matched again from the anchors that agree,
@@ -110,7 +110,6 @@ __all__ = [
     "map_energy",
     "map_handedness",
     "match",
-    "nn_gap",
     "principal_channels",
 ]
 
@@ -182,7 +181,7 @@ FINALISTS = 4
 
 #: A finalist fitted on the WKS bands alone whose finished map lies farther from the
 #: descriptors' nearest-neighbour map than this many times the closest finalist's
-#: (:func:`nn_gap`) is not chosen (:func:`agreeing`). The nearest-neighbour map of the
+#: (:func:`lscnn.fmap.map_gap`) is not chosen (:func:`agreeing`). The nearest-neighbour map of the
 #: learned descriptors is noisy but lands on the right side of a body; a candidate fitted
 #: on the WKS bands alone can turn a noisy body front to back with an orthogonal,
 #: commuting map of low landmark disagreement. On six FAUST_r ``scan`` validation pairs
@@ -283,9 +282,10 @@ class Match:
         :func:`lscnn.fmap.landmark_disagreement` of each finalist's finished map, where
         no candidate was accepted and the finalists were compared (else empty).
     gaps : dict
-        :func:`nn_gap` of each finalist's finished map, where the finalists were compared
-        with ``vertices2`` given, other than in a part's match (else empty); those fitted
-        on the WKS bands alone above :data:`AGREEMENT` times the smallest were not chosen.
+        :func:`lscnn.fmap.map_gap` of each finalist's finished map to the descriptors'
+        nearest-neighbour map, where the finalists were compared with ``vertices2`` given,
+        other than in a part's match (else empty); those fitted on the WKS bands alone
+        above :data:`AGREEMENT` times the smallest were not chosen.
     slope : float
         :func:`lscnn.fmap.spectral_slope` of the winner's last square polish: 1 between
         complete shapes (the map keeps its diagonal); below :data:`PART_SLOPE`, shape 1 was
@@ -407,38 +407,9 @@ def map_energy(
     return orth + comm
 
 
-def nn_gap(
-    p2p_12: NDArray[np.int64], nn_12: NDArray[np.int64], vertices2: NDArray, mass2: NDArray
-) -> float:
-    """How far a vertex map lies from another on shape 2: the median distance between the
-    images of each vertex of shape 1, over sqrt(area).
-
-    Parameters
-    ----------
-    p2p_12, nn_12 : (N1,) int
-        Two maps from shape 1 to shape 2 (in :func:`match`, a finalist's and the
-        descriptors' nearest-neighbour map).
-    vertices2 : (N2, 3) float
-    mass2 : (N2,) float
-        Shape 2's vertex areas (their sum is its area).
-
-    Returns
-    -------
-    float
-        0 where the maps agree; invariant to rigid motion and scale of shape 2.
-    """
-    x2 = np.asarray(vertices2, dtype=np.float64)
-    a = fmap._validate._p2p(p2p_12, x2.shape[0], "p2p_12")
-    b = fmap._validate._p2p(nn_12, x2.shape[0], "nn_12", n_from=a.shape[0])
-    area = float(np.sum(np.asarray(mass2, dtype=np.float64)))
-    if not area > 0.0:
-        raise ValueError(f"expected mass2 of positive sum, got {area!r}")
-    return float(np.median(np.linalg.norm(x2[a] - x2[b], axis=1)) / np.sqrt(area))
-
-
 def agreeing(gaps: Mapping[str, float], bands: Collection[str], agreement: float) -> list[str]:
     """The finalists :func:`match` may choose: every one but those fitted on the WKS bands
-    alone (``bands``) whose gap to the nearest-neighbour map (:func:`nn_gap`) is above
+    alone (``bands``) whose gap to the nearest-neighbour map (:func:`lscnn.fmap.map_gap`) is above
     ``agreement`` times the smallest finalist's.
 
     Parameters
@@ -551,10 +522,11 @@ def match(
         With ``polish``, candidates finished and compared where none is accepted
         (1: the lowest energy wins).
     agreement : float or None
-        With ``vertices2``, finalists fitted on the WKS bands alone whose :func:`nn_gap` to
-        the nearest-neighbour map of ``desc1`` on ``desc2`` exceeds this many times the
-        smallest finalist's are not chosen (:func:`agreeing`), except in a part's match
-        (``share`` below 1), where the cut spoils that map; None: every finalist may be.
+        With ``vertices2``, finalists fitted on the WKS bands alone whose
+        :func:`lscnn.fmap.map_gap` to the nearest-neighbour map of ``desc1`` on ``desc2``
+        exceeds this many times the smallest finalist's are not chosen (:func:`agreeing`),
+        except in a part's match (``share`` below 1), where the cut spoils that map; None:
+        every finalist may be.
     parts : bool
         With ``polish``, a polished map of spectral slope below :data:`PART_SLOPE`
         polished again as the map of a part (see the module docstring); False: every map
@@ -724,7 +696,7 @@ def match(
         if agreement is not None and vertices2 is not None and (share is None or share == 1.0):
             nn_12 = fmap.nn_correspondence(desc1, desc2)
             gaps = {
-                name: nn_gap(p2p, nn_12, vertices2, spec2.mass)
+                name: fmap.map_gap(p2p, nn_12, vertices2, spec2.mass)
                 for name, (p2p, _, _) in results.items()
             }
             bands = {n for n in chosen if fits[n][0] == columns["wks"]}

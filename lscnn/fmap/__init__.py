@@ -68,8 +68,8 @@ from :mod:`lscnn.fmap`.
     The energy and its solver: :func:`fit_functional_map`,
     :func:`functional_map_energy`.
 :mod:`lscnn.fmap.pointmap`
-    Point maps and functional maps, one into the other, :func:`nn_correspondence`
-    and :func:`invert_p2p`.
+    Point maps and functional maps, one into the other, :func:`nn_correspondence`,
+    :func:`invert_p2p` and :func:`map_gap` (how far two point maps lie apart).
 :mod:`lscnn.fmap.refine`
     :func:`zoomout`, :func:`zoomout_p2p` (square, or rectangular onto a part).
 :mod:`lscnn.fmap.partial`
@@ -94,7 +94,13 @@ from lscnn.fmap.operators import (
 )
 from lscnn.fmap.partial import covered_share, index_slope, spectral_slope
 from lscnn.fmap.pipeline import SpectralBasis, fmap_correspondence
-from lscnn.fmap.pointmap import fmap_from_p2p, invert_p2p, nn_correspondence, p2p_from_fmap
+from lscnn.fmap.pointmap import (
+    fmap_from_p2p,
+    invert_p2p,
+    map_gap,
+    nn_correspondence,
+    p2p_from_fmap,
+)
 from lscnn.fmap.refine import zoomout, zoomout_p2p
 from lscnn.fmap.repair import (
     biharmonic_embedding,
@@ -116,6 +122,7 @@ __all__ = [
     "index_slope",
     "invert_p2p",
     "landmark_disagreement",
+    "map_gap",
     "multiplication_operators",
     "nn_correspondence",
     "normalize_descriptors",

@@ -18,7 +18,7 @@ from scipy.spatial import cKDTree
 from lscnn.fmap._validate import _basis, _check_fmap, _check_k, _matrix, _p2p
 from lscnn.fmap.operators import _column_norms
 
-__all__ = ["fmap_from_p2p", "invert_p2p", "nn_correspondence", "p2p_from_fmap"]
+__all__ = ["fmap_from_p2p", "invert_p2p", "map_gap", "nn_correspondence", "p2p_from_fmap"]
 
 #: Nearest neighbours use a k-d tree up to this dimension and brute force above
 #: (5000 × 5000 points: the tree is faster at 20 dimensions, 2-7× slower at 30-150).
@@ -198,3 +198,33 @@ def nn_correspondence(
         d1 = d1 / _column_norms(d1, np.asarray(mass1, dtype=np.float64))
         d2 = d2 / _column_norms(d2, np.asarray(mass2, dtype=np.float64))
     return _nearest(d1, d2)
+
+
+def map_gap(
+    p2p_12: ArrayLike, other_12: ArrayLike, vertices2: ArrayLike, mass2: ArrayLike
+) -> float:
+    """How far two vertex maps from shape 1 to shape 2 lie apart: the median over the
+    vertices of shape 1 of the distance between their two images, over sqrt(area of 2).
+
+    Parameters
+    ----------
+    p2p_12, other_12 : (N1,) int
+    vertices2 : (N2, 3) float
+    mass2 : (N2,) float
+        Shape 2's vertex areas (their sum is its area).
+
+    Returns
+    -------
+    float
+        0 where the maps agree; invariant to rigid motion and scale of shape 2.
+    """
+    x2 = _matrix(vertices2, "vertices2")
+    a = _p2p(p2p_12, x2.shape[0], "p2p_12")
+    b = _p2p(other_12, x2.shape[0], "other_12", n_from=a.shape[0])
+    m2 = np.asarray(mass2, dtype=np.float64)
+    if m2.shape != (x2.shape[0],) or not float(m2.sum()) > 0.0:
+        raise ValueError(
+            f"expected mass2 of shape ({x2.shape[0]},) and positive sum, got shape {m2.shape} "
+            f"and sum {float(m2.sum())!r}"
+        )
+    return float(np.median(np.linalg.norm(x2[a] - x2[b], axis=1)) / np.sqrt(m2.sum()))

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import trimesh
-from conftest import bumpy, permuted, random_rotation
+from conftest import bumpy, permuted
 
 from lscnn.errors import DegenerateShapeError
 from lscnn.matching import (
@@ -18,7 +18,6 @@ from lscnn.matching import (
     choose_model,
     map_energy,
     match,
-    nn_gap,
     principal_channels,
 )
 from lscnn.orientation import orientation_sign, winding_consistent
@@ -285,24 +284,6 @@ def test_match_recovers_the_identity_and_names_the_winner():
         match(sh.spectrum, d, sh.spectrum, d, threads=0)
     with pytest.raises(ValueError, match="finalists >= 1"):
         match(sh.spectrum, d, sh.spectrum, d, finalists=0)
-
-
-def test_nn_gap_is_the_median_image_distance_over_sqrt_area():
-    """Two maps whose images lie 0, 1 and 3 apart on a shape of area 4: the median gap is
-    1 / 2, under any rigid motion of the shape and at any scale (area scaling with it)."""
-    x2 = np.array([[0.0, 0, 0], [1, 0, 0], [3, 0, 0], [0, 2, 0]])
-    mass2 = np.ones(4)
-    a, b = np.array([0, 0, 0]), np.array([0, 1, 2])
-    assert nn_gap(a, b, x2, mass2) == pytest.approx(0.5)
-    assert nn_gap(b, b, x2, mass2) == 0.0
-    moved = 2.5 * x2 @ random_rotation(3).T + np.array([4.0, -1, 7])
-    assert nn_gap(a, b, moved, 2.5**2 * mass2) == pytest.approx(0.5)
-    with pytest.raises(ValueError, match="nn_12"):
-        nn_gap(a, b[:2], x2, mass2)
-    with pytest.raises(ValueError, match="p2p_12"):
-        nn_gap(np.array([0, 0, 4]), b, x2, mass2)
-    with pytest.raises(ValueError, match="positive sum"):
-        nn_gap(a, b, x2, np.zeros(4))
 
 
 def test_only_wks_finalists_far_from_the_nearest_neighbour_map_are_dropped():
