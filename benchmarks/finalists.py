@@ -64,8 +64,7 @@ def choose(
     c = row["candidates"]
     lowest = sorted(CANDIDATES, key=lambda n: c[n]["energy"])[:top]
     if agreement is not None:
-        bands = {n for n in lowest if n.partition("@")[0] == "wks"}
-        lowest = agreeing({n: c[n]["gap"] for n in lowest}, bands, agreement)
+        lowest = agreeing({n: c[n]["gap"] for n in lowest}, agreement)
     return min(lowest, key=lambda n: score(c[n]))
 
 
@@ -158,6 +157,10 @@ def main(argv: list[str] | None = None) -> None:
                 src = Shape(case.source.vertices, case.source.faces)
                 tgt = Shape(case.target.vertices, case.target.faces)
                 served = correspond(src, tgt)
+                # every candidate's match sees the same working shapes and descriptors
+                _, e1, _, e2 = last["args"][:4]
+                nn_12 = fmap.nn_correspondence(e1, e2)
+                vertices2 = last["kwargs"]["vertices2"]
                 row: dict[str, Any] = {
                     "set": set_name,
                     "variant": variant,
@@ -168,16 +171,15 @@ def main(argv: list[str] | None = None) -> None:
                 }
                 for name in matching.CANDIDATES:
                     alone = correspond(src, tgt, candidates=(name,), accept=0.0, take=0.0)
-                    s1, e1, s2, e2 = last["args"][:4]
+                    s1, s2 = last["args"][0], last["args"][2]
                     p2p = last["match"].p2p_12
                     disagreement = fmap.landmark_disagreement(
                         p2p, s1.evals, s1.evecs, s2.evals, s2.evecs, k=100
                     )
-                    nn_12 = fmap.nn_correspondence(e1, e2)
                     row["candidates"][name] = {
                         "energy": last["match"].energies[name],
                         "disagreement": disagreement,
-                        "gap": fmap.map_gap(p2p, nn_12, last["kwargs"]["vertices2"], s2.mass),
+                        "gap": fmap.map_gap(p2p, nn_12, vertices2, s2.mass),
                         "error": rb.score(case, np.asarray(alone.p2p_12))["mean_error"],
                     }
                 rows.append(row)

@@ -80,7 +80,7 @@ robustness validation cells' summed error, 1.309 against 1.326).
 from __future__ import annotations
 
 import logging
-from collections.abc import Collection, Mapping
+from collections.abc import Mapping
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 
@@ -407,17 +407,15 @@ def map_energy(
     return orth + comm
 
 
-def agreeing(gaps: Mapping[str, float], bands: Collection[str], agreement: float) -> list[str]:
+def agreeing(gaps: Mapping[str, float], agreement: float) -> list[str]:
     """The finalists :func:`match` may choose: every one but those fitted on the WKS bands
-    alone (``bands``) whose gap to the nearest-neighbour map (:func:`lscnn.fmap.map_gap`) is above
-    ``agreement`` times the smallest finalist's.
+    alone (``"wks"``, ``"wks@<k>"``) whose gap to the nearest-neighbour map
+    (:func:`lscnn.fmap.map_gap`) is above ``agreement`` times the smallest finalist's.
 
     Parameters
     ----------
     gaps : mapping
-        Finalist name -> its gap, in the finalists' order.
-    bands : collection of str
-        The finalists fitted on the WKS bands alone.
+        Finalist name (one of :data:`CANDIDATES`' form) -> its gap, in the finalists' order.
     agreement : float
 
     Returns
@@ -426,7 +424,7 @@ def agreeing(gaps: Mapping[str, float], bands: Collection[str], agreement: float
         In the order of ``gaps``; never empty (the finalist of the smallest gap stays).
     """
     far = agreement * min(gaps.values())
-    return [name for name, gap in gaps.items() if gap <= far or name not in bands]
+    return [n for n, gap in gaps.items() if gap <= far or n.partition("@")[0] != "wks"]
 
 
 def map_handedness(p2p_12: NDArray[np.int64], vertices1: NDArray, vertices2: NDArray) -> float:
@@ -699,8 +697,7 @@ def match(
                 name: fmap.map_gap(p2p, nn_12, vertices2, spec2.mass)
                 for name, (p2p, _, _) in results.items()
             }
-            bands = {n for n in chosen if fits[n][0] == columns["wks"]}
-            eligible = agreeing(gaps, bands, agreement)
+            eligible = agreeing(gaps, agreement)
         best = min(eligible, key=lambda name: energies[name] * disagreements[name])
     p2p_12, repaired, slope = results[best]
     refitted = False

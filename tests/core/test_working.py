@@ -290,11 +290,10 @@ def test_only_wks_finalists_far_from_the_nearest_neighbour_map_are_dropped():
     """A finalist on the WKS bands alone is dropped above ``agreement`` times the smallest
     gap (here 0.06); one on the descriptors is kept however far, the closest always."""
     gaps = {"model+wks": 0.04, "wks": 0.061, "model": 0.2, "wks@20": 0.06}
-    bands = {"wks", "wks@20"}
-    assert agreeing(gaps, bands, 1.5) == ["model+wks", "model", "wks@20"]
-    assert agreeing(gaps, bands, 1.0) == ["model+wks", "model"]
-    assert agreeing(gaps, bands, 2.0) == list(gaps)
-    assert agreeing({"wks": 0.3, "wks@20": 0.1}, bands, 1.0) == ["wks@20"]
+    assert agreeing(gaps, 1.5) == ["model+wks", "model", "wks@20"]
+    assert agreeing(gaps, 1.0) == ["model+wks", "model"]
+    assert agreeing(gaps, 2.0) == list(gaps)
+    assert agreeing({"wks": 0.3, "wks@20": 0.1}, 1.0) == ["wks@20"]
 
 
 def test_finalists_record_their_gaps_and_the_winner_keeps_the_rule():
@@ -310,7 +309,7 @@ def test_finalists_record_their_gaps_and_the_winner_keeps_the_rule():
     found = match(*args, **kw)
     assert sorted(found.gaps) == sorted(found.disagreements) and len(found.gaps) == FINALISTS
     assert all(gap < 0.05 for gap in found.gaps.values())  # the same shape: every map lands
-    kept = agreeing(found.gaps, {n for n in found.gaps if n.startswith("wks")}, AGREEMENT)
+    kept = agreeing(found.gaps, AGREEMENT)
     score = {n: found.energies[n] * found.disagreements[n] for n in found.gaps}
     assert found.init == min(kept, key=score.__getitem__)
     assert np.mean(found.p2p_12 == gt_12) > 0.9
