@@ -701,6 +701,14 @@ components:
             WKS bands at the target''s scale, and that map was returned; 1 otherwise
             and for nn'
           default: 1.0
+        cropped:
+          type: number
+          title: Cropped
+          description: 'fmap: below 1, the source was a part of the target and the
+            map was matched again onto the region of the target the map before it
+            landed on, cut out as a shape of its own covering this share of the target''s
+            area (init and repaired are that match''s); 1 otherwise and for nn'
+          default: 1.0
         source_id:
           type: string
           title: Source Id

@@ -17,7 +17,9 @@ The pipeline, for each shape:
    and the model's **descriptors**, carried back to the user's vertices;
 4. for :func:`correspond`, the matching stage :func:`lscnn.matching.match`
    (``method="fmap"``: functional map with WKS bands, orientation term and
-   ZoomOut; ``"nn"``: nearest neighbours in descriptor space), and the map
+   ZoomOut; ``"nn"``: nearest neighbours in descriptor space); between meshes,
+   a source that map reads as a part of the target is matched again onto the
+   region of the target it lands on (:meth:`Pipeline.on_region`); and the map
    carried back to the user's vertex ids on both sides.
 
 Shapes may be given as a path, a :class:`lscnn.Shape`, a ``trimesh.Trimesh``
@@ -48,12 +50,23 @@ from lscnn.cache import LRU
 from lscnn.errors import ShapeError, TooFewVerticesError
 from lscnn.io import load_shape
 from lscnn.limits import compute_checked
-from lscnn.matching import METHODS, Match, choose_model, map_energy, map_handedness, match
+from lscnn.matching import (
+    CROP_REACH,
+    CROP_ROUNDS,
+    METHODS,
+    MIN_SHARE,
+    PART_SLOPE,
+    Match,
+    choose_model,
+    map_energy,
+    map_handedness,
+    match,
+)
 from lscnn.proxy import PROXY_VERTICES, Proxy, make_proxy
 from lscnn.registry import AUTO, Descriptor, ModelRegistry
-from lscnn.shape import Shape, validate_shape
+from lscnn.shape import Shape, face_areas, validate_shape
 from lscnn.spectrum import SpectralSettings, SpectralShape, Spectrum, SpectrumCache, hash_shape
-from lscnn.working import WorkingCopy, as_is, working_copy
+from lscnn.working import WorkingCopy, as_is, region_submesh, working_copy
 
 __all__ = [
     "PROXY_ABOVE",
@@ -143,6 +156,8 @@ class PipelineStore(Protocol):
     def working(self, key: str, shape: Shape) -> tuple[str, WorkingCopy]: ...
 
     def proxy(self, key: str, shape: Shape, n_vertices: int) -> tuple[str, Proxy]: ...
+
+    def region(self, key: str, shape: Shape) -> str: ...
 
     def spectral(self, key: str, shape: Shape, settings: SpectralSettings) -> SpectralShape: ...
 
@@ -240,6 +255,10 @@ class Cache:
             self._proxies.put((key, n_vertices), hit)
         return hit
 
+    def region(self, key: str, shape: Shape) -> str:
+        """The id of ``shape``, a piece cut out of the shape ``key`` (not stored itself)."""
+        return shape_key(shape)
+
     def spectral(self, key: str, shape: Shape, settings: SpectralSettings) -> SpectralShape:
         skey = (key, repr(sorted(settings.spectrum_dict().items())))
         hit = self._spectral.get(skey)
@@ -324,6 +343,11 @@ class Correspondence:
         Below 1: the source was matched a second time as a part covering this share of
         the target's area, its WKS bands at the target's scale, and that map was returned
         (:attr:`lscnn.matching.Match.share`); 1 otherwise, and for ``nn``.
+    cropped : float
+        Below 1: the source was a part of the target, and the map returned was matched
+        onto the region of the target that the map before it landed on, this share of the
+        target's area (:meth:`Pipeline.on_region`; ``init`` and ``repaired`` are that
+        match's); 1 otherwise, and for ``nn``.
     seconds : dict
         Seconds per stage: ``working_copy``, ``proxy``, ``spectrum``, ``descriptor``,
         ``match`` (only the stages that ran; cache hits take ~0).
@@ -345,6 +369,7 @@ class Correspondence:
     slope: float = 1.0
     reversed: bool = False
     share: float = 1.0
+    cropped: float = 1.0
     seconds: dict[str, float] = field(default_factory=dict)
     source_steps: tuple[str, ...] = ()
     target_steps: tuple[str, ...] = ()
@@ -618,6 +643,7 @@ class Pipeline:
             sp2 = self.store.spectral(pk2, on2, m.settings).spectrum
             triangulated = "triangulated" in {*wc1.steps, *wc2.steps}
             meshes = not (triangulated or on1.is_point_cloud or on2.is_point_cloud)
+            cropped = 1.0
             if method == "nn":
                 found = Match(fmap.nn_correspondence(e1, e2), "descriptors")
                 p2p_w = found.p2p_12
@@ -633,6 +659,8 @@ class Pipeline:
                     reverse=not triangulated, share=None if meshes else 1.0,
                     threads=self.match_threads,
                 )  # fmt: skip
+                if meshes and not found.reversed and min(found.slope, found.share) < PART_SLOPE:
+                    found, cropped = self.on_region(on1, sp1, d1, pk2, on2, found, m)
                 p2p_on = p2p_w = found.p2p_12
                 if proxy2 is not None:  # proxy target vertex -> nearest working target vertex
                     p2p_w = cKDTree(wc2.shape.vertices).query(on2.vertices)[1][p2p_w]
@@ -660,12 +688,92 @@ class Pipeline:
             slope=found.slope,
             reversed=found.reversed,
             share=found.share,
+            cropped=cropped,
             seconds=seconds,
             source_steps=tuple(wc1.steps),
             target_steps=tuple(wc2.steps),
             source_computed_on=on1.n_vertices,
             target_computed_on=on2.n_vertices,
         ), Basis(s1, s2, on1, on2, sp1, sp2)
+
+    def on_region(
+        self,
+        on1: Shape,
+        sp1: Spectrum,
+        d1: NDArray[np.float32],
+        key2: str,
+        on2: Shape,
+        found: Match,
+        m: Descriptor,
+    ) -> tuple[Match, float]:
+        """The fmap of a part ``on1`` of the mesh ``on2`` matched again onto the region of
+        ``on2`` it lands on, up to :data:`lscnn.matching.CROP_ROUNDS` times.
+
+        Each round takes the vertices of ``on2`` near the last map's images
+        (:func:`lscnn.fmap.image_region`, :data:`lscnn.matching.CROP_REACH`), their
+        largest piece (:func:`lscnn.working.region_submesh`) as a shape of its own (its
+        working copy, and its spectrum and descriptors cached under an id derived from
+        ``key2``, ``on2``'s, so that they are forgotten with it), and
+        :func:`lscnn.matching.match` from ``on1`` onto it; the piece, like the part, has a
+        cut for a border, so the two are matched as nearly complete shapes. A round's map
+        is kept unless its :func:`lscnn.matching.map_handedness` is lower than the last
+        map's (it took the region for its mirror image); the rounds stop there, and where a
+        region covers less than :data:`lscnn.matching.MIN_SHARE` of the area or is no
+        shape the pipeline takes.
+
+        Returns
+        -------
+        Match
+            ``found`` or, with ``p2p_12`` (into ``on2``), ``init``, ``energies`` and
+            ``repaired`` of the last round kept, the part's ``slope`` and ``share``
+            from ``found``.
+        float
+            Share of ``on2``'s area the kept map was matched onto; 1 for ``found``.
+        """
+        faces2 = on2.faces
+        if faces2 is None or on1.faces is None:
+            return found, 1.0
+        areas = face_areas(on2.vertices, faces2)
+        p2p, cropped = found.p2p_12, 1.0
+        hand = map_handedness(p2p, on1.vertices, on2.vertices)
+        for _ in range(CROP_ROUNDS):
+            keep = fmap.image_region(p2p, on2.vertices, faces2, reach=CROP_REACH)
+            try:
+                piece, ids = region_submesh(on2, keep)
+                inside = np.zeros(on2.n_vertices, dtype=bool)
+                inside[ids] = True
+                share = float(areas[inside[faces2].all(axis=1)].sum() / areas.sum())
+                if share < MIN_SHARE:
+                    log.info("region of %.3f of the target's area: not matched onto", share)
+                    break
+                wc = working_copy(piece)
+                wkey = self.store.region(key2, wc.shape)
+                _check_working(piece, wc, m.settings.k, "target region")
+                dc = self.describe_working(wkey, wc.shape, m)
+                spc = self.store.spectral(wkey, wc.shape, m.settings).spectrum
+            except (ShapeError, ValueError) as exc:
+                log.info("target region not matched onto: %s", exc)
+                break
+            got = match(
+                sp1, d1, spc, dc, method="fmap",
+                vertices1=on1.vertices, faces1=on1.faces,
+                vertices2=wc.shape.vertices, faces2=wc.shape.faces,
+                threads=self.match_threads,
+            )  # fmt: skip
+            mapped = ids[wc.map_to_user(got.p2p_12)]
+            h = map_handedness(mapped, on1.vertices, on2.vertices)
+            log.info(
+                "matched onto the region of %.3f of the target's area: %s wins, handedness %+.0f "
+                "(before %+.0f)", share, got.init, h, hand,
+            )  # fmt: skip
+            if h < hand:
+                break
+            p2p, hand, cropped = mapped, h, share
+            found = replace(
+                found, p2p_12=mapped, init=got.init, energies=got.energies,
+                repaired=got.repaired, disagreements=got.disagreements, gaps=got.gaps,
+            )  # fmt: skip
+        return found, cropped
 
 
 @dataclass(frozen=True)

@@ -96,9 +96,12 @@ __all__ = [
     "AUTO",
     "AUTO_MODELS",
     "CANDIDATES",
+    "CROP_REACH",
+    "CROP_ROUNDS",
     "FINALISTS",
     "FIT_CHANNELS",
     "METHODS",
+    "MIN_SHARE",
     "PART_SLOPE",
     "POLISH_K",
     "POLISH_SAMPLES",
@@ -218,8 +221,17 @@ PART_SLOPE = 0.95
 #: (the other, decimated, 1.075: a second match, not reversed);
 #: targets cut to 75% of their vertices 1.03-1.27.
 REVERSE_SLOPE = 1.02
-#: The least share of the area a part is matched at (:func:`match`'s second match).
+#: The least share of the area a part is matched at (:func:`match`'s second match), and
+#: the least share of the target's area a part is matched onto
+#: (:meth:`lscnn.api.Pipeline.on_region`).
 MIN_SHARE = 0.3
+
+#: A part's map is matched again onto the region of the target it lands on
+#: (:meth:`lscnn.api.Pipeline.on_region`): the target's vertices within this many times
+#: the square root of its area of an image point (:func:`lscnn.fmap.image_region`), in
+#: at most CROP_ROUNDS rounds, each from the last round's map.
+CROP_REACH = 0.03
+CROP_ROUNDS = 3
 
 #: Basis size at which :func:`map_energy` compares candidate maps.
 ENERGY_K = 50

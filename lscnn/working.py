@@ -82,6 +82,7 @@ __all__ = [
     "consistent_winding",
     "fill_holes",
     "largest_component",
+    "region_submesh",
     "triangulate_point_cloud",
     "weld_coincident",
     "working_copy",
@@ -295,6 +296,48 @@ def largest_component(
     used = np.unique(face_label)
     best = int(used[np.argmax(area[used])])
     return np.flatnonzero(label == best).astype(np.int64), int(used.size)
+
+
+def region_submesh(shape: Shape, keep: NDArray[np.bool_]) -> tuple[Shape, NDArray[np.int64]]:
+    """The largest connected piece of the faces of a mesh whose corners are all in a region.
+
+    Parameters
+    ----------
+    shape : Shape
+        A triangle mesh; never modified.
+    keep : (N,) bool
+        The region's vertices.
+
+    Returns
+    -------
+    piece : Shape
+        Its vertices in ``shape``'s order, its faces renumbered.
+    ids : (Np,) int64
+        ``ids[i]`` is the vertex of ``shape`` that vertex ``i`` of the piece is.
+
+    Raises
+    ------
+    ValueError
+        For a point cloud, a ``keep`` of another shape, or a region holding no face.
+    """
+    if shape.is_point_cloud or shape.faces is None:
+        raise ValueError("expected a triangle mesh, got a point cloud")
+    inside = np.asarray(keep)
+    if inside.shape != (shape.n_vertices,) or inside.dtype != np.bool_:
+        raise ValueError(
+            f"expected keep of shape ({shape.n_vertices},) bool, got {inside.shape} {inside.dtype}"
+        )
+    faces = shape.faces[inside[shape.faces].all(axis=1)]
+    if faces.shape[0] == 0:
+        raise ValueError(
+            f"expected a region holding a face, got {int(inside.sum())} vertices and none"
+        )
+    ids, _ = largest_component(shape.vertices, faces)
+    remap = np.full(shape.n_vertices, -1, dtype=np.int64)
+    remap[ids] = np.arange(ids.size)
+    piece = remap[faces]
+    piece = piece[np.all(piece >= 0, axis=1)]
+    return Shape(np.ascontiguousarray(shape.vertices[ids]), np.ascontiguousarray(piece)), ids
 
 
 def consistent_winding(

@@ -75,7 +75,8 @@ from :mod:`lscnn.fmap`.
 :mod:`lscnn.fmap.partial`
     :func:`spectral_slope` (in eigenvalues) and :func:`index_slope` (in eigenfunction
     indices): how much of one shape another covers, from their map;
-    :func:`covered_share`, the share of the area a map lands on.
+    :func:`covered_share`, the share of the area a map lands on, and :func:`image_region`,
+    the vertices it lands near.
 :mod:`lscnn.fmap.repair`
     :func:`repair_by_landmarks`: regions of a point map that disagree with the rest
     about biharmonic distances, matched again from the rest;
@@ -92,7 +93,7 @@ from lscnn.fmap.operators import (
     orientation_operators,
     wks_bands,
 )
-from lscnn.fmap.partial import covered_share, index_slope, spectral_slope
+from lscnn.fmap.partial import covered_share, image_region, index_slope, spectral_slope
 from lscnn.fmap.pipeline import SpectralBasis, fmap_correspondence
 from lscnn.fmap.pointmap import (
     fmap_from_p2p,
@@ -119,6 +120,7 @@ __all__ = [
     "fmap_correspondence",
     "fmap_from_p2p",
     "functional_map_energy",
+    "image_region",
     "index_slope",
     "invert_p2p",
     "landmark_disagreement",

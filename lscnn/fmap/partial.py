@@ -24,7 +24,7 @@ from lscnn.fmap._validate import _evals, _p2p
 #: mean error of -0.04 to +0.02; 1.35 is unbiased there).
 REACH = 1.35
 
-__all__ = ["covered_share", "index_slope", "spectral_slope"]
+__all__ = ["covered_share", "image_region", "index_slope", "spectral_slope"]
 
 
 def spectral_slope(
@@ -185,3 +185,54 @@ def covered_share(
     if thinning > 1.0:
         share = float(m2[dist <= reach * spacing * np.sqrt(thinning)].sum()) / total
     return share
+
+
+def image_region(
+    p2p_12: ArrayLike, vertices2: ArrayLike, faces2: ArrayLike, *, reach: float
+) -> NDArray[np.bool_]:
+    """The vertices of shape 2 that a vertex map from shape 1 lands near.
+
+    A vertex of shape 2 is in the region where an image point (a vertex some vertex of
+    shape 1 maps to) lies within ``reach`` times the square root of shape 2's area, or
+    within twice the median spacing of the image points where those are sparser (a
+    coarse shape 1 onto a fine shape 2), so that a map spread over a part of shape 2
+    marks that part without gaps. Invariant to rigid motion and scale of shape 2.
+
+    Parameters
+    ----------
+    p2p_12 : (N1,) int
+        Vertex of shape 2 for every vertex of shape 1.
+    vertices2 : (N2, 3) float
+    faces2 : (F2, 3) int
+        Shape 2's triangles (its area).
+    reach : float
+        Positive, in units of ``sqrt(area)``.
+
+    Returns
+    -------
+    (N2,) bool
+    """
+    from scipy.spatial import cKDTree
+
+    from lscnn.shape import face_areas
+
+    v2 = np.asarray(vertices2, dtype=np.float64)
+    if v2.ndim != 2 or v2.shape[1] != 3 or len(v2) < 2:
+        raise ValueError(f"expected vertices2 of shape (N2 >= 2, 3), got {v2.shape}")
+    f2 = np.asarray(faces2)
+    if f2.ndim != 2 or f2.shape[1] != 3 or len(f2) == 0 or not np.issubdtype(f2.dtype, np.integer):
+        raise ValueError(f"expected faces2 of shape (F2 >= 1, 3) int, got {f2.shape} {f2.dtype}")
+    if f2.min() < 0 or f2.max() >= len(v2):
+        raise ValueError(f"expected faces2 in [0, {len(v2)}), got [{f2.min()}, {f2.max()}]")
+    p2p = _p2p(p2p_12, len(v2), "p2p_12")
+    if not reach > 0:
+        raise ValueError(f"expected reach > 0, got {reach!r}")
+    area = float(face_areas(v2, f2.astype(np.int64)).sum())
+    if not area > 0:
+        raise ValueError("expected faces2 of positive area, got none")
+    image = v2[np.unique(p2p)]
+    tree = cKDTree(image)
+    radius = reach * np.sqrt(area)
+    if len(image) > 1:
+        radius = max(radius, 2.0 * float(np.median(tree.query(image, k=2)[0][:, 1])))
+    return np.asarray(tree.query(v2)[0] <= radius, dtype=bool)

@@ -275,6 +275,7 @@ async def correspond(
             "slope": round(found.slope, 4),
             "reversed": found.reversed,
             "share": round(found.share, 4),
+            "cropped": round(found.cropped, 4),
             "source_id": k1,
             "target_id": k2,
             "n_source": s1.n_vertices,

@@ -78,6 +78,13 @@ class CorrespondOut(BaseModel):
         "this share of the target's area (read from the first map), its WKS bands at the "
         "target's scale, and that map was returned; 1 otherwise and for nn",
     )
+    cropped: float = Field(
+        default=1.0,
+        description="fmap: below 1, the source was a part of the target and the map was "
+        "matched again onto the region of the target the map before it landed on, cut out "
+        "as a shape of its own covering this share of the target's area (init and repaired "
+        "are that match's); 1 otherwise and for nn",
+    )
     source_id: str
     target_id: str
     n_source: int

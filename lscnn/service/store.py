@@ -244,6 +244,18 @@ class ShapeStore:
         self._proxies.put(pkey, entry)
         return entry
 
+    def region(self, key: str, shape: Shape) -> str:
+        """The id of ``shape``, a piece cut out of the stored or derived shape ``key``: the
+        piece itself is not stored, and what is derived under its id (spectra, descriptors)
+        is forgotten with ``key`` and with the shapes ``key`` was made from."""
+        rid = shape_id(shape)
+        with self._lock:
+            parents = {key} | {p for p, kids in self._derived.items() if key in kids}
+            parents |= {p for p, kids in self._derived.items() if kids & parents}
+            for parent in parents:
+                self._derived.setdefault(parent, set()).add(rid)
+        return rid
+
     def descriptors(self, key: str, model: str) -> NDArray[np.float32] | None:
         return self._desc.get((key, model))
 

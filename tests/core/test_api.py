@@ -231,3 +231,42 @@ def test_a_working_copy_too_small_says_which_step_shrank_it():
     three = Shape(np.vstack([p.vertices for p in parts]), np.vstack([p.faces for p in parts]))
     with pytest.raises(lscnn.TooFewVerticesError, match=r"got 162 of its 486 .*largest_component"):
         lscnn.describe(three, model="hks")
+
+
+def test_a_part_is_matched_again_onto_the_region_of_the_target_it_lands_on(no_models, caplog):
+    """``Pipeline.on_region``: a part's map is matched again onto the region of the target
+    it lands on, cut out as a shape of its own (``cropped``: its share of the area), and the
+    map, indexed by the target's vertices, still lands on the part; a region of less than
+    MIN_SHARE of the target's area is not matched onto."""
+    from test_partial import cut
+
+    from lscnn.matching import CROP_REACH, CROP_ROUNDS, Match
+
+    whole = bumpy(4)
+    part, used, share = cut(whole, 0.7)
+    pipe = Pipeline(default_registry(no_models), Cache())
+    m = pipe.model("auto", "fmap", (pipe.key(part), part), (pipe.key(whole), whole))
+    key, wc = pipe.work(pipe.key(part), part)  # its cut closed, as the region's will be
+    on1 = wc.shape
+    d1 = pipe.describe_working(key, on1, m)
+    sp1 = pipe.store.spectral(key, on1, m.settings).spectrum
+    gt = used[wc.to_user]  # the target vertex of each working vertex of the part
+    first = Match(gt.copy(), "model+wks", slope=share)
+    with caplog.at_level("INFO", logger="lscnn.api"):
+        got, cropped = pipe.on_region(on1, sp1, d1, pipe.key(whole), whole, first, m)
+    assert caplog.text.count("matched onto the region") == CROP_ROUNDS
+    assert share < cropped < share + 0.15  # the part and a ring of this coarse mesh
+    assert got.slope == share and got.p2p_12.shape == (on1.n_vertices,)
+    assert got.p2p_12.max() < whole.n_vertices
+    # the images lie in the part's region (each round's region grows by up to a ring of
+    # this coarse mesh around the last map's images)
+    around = lscnn.fmap.image_region(gt, whole.vertices, whole.faces, reach=CROP_REACH)
+    assert around[got.p2p_12].mean() > 0.85
+    err = np.linalg.norm(whole.vertices[got.p2p_12] - whole.vertices[gt], axis=1)
+    assert np.median(err) < 0.15  # the shape spans about 2
+    folded = Match(np.full(on1.n_vertices, used[0]), "model+wks", slope=share)
+    caplog.clear()
+    with caplog.at_level("INFO", logger="lscnn.api"):
+        same, none = pipe.on_region(on1, sp1, d1, pipe.key(whole), whole, folded, m)
+    assert same is folded and none == 1.0
+    assert "not matched onto" in caplog.text

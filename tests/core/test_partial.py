@@ -10,6 +10,7 @@ from lscnn import fmap
 from lscnn.matching import PART_SLOPE, REVERSE_SLOPE, match
 from lscnn.shape import Shape, face_areas
 from lscnn.spectrum import SpectralSettings, SpectralShape
+from lscnn.working import region_submesh
 
 
 def cut(shape: Shape, keep: float) -> tuple[Shape, np.ndarray, float]:
@@ -283,3 +284,61 @@ def test_match_matches_a_part_again_at_the_share_its_map_covers(small_whole_and_
     assert given.share == 0.6 and own.share == 1.0
     with pytest.raises(ValueError, match="0 < share <= 1"):
         match(sp, dp, sw, dw, share=0.0, **kw)
+
+
+def test_the_image_region_of_a_part_s_map_is_the_part(whole_and_part):
+    """The map of a part marks the part's vertices of the whole, and no vertex farther than
+    the reach from them; sparser image points (half the part's vertices) still mark the
+    part without gaps; rigid motion and scale of the whole change nothing."""
+    whole, _, p2p, *_ = whole_and_part
+    in_part = np.zeros(whole.n_vertices, dtype=bool)
+    in_part[p2p] = True
+    region = fmap.image_region(p2p, whole.vertices, whole.faces, reach=0.03)
+    assert region[in_part].all()
+    area = face_areas(whole.vertices, whole.faces).sum()
+    dist = np.linalg.norm(whole.vertices[:, None, :] - whole.vertices[None, p2p, :], axis=2)
+    spacing = np.sort(dist[p2p], axis=1)[:, 1]
+    radius = max(0.03 * np.sqrt(area), 2.0 * np.median(spacing))
+    np.testing.assert_array_equal(region, dist.min(axis=1) <= radius)
+    assert region.sum() < 1.3 * in_part.sum()
+    sparse = fmap.image_region(p2p[::2], whole.vertices, whole.faces, reach=1e-6)
+    assert sparse[in_part].mean() > 0.97 and sparse.sum() < 1.25 * in_part.sum()
+    turned = 3.0 * whole.vertices @ random_rotation(4).T + 2.0
+    np.testing.assert_array_equal(fmap.image_region(p2p, turned, whole.faces, reach=0.03), region)
+    # the whole's identity marks all of it; a map onto one vertex marks its neighbourhood
+    assert fmap.image_region(
+        np.arange(whole.n_vertices), whole.vertices, whole.faces, reach=0.03
+    ).all()
+    assert fmap.image_region(np.zeros(9, int), whole.vertices, whole.faces, reach=0.03).sum() < 20
+    for bad, what in (
+        (dict(p2p_12=np.array([whole.n_vertices])), "values in"),
+        (dict(vertices2=whole.vertices[:, :2]), "vertices2 of shape"),
+        (dict(faces2=whole.faces[:, :2]), "faces2 of shape"),
+        (dict(faces2=whole.faces + whole.n_vertices), "faces2 in"),
+        (dict(reach=0.0), "reach > 0"),
+    ):
+        args = dict(p2p_12=p2p, vertices2=whole.vertices, faces2=whole.faces, reach=0.03) | bad
+        with pytest.raises(ValueError, match=what):
+            fmap.image_region(**args)
+
+
+def test_region_submesh_keeps_the_largest_piece_of_the_faces_inside(whole_and_part):
+    whole, part, p2p, *_ = whole_and_part
+    keep = np.zeros(whole.n_vertices, dtype=bool)
+    keep[p2p] = True
+    piece, ids = region_submesh(whole, keep)
+    # the part is one piece: the submesh is the part, vertex for vertex
+    np.testing.assert_array_equal(ids, p2p)
+    np.testing.assert_array_equal(piece.vertices, part.vertices)
+    np.testing.assert_array_equal(piece.faces, part.faces)
+    # a lone vertex-sized blob beside the part is dropped: the largest piece only
+    far = np.argmin(whole.vertices[:, 0])
+    blob = whole.faces[(whole.faces == far).any(axis=1)].ravel()
+    _, ids2 = region_submesh(whole, keep | np.isin(np.arange(whole.n_vertices), blob))
+    np.testing.assert_array_equal(ids2, p2p)
+    with pytest.raises(ValueError, match="region holding a face"):
+        region_submesh(whole, np.zeros(whole.n_vertices, dtype=bool))
+    with pytest.raises(ValueError, match="keep of shape"):
+        region_submesh(whole, keep[:-1])
+    with pytest.raises(ValueError, match="triangle mesh"):
+        region_submesh(Shape(whole.vertices), keep)

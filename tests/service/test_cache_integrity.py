@@ -454,3 +454,27 @@ def test_delete_removes_the_working_copys_spectrum_too(tmp_path: Path) -> None:
         assert not entry.name.startswith(r.json()["shape_id"])  # filed under the copy's id
         assert client.delete(f"/shapes/{r.json()['shape_id']}").status_code == 204
         assert list(spectra.glob("*.npz")) == []
+
+
+def test_delete_removes_the_spectrum_of_a_region_cut_from_the_shape(tmp_path: Path) -> None:
+    """A region of a target cut out for a part's second match (``ShapeStore.region``) is
+    not stored itself; its spectrum is filed under its own id and goes with the user's
+    shape, also where the region was cut from the shape's repaired working copy."""
+    from lscnn.spectrum import SpectralSettings
+    from lscnn.working import region_submesh
+
+    store = ShapeStore(4, tmp_path / "c")
+    s = bumpy(3, seed=1)
+    faces = s.faces.copy()
+    faces[::3] = faces[::3][:, ::-1]
+    key = store.put(Shape(s.vertices, faces))
+    wkey, wc = store.working(key, Shape(s.vertices, faces))
+    assert wkey != key
+    piece, _ = region_submesh(wc.shape, wc.shape.vertices[:, 0] > -0.3)
+    rid = store.region(wkey, piece)
+    assert store.get(rid) is None  # not a stored shape
+    store.spectral(rid, piece, SpectralSettings(k=50))
+    spectra = tmp_path / "c" / "spectra"
+    assert {p.name.split("-")[0] for p in spectra.glob("*.npz")} == {rid}
+    assert store.delete(key)
+    assert list(spectra.glob("*.npz")) == []
