@@ -347,9 +347,7 @@ class Correspondence:
         Below 1: the source was a part of the target, and the map returned was matched
         onto the region of the target that the map before it landed on, this share of the
         target's area (:meth:`Pipeline.on_region`; ``init`` and ``repaired`` are that
-        match's); with ``reversed``, the target was the part, matched onto a region of the
-        source (this share of the source's area), and that map inverted; 1 otherwise,
-        and for ``nn``.
+        match's); 1 otherwise, and for ``nn``.
     seconds : dict
         Seconds per stage: ``working_copy``, ``proxy``, ``spectrum``, ``descriptor``,
         ``match`` (only the stages that ran; cache hits take ~0).
@@ -661,15 +659,7 @@ class Pipeline:
                     reverse=not triangulated, share=None if meshes else 1.0,
                     threads=self.match_threads,
                 )  # fmt: skip
-                if meshes and found.reversed:  # the target is the part: its map onto a region
-                    back = Match(fmap.invert_p2p(found.p2p_12, on2.vertices), found.init)
-                    got, cropped = self.on_region(on2, sp2, d2, pk1, on1, back, m)
-                    if cropped < 1.0:
-                        found = replace(
-                            got, p2p_12=fmap.invert_p2p(got.p2p_12, on1.vertices),
-                            slope=found.slope, reversed=True, share=found.share,
-                        )  # fmt: skip
-                elif meshes and min(found.slope, found.share) < PART_SLOPE:
+                if meshes and not found.reversed and min(found.slope, found.share) < PART_SLOPE:
                     found, cropped = self.on_region(on1, sp1, d1, pk2, on2, found, m)
                 p2p_on = p2p_w = found.p2p_12
                 if proxy2 is not None:  # proxy target vertex -> nearest working target vertex

@@ -83,9 +83,7 @@ class CorrespondOut(BaseModel):
         description="fmap: below 1, the source was a part of the target and the map was "
         "matched again onto the region of the target the map before it landed on, cut out "
         "as a shape of its own covering this share of the target's area (init and repaired "
-        "are that match's); with reversed, the target was the part, matched onto a region "
-        "of the source (this share of the source's area), and that map inverted; 1 "
-        "otherwise and for nn",
+        "are that match's); 1 otherwise and for nn",
     )
     source_id: str
     target_id: str
