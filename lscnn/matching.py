@@ -229,7 +229,14 @@ MIN_SHARE = 0.3
 #: A part's map is matched again onto the region of the target it lands on
 #: (:meth:`lscnn.api.Pipeline.on_region`): the target's vertices within this many times
 #: the square root of its area of an image point (:func:`lscnn.fmap.image_region`), in
-#: at most CROP_ROUNDS rounds, each from the last round's map.
+#: at most CROP_ROUNDS rounds, each from the last round's map. On the 14 FAUST_r
+#: validation parts of two bodies (``partial_75``, in-process, no handedness rule) one
+#: round gives 0.1161 at 0.03 and 0.1218 at 0.045 (0.1727 at 0.02, the regions too small),
+#: two rounds 0.0872 and 0.1058, against 0.1249 first; cut along the part's true extent
+#: (an oracle) the region gives 0.042. Over HTTP with three rounds and the rule on
+#: handedness: FAUST_r 0.1238 → 0.1200, SCAPE_r (10 pairs) 0.0513 → 0.0446, the other
+#: mesh cells unchanged but one ``partial_target_75`` pair read as a part (0.048 → 0.075)
+#: (``benchmarks/results/README.md``, "Parts: matched again onto the region they land on").
 CROP_REACH = 0.03
 CROP_ROUNDS = 3
 
