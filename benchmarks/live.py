@@ -4,14 +4,17 @@ from __future__ import annotations
 
 import contextlib
 import os
+import signal
 import socket
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
+from typing import Any
 
 import httpx
 import numpy as np
@@ -67,6 +70,10 @@ def peak_rss_bytes(pid: int) -> int:
     return 0
 
 
+def _exit_on_sigterm(signum: int, frame: Any) -> None:
+    raise SystemExit(128 + signum)
+
+
 @contextmanager
 def server(
     env: dict[str, str] | None = None, log_path: Path | None = None, timeout: float = 120.0
@@ -89,10 +96,18 @@ def server(
         def tail() -> str:
             return log_path.read_text(errors="replace")[-4000:] if log_path else ""
 
+        # a SIGTERM to this process (``kill``, ``pkill``) unwinds to the ``finally`` below,
+        # so the server does not outlive it
+        main = threading.current_thread() is threading.main_thread()
+        before = signal.getsignal(signal.SIGTERM) if main else None
+        if main and before == signal.SIG_DFL:
+            signal.signal(signal.SIGTERM, _exit_on_sigterm)
         try:
             wait_ready(base, proc, timeout, tail)
             yield base, proc
         finally:
+            if main and before == signal.SIG_DFL:
+                signal.signal(signal.SIGTERM, signal.SIG_DFL)
             proc.terminate()
             try:
                 proc.wait(timeout=20)

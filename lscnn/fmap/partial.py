@@ -192,13 +192,11 @@ def image_region(
 ) -> NDArray[np.bool_]:
     """The vertices of shape 2 that a vertex map from shape 1 lands near.
 
-    A morphological closing of the image points (the vertices some vertex of shape 1 maps
-    to): the vertices of shape 2 within a radius of an image point, less those within the
-    radius minus half a vertex spacing of a vertex outside that band. The radius is ``reach``
-    times the square root of shape 2's area, or twice the median spacing of the image
-    points where those are sparser (a coarse shape 1 onto a fine shape 2). A map spread
-    over a part of shape 2 so marks that part without gaps and without a margin beyond
-    its border. Invariant to rigid motion and scale of shape 2.
+    A vertex of shape 2 is in the region where an image point (a vertex some vertex of
+    shape 1 maps to) lies within ``reach`` times the square root of shape 2's area, or
+    within twice the median spacing of the image points where those are sparser (a
+    coarse shape 1 onto a fine shape 2), so that a map spread over a part of shape 2
+    marks that part without gaps. Invariant to rigid motion and scale of shape 2.
 
     Parameters
     ----------
@@ -237,13 +235,4 @@ def image_region(
     radius = reach * np.sqrt(area)
     if len(image) > 1:
         radius = max(radius, 2.0 * float(np.median(tree.query(image, k=2)[0][:, 1])))
-    near = np.asarray(tree.query(v2)[0] <= radius, dtype=bool)
-    if near.all() or not near.any():
-        return near
-    # a closing: the band the dilation added beyond the image is taken off again (the
-    # vertices of the region nearer than ``radius`` less half a vertex spacing to one outside)
-    spacing = float(cKDTree(v2).query(v2, k=2)[0][:, 1].mean())
-    inner = cKDTree(v2[~near]).query(v2[near])[0] > radius - 0.5 * spacing
-    region = np.zeros(len(v2), dtype=bool)
-    region[np.flatnonzero(near)[inner]] = True
-    return region
+    return np.asarray(tree.query(v2)[0] <= radius, dtype=bool)

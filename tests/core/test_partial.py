@@ -287,26 +287,28 @@ def test_match_matches_a_part_again_at_the_share_its_map_covers(small_whole_and_
 
 
 def test_the_image_region_of_a_part_s_map_is_the_part(whole_and_part):
-    """The map of a part marks the part's vertices of the whole and few more (the closing
-    takes the dilation's band off again); sparser image points (half the part's vertices)
-    still mark the part without gaps; rigid motion and scale of the whole change nothing."""
+    """The map of a part marks the part's vertices of the whole, and no vertex farther than
+    the reach from them; sparser image points (half the part's vertices) still mark the
+    part without gaps; rigid motion and scale of the whole change nothing."""
     whole, _, p2p, *_ = whole_and_part
     in_part = np.zeros(whole.n_vertices, dtype=bool)
     in_part[p2p] = True
     region = fmap.image_region(p2p, whole.vertices, whole.faces, reach=0.03)
-    assert region[in_part].all() and region.sum() < 1.02 * in_part.sum()
-    # the dilation alone marks a band beyond the part's border
+    assert region[in_part].all()
     area = face_areas(whole.vertices, whole.faces).sum()
     dist = np.linalg.norm(whole.vertices[:, None, :] - whole.vertices[None, p2p, :], axis=2)
-    radius = max(0.03 * np.sqrt(area), 2.0 * np.median(np.sort(dist[p2p], axis=1)[:, 1]))
-    assert (dist.min(axis=1) <= radius).sum() > 1.04 * in_part.sum()
+    spacing = np.sort(dist[p2p], axis=1)[:, 1]
+    radius = max(0.03 * np.sqrt(area), 2.0 * np.median(spacing))
+    np.testing.assert_array_equal(region, dist.min(axis=1) <= radius)
+    assert region.sum() < 1.3 * in_part.sum()
     sparse = fmap.image_region(p2p[::2], whole.vertices, whole.faces, reach=1e-6)
-    assert sparse[in_part].mean() > 0.98 and sparse.sum() < 1.02 * in_part.sum()
+    assert sparse[in_part].mean() > 0.97 and sparse.sum() < 1.25 * in_part.sum()
     turned = 3.0 * whole.vertices @ random_rotation(4).T + 2.0
     np.testing.assert_array_equal(fmap.image_region(p2p, turned, whole.faces, reach=0.03), region)
     # the whole's identity marks all of it; a map onto one vertex marks its neighbourhood
-    every = np.arange(whole.n_vertices)
-    assert fmap.image_region(every, whole.vertices, whole.faces, reach=0.03).all()
+    assert fmap.image_region(
+        np.arange(whole.n_vertices), whole.vertices, whole.faces, reach=0.03
+    ).all()
     assert fmap.image_region(np.zeros(9, int), whole.vertices, whole.faces, reach=0.03).sum() < 20
     for bad, what in (
         (dict(p2p_12=np.array([whole.n_vertices])), "values in"),
