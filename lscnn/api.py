@@ -51,6 +51,7 @@ from lscnn.errors import ShapeError, TooFewVerticesError
 from lscnn.io import load_shape
 from lscnn.limits import compute_checked
 from lscnn.matching import (
+    CROP_MAX_VERTICES,
     CROP_REACH,
     CROP_ROUNDS,
     METHODS,
@@ -659,7 +660,12 @@ class Pipeline:
                     reverse=not triangulated, share=None if meshes else 1.0,
                     threads=self.match_threads,
                 )  # fmt: skip
-                if meshes and not found.reversed and min(found.slope, found.share) < PART_SLOPE:
+                if (
+                    meshes
+                    and not found.reversed
+                    and min(found.slope, found.share) < PART_SLOPE
+                    and on2.n_vertices <= CROP_MAX_VERTICES
+                ):
                     found, cropped = self.on_region(on1, sp1, d1, pk2, on2, found, m)
                 p2p_on = p2p_w = found.p2p_12
                 if proxy2 is not None:  # proxy target vertex -> nearest working target vertex

@@ -96,6 +96,7 @@ __all__ = [
     "AUTO",
     "AUTO_MODELS",
     "CANDIDATES",
+    "CROP_MAX_VERTICES",
     "CROP_REACH",
     "CROP_ROUNDS",
     "FINALISTS",
@@ -239,6 +240,11 @@ MIN_SHARE = 0.3
 #: (``benchmarks/results/README.md``, "Parts: matched again onto the region they land on").
 CROP_REACH = 0.03
 CROP_ROUNDS = 3
+#: Targets (the shapes their spectra are computed on) of more vertices are not cropped: a
+#: round costs a spectrum and a match of the piece, and on the 20,000-vertex proxies of
+#: ``python -m benchmarks.big_pair --cut 0.75`` three rounds took the request past its
+#: 120 s timeout (46.8 s without them).
+CROP_MAX_VERTICES = 12_000
 
 #: Basis size at which :func:`map_energy` compares candidate maps.
 ENERGY_K = 50
