@@ -54,6 +54,7 @@ from lscnn.matching import (
     CROP_MAX_VERTICES,
     CROP_REACH,
     CROP_ROUNDS,
+    CROP_STEP,
     METHODS,
     MIN_SHARE,
     PART_SLOPE,
@@ -723,9 +724,11 @@ class Pipeline:
         :func:`lscnn.matching.match` from ``on1`` onto it; the piece, like the part, has a
         cut for a border, so the two are matched as nearly complete shapes. A round's map
         is kept unless its :func:`lscnn.matching.map_handedness` is lower than the last
-        map's (it took the region for its mirror image); the rounds stop there, and where a
-        region covers less than :data:`lscnn.matching.MIN_SHARE` of the area or is no
-        shape the pipeline takes.
+        map's (it took the region for its mirror image) or it lies farther than
+        :data:`lscnn.matching.CROP_STEP` from the last map (:func:`lscnn.fmap.map_gap`: it
+        is another map, not a refinement of it); the rounds stop there, and where a region
+        covers less than :data:`lscnn.matching.MIN_SHARE` of the area or is no shape the
+        pipeline takes.
 
         Returns
         -------
@@ -740,6 +743,7 @@ class Pipeline:
         if faces2 is None or on1.faces is None:
             return found, 1.0
         areas = face_areas(on2.vertices, faces2)
+        mass2 = np.bincount(faces2.ravel(), np.repeat(areas / 3.0, 3), on2.n_vertices)
         p2p, cropped = found.p2p_12, 1.0
         hand = map_handedness(p2p, on1.vertices, on2.vertices)
         for _ in range(CROP_ROUNDS):
@@ -768,11 +772,12 @@ class Pipeline:
             )  # fmt: skip
             mapped = ids[wc.map_to_user(got.p2p_12)]
             h = map_handedness(mapped, on1.vertices, on2.vertices)
+            step = fmap.map_gap(mapped, p2p, on2.vertices, mass2)
             log.info(
                 "matched onto the region of %.3f of the target's area: %s wins, handedness %+.0f "
-                "(before %+.0f)", share, got.init, h, hand,
+                "(before %+.0f), %.3f from the last map", share, got.init, h, hand, step,
             )  # fmt: skip
-            if h < hand:
+            if h < hand or step > CROP_STEP:
                 break
             p2p, hand, cropped = mapped, h, share
             found = replace(

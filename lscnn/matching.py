@@ -99,6 +99,7 @@ __all__ = [
     "CROP_MAX_VERTICES",
     "CROP_REACH",
     "CROP_ROUNDS",
+    "CROP_STEP",
     "FINALISTS",
     "FIT_CHANNELS",
     "METHODS",
@@ -245,6 +246,12 @@ CROP_ROUNDS = 3
 #: ``python -m benchmarks.big_pair --cut 0.75`` three rounds took the request past its
 #: 120 s timeout (46.8 s without them).
 CROP_MAX_VERTICES = 12_000
+#: A round's map that lies farther than this from the last map (:func:`lscnn.fmap.map_gap`,
+#: the median distance of a vertex's two images over √area) is not kept: on the 14 FAUST_r
+#: val_cross parts the rounds that refine a map moved it by 0.004–0.024, the ones that
+#: turned it into another map by 0.113–0.141 (two pairs, 0.506 → 0.281 → 0.576 and
+#: 0.195 → 0.367).
+CROP_STEP = 0.05
 
 #: Basis size at which :func:`map_energy` compares candidate maps.
 ENERGY_K = 50
