@@ -235,10 +235,10 @@ MIN_SHARE = 0.3
 #: validation parts of two bodies (``partial_75``, in-process, no handedness rule) one
 #: round gives 0.1161 at 0.03 and 0.1218 at 0.045 (0.1727 at 0.02, the regions too small),
 #: two rounds 0.0872 and 0.1058, against 0.1249 first; cut along the part's true extent
-#: (an oracle) the region gives 0.042. Over HTTP with three rounds and the rule on
-#: handedness: FAUST_r 0.1238 → 0.1200, SCAPE_r (10 pairs) 0.0513 → 0.0446, the other
-#: mesh cells unchanged but one ``partial_target_75`` pair read as a part (0.048 → 0.075)
-#: (``benchmarks/results/README.md``, "Parts: matched again onto the region they land on").
+#: (an oracle) the region gives 0.042. Over HTTP with three rounds and the rules on
+#: handedness and CROP_STEP: FAUST_r 0.1238 → 0.1152, SCAPE_r (10 pairs) 0.0513 → 0.0411,
+#: the other mesh cells unchanged (``benchmarks/results/README.md``, "Parts: matched again
+#: onto the region they land on").
 CROP_REACH = 0.03
 CROP_ROUNDS = 3
 #: Targets (the shapes their spectra are computed on) of more vertices are not cropped: a
