@@ -66,7 +66,7 @@ from lscnn.matching import (
 )
 from lscnn.proxy import PROXY_VERTICES, Proxy, make_proxy
 from lscnn.registry import AUTO, Descriptor, ModelRegistry
-from lscnn.shape import Shape, face_areas, validate_shape
+from lscnn.shape import Shape, face_areas, validate_shape, vertex_areas
 from lscnn.spectrum import SpectralSettings, SpectralShape, Spectrum, SpectrumCache, hash_shape
 from lscnn.working import WorkingCopy, as_is, region_submesh, working_copy
 
@@ -743,7 +743,7 @@ class Pipeline:
         if faces2 is None or on1.faces is None:
             return found, 1.0
         areas = face_areas(on2.vertices, faces2)
-        mass2 = np.bincount(faces2.ravel(), np.repeat(areas / 3.0, 3), on2.n_vertices)
+        mass2 = vertex_areas(on2.vertices, faces2)
         p2p, cropped = found.p2p_12, 1.0
         hand = map_handedness(p2p, on1.vertices, on2.vertices)
         for _ in range(CROP_ROUNDS):

@@ -40,7 +40,7 @@ from numpy.typing import NDArray
 from scipy.sparse.csgraph import dijkstra
 from scipy.spatial import cKDTree
 
-from lscnn.shape import Shape, face_areas
+from lscnn.shape import Shape, face_areas, vertex_areas
 
 __all__ = [
     "NormalizationName",
@@ -128,9 +128,7 @@ def cotangent_laplacian(vertices: NDArray[np.float64], faces: NDArray[np.int64])
     off = sp.coo_matrix((vals, (rows, cols)), shape=(n, n)).tocsr()
     diag = -np.asarray(off.sum(axis=1)).ravel()
     stiffness = (off + sp.diags(diag)).tocsr()
-    areas = face_areas(v, f)
-    mass = np.bincount(f.ravel(), weights=np.repeat(areas / 3.0, 3), minlength=n)
-    return stiffness, mass.astype(np.float64)
+    return stiffness, vertex_areas(v, f)
 
 
 def robust_laplacian(

@@ -30,6 +30,7 @@ __all__ = [
     "component_labels",
     "face_areas",
     "validate_shape",
+    "vertex_areas",
 ]
 
 #: Largest accepted coordinate magnitude: squared areas (4th powers) stay finite.
@@ -78,6 +79,26 @@ def face_areas(vertices: NDArray[np.float64], faces: NDArray[np.int64]) -> NDArr
     e1 = v[faces[:, 1]] - v[faces[:, 0]]
     e2 = v[faces[:, 2]] - v[faces[:, 0]]
     return 0.5 * np.linalg.norm(np.cross(e1, e2), axis=1)
+
+
+def vertex_areas(vertices: NDArray[np.float64], faces: NDArray[np.int64]) -> NDArray[np.float64]:
+    """Barycentric lumped area of every vertex: a third of each triangle's area to each of
+    its corners (their sum is the mesh's area; 0 for a vertex in no face).
+
+    Parameters
+    ----------
+    vertices : (N, 3) float
+    faces : (F, 3) int
+
+    Returns
+    -------
+    areas : (N,) float64
+    """
+    areas = face_areas(vertices, faces)
+    n = int(np.shape(vertices)[0])
+    return np.bincount(np.ravel(faces), weights=np.repeat(areas / 3.0, 3), minlength=n).astype(
+        np.float64
+    )
 
 
 def component_labels(n_vertices: int, faces: NDArray[np.int64]) -> NDArray[np.int64]:

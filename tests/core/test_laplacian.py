@@ -201,3 +201,13 @@ def sp_diag(x):
     import scipy.sparse as sp
 
     return sp.diags(x)
+
+
+def test_vertex_areas_give_each_corner_a_third_of_its_triangles():
+    from lscnn.shape import vertex_areas
+
+    v = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0], [5, 5, 5]])
+    f = np.array([[0, 1, 2], [1, 3, 2]])
+    got = vertex_areas(v, f)
+    np.testing.assert_allclose(got, [1 / 6, 1 / 3, 1 / 3, 1 / 6, 0.0])
+    assert got.sum() == pytest.approx(face_areas(v, f).sum())
