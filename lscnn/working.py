@@ -298,6 +298,18 @@ def largest_component(
     return np.flatnonzero(label == best).astype(np.int64), int(used.size)
 
 
+def _renumbered(
+    faces: NDArray[np.int64], keep: NDArray[np.int64], n_vertices: int
+) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
+    """The vertex ids of a mesh of ``n_vertices`` once only the sorted ids ``keep`` remain
+    (``(n_vertices,)``, -1 for a vertex dropped), and the faces whose corners all remain,
+    in those ids."""
+    remap = np.full(n_vertices, -1, dtype=np.int64)
+    remap[keep] = np.arange(keep.size)
+    kept = remap[faces]
+    return remap, kept[np.all(kept >= 0, axis=1)]
+
+
 def region_submesh(shape: Shape, keep: NDArray[np.bool_]) -> tuple[Shape, NDArray[np.int64]]:
     """The largest connected piece of the faces of a mesh whose corners are all in a region.
 
@@ -333,10 +345,7 @@ def region_submesh(shape: Shape, keep: NDArray[np.bool_]) -> tuple[Shape, NDArra
             f"expected a region holding a face, got {int(inside.sum())} vertices and none"
         )
     ids, _ = largest_component(shape.vertices, faces)
-    remap = np.full(shape.n_vertices, -1, dtype=np.int64)
-    remap[ids] = np.arange(ids.size)
-    piece = remap[faces]
-    piece = piece[np.all(piece >= 0, axis=1)]
+    _, piece = _renumbered(faces, ids, shape.n_vertices)
     return Shape(np.ascontiguousarray(shape.vertices[ids]), np.ascontiguousarray(piece)), ids
 
 
@@ -700,10 +709,7 @@ def working_copy(shape: Shape) -> WorkingCopy:
         return as_is(shape)
     if n_comp > 1 or keep.size < v.shape[0]:
         steps.append("largest_component")
-    remap = np.full(v.shape[0], -1, dtype=np.int64)
-    remap[keep] = np.arange(keep.size)
-    fk = remap[faces]
-    fk = fk[np.all(fk >= 0, axis=1)]
+    remap, fk = _renumbered(faces, keep, v.shape[0])
     vk = v[keep]
     fixed = consistent_winding(fk, vk)
     if not np.array_equal(fixed, fk):
