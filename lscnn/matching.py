@@ -244,7 +244,7 @@ CROP_ROUNDS = 3
 #: Targets (the shapes their spectra are computed on) of more vertices are not cropped: a
 #: round costs a spectrum and a match of the piece, and on the 20,000-vertex proxies of
 #: ``python -m benchmarks.big_pair --cut 0.75`` three rounds took the request past its
-#: 120 s timeout (46.8 s without them).
+#: 120 s timeout (without them: 78.0 s cold, 73.3 s warm, the same as at ``c31f8b5``).
 CROP_MAX_VERTICES = 12_000
 #: A round's map that lies farther than this from the last map (:func:`lscnn.fmap.map_gap`,
 #: the median distance of a vertex's two images over √area) is not kept: on the 14 FAUST_r
