@@ -5,7 +5,8 @@ For every pair, recorded:
 
 - ``served``: the default pipeline's error and winner;
 - ``compared``: the error of the map the pipeline returns where no candidate is accepted
-  (``accept=0``, ``take=0``: every candidate fitted, the finalists finished and compared);
+  (``accept=0``, ``take=0``, ``consensus=None``: every candidate fitted, the finalists
+  finished and compared);
 - per candidate of :data:`lscnn.matching.CANDIDATES`, matched alone as an accepted map
   (``candidates=(name,)``, ``accept=inf``: polished, no repair): the energy of its refined
   map as ranked (:func:`lscnn.matching.map_energy`), the landmark disagreement
@@ -16,7 +17,9 @@ The summary replays acceptance rules ``accept/take`` on these rows exactly: the 
 two in order, stopping after the first that holds a candidate of energy below ``accept``
 (the first such in order wins); where none has, the candidate of lowest energy wins if it
 is below ``take``, else the ``compared`` map. The landmark disagreements are recorded to
-test them as a check on accepted maps. Errors are the robustness benchmark's (mean
+test them as a check on accepted maps. The rules replayed are those of energy alone; the
+``served`` map also follows the consensus of two candidates (:data:`lscnn.matching.CONSENSUS_GAP`,
+``benchmarks.consensus``), which the replay leaves out. Errors are the robustness benchmark's (mean
 geodesic error over sqrt(area) at 1000 points, ``benchmarks.robustness.score``;
 creatures: ``benchmarks.creatures.case_of``).
 
@@ -176,7 +179,7 @@ def main(argv: list[str] | None = None) -> None:
         src = Shape(case.source.vertices, case.source.faces)
         tgt = Shape(case.target.vertices, case.target.faces)
         served = matched(src, tgt)
-        compared = matched(src, tgt, accept=0.0, take=0.0)
+        compared = matched(src, tgt, accept=0.0, take=0.0, consensus=None)
         row: dict[str, Any] = {
             "set": set_name,
             "variant": variant,

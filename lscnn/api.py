@@ -51,6 +51,7 @@ from lscnn.errors import ShapeError, TooFewVerticesError
 from lscnn.io import load_shape
 from lscnn.limits import compute_checked
 from lscnn.matching import (
+    CONSENSUS_GAP,
     CROP_MAX_VERTICES,
     CROP_REACH,
     CROP_ROUNDS,
@@ -659,7 +660,7 @@ class Pipeline:
                     vertices1=on1.vertices, faces1=None if on1.is_point_cloud else on1.faces,
                     vertices2=on2.vertices, faces2=None if on2.is_point_cloud else on2.faces,
                     reverse=not triangulated, share=None if meshes else 1.0,
-                    threads=self.match_threads,
+                    consensus=CONSENSUS_GAP if meshes else None, threads=self.match_threads,
                 )  # fmt: skip
                 if (
                     meshes

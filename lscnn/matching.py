@@ -10,8 +10,11 @@ For ``fmap`` the initialisations of :data:`CANDIDATES` are fitted in order —
 the model's descriptors with the WKS bands on 30 and on 20 eigenpairs, then the
 WKS bands alone and the descriptors alone, then those two on 20 eigenpairs — and
 the first whose refined map has a :func:`map_energy` below :data:`ACCEPT_ENERGY` is
-accepted; where none has, every candidate has been fitted and the one of lowest energy is
-accepted where its energy is below :data:`TAKE_ENERGY`. :class:`Match` names the winner.
+accepted; where none of the three :data:`CONSENSUS` candidates is but their maps agree
+(between triangle meshes, every two of them within a mean image distance of
+:data:`CONSENSUS_GAP`), the one of lowest energy among them is; where neither holds, every
+candidate has been fitted and the one of lowest energy is accepted where its energy is below
+:data:`TAKE_ENERGY`. :class:`Match` names the winner.
 With ``threads=2`` (the default) they are fitted two side by side in threads (NumPy, BLAS
 and the k-d tree release the GIL), which halves the latency on two idle cores, and each
 next two only when none fitted before is accepted; ``threads=1`` fits them in turn and
@@ -89,6 +92,7 @@ from numpy.typing import NDArray
 
 from lscnn import fmap
 from lscnn.registry import AUTO
+from lscnn.shape import vertex_areas
 
 __all__ = [
     "ACCEPT_ENERGY",
@@ -96,6 +100,8 @@ __all__ = [
     "AUTO",
     "AUTO_MODELS",
     "CANDIDATES",
+    "CONSENSUS",
+    "CONSENSUS_GAP",
     "CROP_MAX_VERTICES",
     "CROP_REACH",
     "CROP_ROUNDS",
@@ -267,6 +273,25 @@ ENERGY_K = 50
 #: (``python -m benchmarks.acceptance``, ``benchmarks/results/val/acceptance_*.json``).
 ACCEPT_ENERGY = 0.03
 TAKE_ENERGY = 0.06
+#: Where no CONSENSUS candidate (the descriptors with the WKS bands on FIT_K and on 20
+#: eigenpairs, and the WKS bands alone) is accepted by its energy, the one of lowest energy
+#: among them is accepted, and no later candidate fitted, where every two of their refined
+#: maps lie less than this apart (:func:`lscnn.fmap.map_gap`, the mean distance of a
+#: vertex's two images over √area of shape 2; between triangle meshes only, :mod:`lscnn.api`
+#: passes None for point clouds). Fits from two sets of descriptors and two basis sizes that
+#: reach one map have found it: between people of two builds no candidate's energy is below
+#: ACCEPT_ENERGY (0.04-0.10, a cost of the non-isometry, not of a failed map), so every
+#: candidate was fitted and four finalists finished, for nearly the same error. Each pair of
+#: them fails where the third does not: the two fits of the learned descriptors agree on the
+#: creatures' wrong limbs (clean creatures 0.0161 → 0.0206 with those two alone at 0.0075),
+#: the 30-eigenpair fits on a subdivided SCAPE_r target that the 20-eigenpair fit gets
+#: right (0.019 → 0.084). The threshold: on the validation pairs with the learned and the WKS
+#: fits (``python -m benchmarks.consensus``, ``benchmarks/results/val/consensus_*.json``)
+#: 0.0075 moved no cell's mean error by more than 0.0009 (the 14 people cells' sum by
+#: -0.0002), 0.01 lost a clean SCAPE_r pair (gap 0.0095, 0.022 → 0.053) and 0.015 FAUST_r
+#: scans (0.113 → 0.127) and noisy and coarse creatures (0.021 → 0.024, 0.023 → 0.028).
+CONSENSUS_GAP = 0.0075
+CONSENSUS = ("model+wks", "model+wks@20", "wks")
 
 
 def choose_model(models: Mapping[str, bool], task: str, *, meshes: bool) -> str:
@@ -334,6 +359,10 @@ class Match:
     share : float
         Share of shape 2's area the WKS bands of shape 1, a part, were read at, where the
         part's second match gave the map returned (see :func:`match`); 1: its own bands.
+    consensus : float
+        The largest :func:`lscnn.fmap.map_gap` (mean) between the refined maps of two
+        :data:`CONSENSUS` candidates, where it was measured (else NaN); below
+        :data:`CONSENSUS_GAP`, the lowest of their energies won.
     """
 
     p2p_12: NDArray[np.int64]
@@ -346,6 +375,7 @@ class Match:
     reversed: bool = False
     share: float = 1.0
     gaps: dict[str, float] = field(default_factory=dict)
+    consensus: float = float("nan")
 
 
 def _candidate(name: str, columns: Mapping[str, slice], available: int) -> tuple[slice, int]:
@@ -514,6 +544,7 @@ def match(
     channels: int | None = FIT_CHANNELS,
     threads: int = 2,
     share: float | None = None,
+    consensus: float | None = CONSENSUS_GAP,
 ) -> Match:
     """Vertex map from shape 1 to shape 2.
 
@@ -586,6 +617,11 @@ def match(
         the other way (``reverse``) reads its own bands: on the validation targets cut to
         75% (``partial_target_75``) a second match there lost more pairs than it won.
         :mod:`lscnn.api` passes 1 where either shape is a point cloud or a triangulated one.
+    consensus : float or None
+        With ``faces2``, where no :data:`CONSENSUS` candidate is accepted by its energy,
+        the one of lowest energy among them is accepted where every two of their refined
+        maps lie less than this apart (:func:`lscnn.fmap.map_gap`, mean;
+        :data:`CONSENSUS_GAP`), and no later candidate is fitted; None: never.
 
     Returns
     -------
@@ -657,21 +693,44 @@ def match(
     # winner is the first accepted in order (else the lowest energy), as when fitted in turn
     order = list(fits)
     done: dict[str, tuple[NDArray[np.int64], float]] = {}
+    twins = [n for n in CONSENSUS if n in fits]
+    if consensus is None or faces2 is None or len(twins) < 2:
+        twins = []
+    agreed = False  # the CONSENSUS were fitted, none accepted, and their maps agree
+    gap = float("nan")
     with ThreadPoolExecutor(max(1, min(threads, len(order))), "lscnn-fmap") as ex:
         for start in range(0, len(order), threads):
             wave = order[start : start + threads]
             done.update(zip(wave, ex.map(refined, wave), strict=True))
-            if any(done[name][1] < accept for name in wave):
+            hit = next((order.index(n) for n in wave if done[n][1] < accept), len(order))
+            # they are compared once, in the wave that completes them, where no candidate
+            # before the last of them in order is accepted (as when fitted in turn)
+            later = max((order.index(n) for n in twins), default=-1)
+            if later in range(start, start + len(wave)) and hit > later:
+                assert vertices2 is not None and faces2 is not None and consensus is not None
+                areas2 = vertex_areas(np.asarray(vertices2, np.float64), np.asarray(faces2))
+                gap = max(
+                    fmap.map_gap(done[a][0], done[b][0], vertices2, areas2, statistic="mean")
+                    for i, a in enumerate(twins)
+                    for b in twins[i + 1 :]
+                )
+                log.info("consensus: %s lie at most %.4f apart", ", ".join(twins), gap)
+                if gap < consensus:
+                    agreed = True
+                    break
+            if hit < len(order):
                 break
     energies = {name: e for name, (_, e) in done.items()}
     accepted = [name for name in energies if energies[name] < accept]
+    if agreed:
+        accepted = [min(twins, key=energies.__getitem__)]
     lowest = min(energies, key=energies.__getitem__)
     if not accepted and energies[lowest] < take:
         accepted = [lowest]
     best = accepted[0] if accepted else lowest
     if not (refine and polish):
         log.info("fmap candidates %s: %s wins", energies, best)
-        return Match(done[best][0], best, energies)
+        return Match(done[best][0], best, energies, consensus=gap)
     k_end = min(REFINED_K, available)
 
     samples = POLISH_SAMPLES if np.shape(spec1.evecs)[0] > POLISH_SAMPLES else None
@@ -744,7 +803,7 @@ def match(
             s1, e1, s2, e2, method=method, vertices1=v1, faces1=f1, vertices2=v2, faces2=f2,
             candidates=candidates, accept=accept, take=take, refine=refine, polish=polish,
             repair=repair, finalists=finalists, agreement=agreement, parts=parts, reverse=False,
-            channels=channels, threads=threads, share=part_share,
+            channels=channels, threads=threads, share=part_share, consensus=consensus,
         )  # fmt: skip
 
     score = None  # energy times landmark disagreement of p2p_12, where it was computed
@@ -761,7 +820,7 @@ def match(
     )  # fmt: skip
     found = Match(
         p2p_12, best, energies, repaired, disagreements, slope, refitted,
-        share=1.0 if share is None else share, gaps=gaps,
+        share=1.0 if share is None else share, gaps=gaps, consensus=gap,
     )  # fmt: skip
     covered = 1.0
     if parts and share is None and slope < 1.0 and vertices2 is not None:
@@ -789,4 +848,5 @@ def match(
     return Match(
         fmap.invert_p2p(back.p2p_12, vertices1), back.init, back.energies, back.repaired,
         back.disagreements, 1.0 / back.slope, back.refitted, reversed=True, gaps=back.gaps,
+        consensus=back.consensus,
     )  # fmt: skip

@@ -201,10 +201,16 @@ def nn_correspondence(
 
 
 def map_gap(
-    p2p_12: ArrayLike, other_12: ArrayLike, vertices2: ArrayLike, mass2: ArrayLike
+    p2p_12: ArrayLike,
+    other_12: ArrayLike,
+    vertices2: ArrayLike,
+    mass2: ArrayLike,
+    *,
+    statistic: str = "median",
 ) -> float:
-    """How far two vertex maps from shape 1 to shape 2 lie apart: the median over the
-    vertices of shape 1 of the distance between their two images, over sqrt(area of 2).
+    """How far two vertex maps from shape 1 to shape 2 lie apart: the median (or mean)
+    over the vertices of shape 1 of the distance between their two images, over
+    sqrt(area of 2).
 
     Parameters
     ----------
@@ -212,12 +218,17 @@ def map_gap(
     vertices2 : (N2, 3) float
     mass2 : (N2,) float
         Shape 2's vertex areas (their sum is its area).
+    statistic : {"median", "mean"}
+        The median ignores a region sent elsewhere by one map if it is under half of
+        shape 1's vertices; the mean grows with the region's size and how far it is sent.
 
     Returns
     -------
     float
         0 where the maps agree; invariant to rigid motion and scale of shape 2.
     """
+    if statistic not in ("median", "mean"):
+        raise ValueError(f"expected statistic 'median' or 'mean', got {statistic!r}")
     x2 = _matrix(vertices2, "vertices2")
     a = _p2p(p2p_12, x2.shape[0], "p2p_12")
     b = _p2p(other_12, x2.shape[0], "other_12", n_from=a.shape[0])
@@ -227,4 +238,6 @@ def map_gap(
             f"expected mass2 of shape ({x2.shape[0]},) and positive sum, got shape {m2.shape} "
             f"and sum {float(m2.sum())!r}"
         )
-    return float(np.median(np.linalg.norm(x2[a] - x2[b], axis=1)) / np.sqrt(m2.sum()))
+    dist = np.linalg.norm(x2[a] - x2[b], axis=1)
+    middle = np.median(dist) if statistic == "median" else np.mean(dist)
+    return float(middle / np.sqrt(m2.sum()))

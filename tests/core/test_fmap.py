@@ -385,7 +385,8 @@ def test_map_handedness_tells_a_mirror_image_from_the_map():
 
 def test_map_gap_is_the_median_image_distance_over_sqrt_area():
     """Two maps whose images lie 0, 1 and 3 apart on a shape of area 4: the median gap is
-    1 / 2, under any rigid motion of the shape and at any scale (area scaling with it)."""
+    1 / 2 and the mean 2 / 3, under any rigid motion of the shape and at any scale (area
+    scaling with it)."""
     x2 = np.array([[0.0, 0, 0], [1, 0, 0], [3, 0, 0], [0, 2, 0]])
     mass2 = np.ones(4)
     a, b = np.array([0, 0, 0]), np.array([0, 1, 2])
@@ -394,6 +395,10 @@ def test_map_gap_is_the_median_image_distance_over_sqrt_area():
     q, _ = np.linalg.qr(np.random.default_rng(3).normal(size=(3, 3)))
     moved = 2.5 * x2 @ q.T + np.array([4.0, -1, 7])
     assert fmap.map_gap(a, b, moved, 2.5**2 * mass2) == pytest.approx(0.5)
+    # the mean: (0 + 1 + 3) / 3 over sqrt(4)
+    assert fmap.map_gap(a, b, moved, 2.5**2 * mass2, statistic="mean") == pytest.approx(2 / 3)
+    with pytest.raises(ValueError, match="statistic"):
+        fmap.map_gap(a, b, x2, mass2, statistic="max")
     with pytest.raises(ValueError, match="other_12"):
         fmap.map_gap(a, b[:2], x2, mass2)
     with pytest.raises(ValueError, match="p2p_12"):

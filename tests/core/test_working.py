@@ -12,6 +12,7 @@ from lscnn.matching import (
     AGREEMENT,
     AUTO_MODELS,
     CANDIDATES,
+    CONSENSUS,
     FINALISTS,
     FIT_K,
     agreeing,
@@ -348,11 +349,13 @@ def test_a_big_source_is_polished_on_samples_and_mapped_on_every_vertex(monkeypa
     assert set(drawn) == {None}  # not more vertices than that: every vertex
 
 
-@pytest.mark.parametrize("accept", [0.0, 1.0])
-def test_candidates_fitted_side_by_side_give_the_map_fitted_in_turn(accept):
+@pytest.mark.parametrize(("accept", "consensus"), [(0.0, None), (1.0, None), (0.0, 0.0075)])
+def test_candidates_fitted_side_by_side_give_the_map_fitted_in_turn(accept, consensus):
     """Threads change the work done, never the answer: the same map and winner in waves
     of any width, with the orientation operators of every candidate (and basis size) cut
-    from one computation per shape."""
+    from one computation per shape. Where none is accepted by energy, the maps of the
+    CONSENSUS candidates agree (an exact copy), and the lowest of their energies wins with
+    ``consensus``, no candidate after the wave that completes them fitted."""
     s = bumpy(3)
     copy, gt_12 = permuted(s)
     sh1, sh2 = SpectralShape(s, SpectralSettings(k=60)), SpectralShape(copy, SpectralSettings(k=60))
@@ -360,13 +363,21 @@ def test_candidates_fitted_side_by_side_give_the_map_fitted_in_turn(accept):
         vertices1=s.vertices, faces1=s.faces, vertices2=copy.vertices, faces2=copy.faces
     )
     args = (sh1.spectrum, sh1.hks(), sh2.spectrum, sh2.hks())
-    three = ("model+wks", "wks", "model+wks@20")
-    in_turn = match(*args, **geometry, candidates=three, accept=accept, threads=1)
+    four = ("model+wks", "wks", "model+wks@20", "model")
+    assert set(CONSENSUS) == set(four[:3])
+    rule = dict(candidates=four, accept=accept, consensus=consensus)
+    in_turn = match(*args, **geometry, **rule, threads=1)
+    if consensus is not None:
+        assert set(in_turn.energies) == set(four[:3])
+        assert in_turn.init == min(four[:3], key=in_turn.energies.__getitem__)
+        assert 0.0 <= in_turn.consensus < consensus
     for threads in (2, 3):
-        side_by_side = match(*args, **geometry, candidates=three, accept=accept, threads=threads)
+        side_by_side = match(*args, **geometry, **rule, threads=threads)
         np.testing.assert_array_equal(side_by_side.p2p_12, in_turn.p2p_12)
         assert side_by_side.init == in_turn.init
-        fitted = set(three) if accept == 0.0 else set(three[:threads])
+        fitted = set(four) if accept == 0.0 else set(four[:threads])
+        if consensus is not None:
+            fitted = set(four[: -(-3 // threads) * threads])  # the waves up to the third
         assert set(side_by_side.energies) == fitted
         for name, energy in in_turn.energies.items():
             assert side_by_side.energies[name] == pytest.approx(energy, rel=1e-9, abs=1e-12)
