@@ -290,6 +290,9 @@ TAKE_ENERGY = 0.06
 #: 0.0075 moved no cell's mean error by more than 0.0009 (the 14 people cells' sum by
 #: -0.0002), 0.01 lost a clean SCAPE_r pair (gap 0.0095, 0.022 → 0.053) and 0.015 FAUST_r
 #: scans (0.113 → 0.127) and noisy and coarse creatures (0.021 → 0.024, 0.023 → 0.028).
+#: With all three it is conservative: over HTTP every validation mesh cell stayed within
+#: 0.0002, and it accepts 1 of the 14 clean FAUST_r val_cross pairs (9 at 0.0125, at the
+#: same mean error; ``val/consensus_people_three.json``).
 CONSENSUS_GAP = 0.0075
 CONSENSUS = ("model+wks", "model+wks@20", "wks")
 
