@@ -621,9 +621,9 @@ def match(
         75% (``partial_target_75``) a second match there lost more pairs than it won.
         :mod:`lscnn.api` passes 1 where either shape is a point cloud or a triangulated one.
     consensus : float or None
-        With ``faces2``, where no :data:`CONSENSUS` candidate is accepted by its energy,
-        the one of lowest energy among them is accepted where every two of their refined
-        maps lie less than this apart (:func:`lscnn.fmap.map_gap`, mean;
+        With ``vertices2`` and ``faces2``, where no :data:`CONSENSUS` candidate is accepted
+        by its energy, the one of lowest energy among them is accepted where every two of
+        their refined maps lie less than this apart (:func:`lscnn.fmap.map_gap`, mean;
         :data:`CONSENSUS_GAP`), and no later candidate is fitted; None: never.
 
     Returns
@@ -697,19 +697,20 @@ def match(
     order = list(fits)
     done: dict[str, tuple[NDArray[np.int64], float]] = {}
     twins = [n for n in CONSENSUS if n in fits]
-    if consensus is None or faces2 is None or len(twins) < 2:
+    if consensus is None or vertices2 is None or faces2 is None or len(twins) < 2:
         twins = []
-    agreed = False  # the CONSENSUS were fitted, none accepted, and their maps agree
+    # the CONSENSUS candidates are compared once, in the wave that holds the last of them in
+    # order, where no candidate before it is accepted (as when fitted in turn)
+    last = max((order.index(n) for n in twins), default=-1)
+    agreed = False  # they were fitted, none accepted, and their maps agree
     gap = float("nan")
     with ThreadPoolExecutor(max(1, min(threads, len(order))), "lscnn-fmap") as ex:
         for start in range(0, len(order), threads):
             wave = order[start : start + threads]
             done.update(zip(wave, ex.map(refined, wave), strict=True))
             hit = next((order.index(n) for n in wave if done[n][1] < accept), len(order))
-            # they are compared once, in the wave that completes them, where no candidate
-            # before the last of them in order is accepted (as when fitted in turn)
-            later = max((order.index(n) for n in twins), default=-1)
-            if later in range(start, start + len(wave)) and hit > later:
+            if last in range(start, start + len(wave)) and hit > last:
+                # twins is empty unless all three are given
                 assert vertices2 is not None and faces2 is not None and consensus is not None
                 areas2 = vertex_areas(np.asarray(vertices2, np.float64), np.asarray(faces2))
                 gap = max(
